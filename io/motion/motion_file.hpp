@@ -1,0 +1,19 @@
+#pragma once
+// Reading a capture file of any supported format by its extension.
+
+#include <optional>
+#include <string>
+
+#include "engine/skeleton/skeleton.hpp"
+
+namespace mv::io {
+
+/// Reads `path` (.bvh, or .amc with the given ASF skeleton file; when `asf_path` is empty
+/// the single .asf in the AMC's directory is used). Throws ParseError.
+Motion read_motion_file(const std::string& path, const std::string& asf_path = {},
+                        double amc_fps = 120.0);
+
+/// Reads a whole file into memory; throws ParseError(path, 0, ...) when it cannot.
+std::string read_file_bytes(const std::string& path);
+
+}  // namespace mv::io

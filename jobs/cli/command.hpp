@@ -1,0 +1,35 @@
+#pragma once
+// The shape every subcommand shares: a function that adds itself to the CLI11 app and
+// leaves behind the action to run once the command line has parsed.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+namespace mv::cli {
+
+/// Exit codes, as documented in the README.
+enum ExitCode : int { kOk = 0, kUsageError = 1, kInputRejected = 2, kInternalError = 3 };
+
+/// Options every command sees.
+struct GlobalOptions {
+  int verbosity = 0;
+  bool quiet = false;
+  std::string log_file;
+  /// Worker threads for commands that compute; 0 = all cores.
+  int threads = 0;
+};
+
+/// The action of the subcommand that was chosen; returns an exit code.
+using Action = std::function<int()>;
+
+/// Adds `--threads N` to a command that computes.
+void add_threads_option(CLI::App& command, GlobalOptions& globals);
+
+/// Thrown for a usage or configuration error the user must fix (exit code 1).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace mv::cli

@@ -1,0 +1,12 @@
+#pragma once
+// Registration of every subcommand. Each adds its options to `app` and, when chosen,
+// stores its action in `action`.
+
+#include "jobs/cli/command.hpp"
+
+namespace mv::cli {
+
+void add_ingest_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_inspect_command(CLI::App& app, GlobalOptions& globals, Action& action);
+
+}  // namespace mv::cli

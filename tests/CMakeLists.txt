@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per room: tests/<dir>/*_test.cpp -> test_<room>.
+# Fixtures and the bundled sample data are found through compile definitions.
+function(mv_add_tests room dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${room} ${sources})
+  target_link_libraries(test_${room} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main mv_warnings)
+  target_include_directories(test_${room} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(test_${room} PRIVATE
+    MV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    MV_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data/sample"
+    MV_BINARY="$<TARGET_FILE:motionvocab>"
+    MV_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  gtest_discover_tests(test_${room} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${room})
+endfunction()
+
+mv_add_tests(skeleton unit/skeleton mv_engine_skeleton mv_io_motion)
+mv_add_tests(manifold unit/manifold mv_engine_manifold)
+mv_add_tests(motion unit/motion mv_io_motion)
+mv_add_tests(archive unit/archive mv_io_archive)
+mv_add_tests(integration integration mv_jobs)
