@@ -2,5 +2,17 @@
 mv_add_room(mv_io_motion io/motion mv_engine_skeleton TBB::tbb)
 mv_add_room(mv_io_archive io/archive mv_io_motion mv_engine hdf5::hdf5 OpenSSL::Crypto)
 
+
+# Configs: YAML parsing and validation; the built-in skeleton profiles are embedded.
+file(GLOB profile_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/profiles/*.yaml)
+set(embedded_profiles ${CMAKE_CURRENT_BINARY_DIR}/builtin_profiles.cpp)
+add_custom_command(OUTPUT ${embedded_profiles}
+  COMMAND ${CMAKE_COMMAND} -DPROFILE_DIR=${PROJECT_SOURCE_DIR}/configs/profiles -DOUTPUT=${embedded_profiles}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_profiles.cmake
+  DEPENDS ${profile_files} ${PROJECT_SOURCE_DIR}/cmake/embed_profiles.cmake
+  COMMENT "Embedding skeleton profiles")
+mv_add_room(mv_io_config io/config mv_io_motion mv_engine yaml-cpp)
+target_sources(mv_io_config PRIVATE ${embedded_profiles})
+
 add_library(mv_io INTERFACE)
-target_link_libraries(mv_io INTERFACE mv_io_motion mv_io_archive)
+target_link_libraries(mv_io INTERFACE mv_io_motion mv_io_archive mv_io_config)

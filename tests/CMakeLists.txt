@@ -10,7 +10,7 @@ function(mv_add_tests room dir)
   endif()
   add_executable(test_${room} ${sources})
   target_link_libraries(test_${room} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main mv_warnings)
-  target_include_directories(test_${room} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(test_${room} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(test_${room} PRIVATE
     MV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     MV_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data/sample"
@@ -20,7 +20,7 @@ function(mv_add_tests room dir)
 endfunction()
 
 mv_add_tests(skeleton unit/skeleton mv_engine_skeleton mv_io_motion)
-mv_add_tests(segment unit/segment mv_engine_segment mv_io_motion)
+mv_add_tests(segment unit/segment mv_engine_segment mv_io_config)
 mv_add_tests(manifold unit/manifold mv_engine_manifold)
 mv_add_tests(cluster unit/cluster mv_engine_cluster)
 mv_add_tests(eval unit/eval mv_engine_eval)

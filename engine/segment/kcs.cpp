@@ -1,0 +1,147 @@
+#include "engine/segment/kcs.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/skeleton/forward_kinematics.hpp"
+
+namespace mv {
+
+std::string to_string(ThresholdUnit unit) {
+  return unit == ThresholdUnit::kBodyHeight ? "body_height" : "skeleton_units";
+}
+
+ThresholdUnit threshold_unit_from_string(const std::string& text) {
+  if (text == "body_height") return ThresholdUnit::kBodyHeight;
+  if (text == "skeleton_units") return ThresholdUnit::kSkeletonUnits;
+  throw std::invalid_argument("threshold_unit = '" + text + "'; expected body_height or skeleton_units");
+}
+
+std::string KcsOptions::validate() const {
+  std::ostringstream why;
+  if (!(threshold > 0)) why << "threshold = " << threshold << "; violated: threshold > 0";
+  else if (!(window_s >= 0)) why << "window_s = " << window_s << "; violated: window_s >= 0";
+  else if (!(merge_gap_s >= 0)) why << "merge_gap_s = " << merge_gap_s << "; violated: merge_gap_s >= 0";
+  else if (!(min_segment_s >= 0)) why << "min_segment_s = " << min_segment_s << "; violated: min_segment_s >= 0";
+  return why.str();
+}
+
+double body_height(const Skeleton& skeleton) {
+  const std::vector<float> rest(skeleton.channel_count(), 0.0f);
+  Pose pose;
+  forward_kinematics(skeleton, rest, pose);
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    for (const Eigen::Vector3d& p : {pose.position[j], pose.end_site[j]}) {
+      low = std::min(low, p.y());
+      high = std::max(high, p.y());
+    }
+  }
+  return high - low;
+}
+
+namespace {
+
+// The point of joint j a centroid averages, given a pose.
+std::vector<int> first_children(const Skeleton& skeleton) {
+  std::vector<int> child(skeleton.joint_count(), -1);
+  for (int j = skeleton.joint_count() - 1; j > 0; --j) child[skeleton.joints[j].parent] = j;
+  return child;
+}
+
+}  // namespace
+
+std::vector<Eigen::MatrixX3d> substructure_centroids(const Motion& motion, const ResolvedProfile& profile,
+                                                     int first_frame) {
+  const int n = motion.frame_count() - first_frame;
+  if (first_frame < 0 || n < 0) throw std::invalid_argument("substructure_centroids: first_frame out of range");
+  std::vector<Eigen::MatrixX3d> centroids(profile.substructures.size(), Eigen::MatrixX3d(n, 3));
+  const std::vector<int> child = first_children(motion.skeleton);
+  const int n_channels = motion.skeleton.channel_count();
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
+    Pose pose;
+    for (int f = range.begin(); f != range.end(); ++f) {
+      forward_kinematics(motion.skeleton,
+                         std::span<const float>(motion.frames.row(first_frame + f).data(), n_channels), pose);
+      const Eigen::Matrix3d to_root = pose.rotation[0].transpose();
+      for (std::size_t s = 0; s < profile.substructures.size(); ++s) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (int j : profile.substructures[s].joints) {
+          if (profile.centroid_point == CentroidPoint::kBoneEnd) {
+            sum += child[j] >= 0 ? pose.position[child[j]] : pose.end_site[j];
+          } else {
+            sum += pose.position[j];
+          }
+        }
+        const Eigen::Vector3d mean = sum / static_cast<double>(profile.substructures[s].joints.size());
+        centroids[s].row(f) = (to_root * (mean - pose.position[0])).transpose();
+      }
+    }
+  });
+  return centroids;
+}
+
+std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double threshold, int window) {
+  const int n = static_cast<int>(centroid.rows());
+  std::vector<int> boundaries;
+  std::vector<double> distance(n, 0.0);
+  int b = 0;
+  while (b < n - 1) {
+    // Distances from c(b) are computed lazily, only as far as the window needs them,
+    // so one pass over the stream costs O(T * window) however many boundaries it has.
+    int computed = b;
+    auto distance_up_to = [&](int last) {
+      for (; computed < last; ++computed) distance[computed + 1] = (centroid.row(computed + 1) - centroid.row(b)).norm();
+    };
+    int next = -1;
+    for (int t = b + 1; t < n && next < 0; ++t) {
+      distance_up_to(t);
+      if (!(distance[t] > threshold)) continue;
+      const int lo = std::max(b + 1, t - window);
+      const int hi = std::min(n - 1, t + window);
+      distance_up_to(hi);
+      const double window_max = *std::max_element(distance.begin() + lo, distance.begin() + hi + 1);
+      if (distance[t] >= window_max) next = t;
+    }
+    if (next < 0) break;
+    boundaries.push_back(next);
+    b = next;
+  }
+  return boundaries;
+}
+
+std::vector<MergedBoundary> merge_boundaries(const std::vector<std::vector<int>>& per_substructure, int gap,
+                                             int end) {
+  std::vector<std::pair<int, int>> all;  // (frame, substructure)
+  for (std::size_t s = 0; s < per_substructure.size(); ++s) {
+    for (int frame : per_substructure[s]) all.emplace_back(frame, static_cast<int>(s));
+  }
+  std::sort(all.begin(), all.end());
+  std::vector<MergedBoundary> merged;
+  std::size_t i = 0;
+  while (i < all.size()) {
+    const int group_first = all[i].first;
+    long long sum = 0;
+    int count = 0;
+    int sources = 0;
+    while (i < all.size() && all[i].first - group_first <= gap) {
+      sum += all[i].first;
+      ++count;
+      sources |= 1 << all[i].second;
+      ++i;
+    }
+    const int frame = static_cast<int>(std::lround(static_cast<double>(sum) / count));
+    if ((!merged.empty() && frame - merged.back().frame <= gap) || end - frame <= gap) continue;
+    merged.push_back({frame, sources});
+  }
+  return merged;
+}
+
+}  // namespace mv
