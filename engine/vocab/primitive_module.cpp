@@ -1,0 +1,86 @@
+#include "engine/vocab/primitive_module.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/vocab/random.hpp"
+
+namespace mv {
+
+std::string PrimitiveSamplingOptions::Validate() const {
+  if (std::string why = shepard.Validate(); !why.empty()) return "shepard." + why;
+  std::ostringstream why;
+  if (samples < 1) why << "samples = " << samples << "; violated: samples >= 1";
+  return why.str();
+}
+
+Eigen::MatrixXd sample_points(const Eigen::MatrixXd& exemplar_coordinates, int samples, std::uint64_t seed) {
+  const Eigen::Index m = exemplar_coordinates.rows();
+  Eigen::MatrixXd points(samples, exemplar_coordinates.cols());
+  std::mt19937_64 rng(seed);
+  const int mix = static_cast<int>(std::min<Eigen::Index>(3, m));
+  for (int s = 0; s < samples; ++s) {
+    // Distinct exemplars: a partial Fisher-Yates shuffle of the first `mix` picks.
+    int picks[3] = {0, 0, 0};
+    for (int k = 0; k < mix; ++k) {
+      bool fresh = false;
+      while (!fresh) {
+        picks[k] = static_cast<int>(uniform_index(rng, static_cast<std::uint64_t>(m)));
+        fresh = std::find(picks, picks + k, picks[k]) == picks + k;
+      }
+    }
+    double weight[3] = {0, 0, 0};
+    double total = 0;
+    for (int k = 0; k < mix; ++k) {
+      weight[k] = -std::log(1.0 - uniform01(rng));  // Exp(1): normalised, a flat Dirichlet
+      total += weight[k];
+    }
+    points.row(s).setZero();
+    for (int k = 0; k < mix; ++k) points.row(s) += (weight[k] / total) * exemplar_coordinates.row(picks[k]);
+  }
+  return points;
+}
+
+std::vector<PrimitiveModule> build_primitive_modules(const Eigen::MatrixXd& embedding,
+                                                     const std::vector<int>& primitive_of, int primitive_count,
+                                                     const Eigen::MatrixXf& segment_vectors,
+                                                     const PrimitiveSamplingOptions& options) {
+  if (std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
+  const Eigen::Index n = embedding.rows();
+  if (static_cast<Eigen::Index>(primitive_of.size()) != n || segment_vectors.rows() != n) {
+    throw std::invalid_argument("build_primitive_modules: expected " + std::to_string(n) +
+                                " labels and segment vectors, got " + std::to_string(primitive_of.size()) +
+                                " and " + std::to_string(segment_vectors.rows()));
+  }
+  std::vector<PrimitiveModule> modules(primitive_count);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int p = primitive_of[i];
+    if (p < 0 || p >= primitive_count) throw std::invalid_argument("build_primitive_modules: label out of range");
+    modules[p].exemplars.push_back(static_cast<int>(i));
+  }
+  tbb::parallel_for(0, primitive_count, [&](int p) {
+    PrimitiveModule& module = modules[p];
+    const Eigen::Index m = static_cast<Eigen::Index>(module.exemplars.size());
+    module.exemplar_coordinates.resize(m, embedding.cols());
+    module.exemplar_vectors.resize(m, segment_vectors.cols());
+    for (Eigen::Index e = 0; e < m; ++e) {
+      module.exemplar_coordinates.row(e) = embedding.row(module.exemplars[e]);
+      module.exemplar_vectors.row(e) = segment_vectors.row(module.exemplars[e]);
+    }
+    module.sample_coordinates =
+        sample_points(module.exemplar_coordinates, options.samples, derived_seed(options.seed, static_cast<std::uint64_t>(p)));
+    const ShepardInterpolator shepard(module.exemplar_coordinates, module.exemplar_vectors, options.shepard);
+    module.samples.resize(options.samples, segment_vectors.cols());
+    for (int s = 0; s < options.samples; ++s) {
+      module.samples.row(s) = shepard.interpolate(module.sample_coordinates.row(s).transpose()).transpose();
+    }
+  });
+  return modules;
+}
+
+}  // namespace mv

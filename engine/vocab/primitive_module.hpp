@@ -1,0 +1,52 @@
+#pragma once
+// Primitive motion modules (paper §4.2): each primitive feature group becomes a module
+// that can produce new motions of its kind. Exemplars are the group's segments with
+// their embedding coordinates; new motions are Shepard interpolations at points inside
+// the group's embedded region.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/vocab/shepard.hpp"
+
+namespace mv {
+
+struct PrimitiveSamplingOptions {
+  /// New motions sampled per primitive (paper: 200).
+  int samples = 200;
+  ShepardOptions shepard;
+  /// Seed of the sample points; each primitive draws from its own derived generator, so
+  /// the result does not depend on thread count or order.
+  std::uint64_t seed = 1;
+  std::string Validate() const;
+};
+
+struct PrimitiveModule {
+  /// Segment indices (session order) of the exemplars, increasing.
+  std::vector<int> exemplars;
+  /// Exemplars' coordinates in the primitive embedding (m × d).
+  Eigen::MatrixXd exemplar_coordinates;
+  /// Exemplars' segment vectors (m × V), frame-major.
+  Eigen::MatrixXf exemplar_vectors;
+  /// Points of the embedding where samples were taken (samples × d).
+  Eigen::MatrixXd sample_coordinates;
+  /// Interpolated motions (samples × V), frame-major like the segment vectors.
+  Eigen::MatrixXf samples;
+};
+
+/// Where a primitive is sampled: a random convex combination (Dirichlet(1,1,1) weights) of
+/// up to three distinct exemplars drawn at random. Mixing a few exemplars, rather than
+/// all of them, keeps samples spread over the group's region instead of piling up at its
+/// centroid. A one-exemplar primitive is sampled at its exemplar.
+Eigen::MatrixXd sample_points(const Eigen::MatrixXd& exemplar_coordinates, int samples, std::uint64_t seed);
+
+/// One module per primitive label 0..primitive_count-1 (parallel, deterministic).
+/// `embedding`: N × d; `primitive_of`: N labels; `segment_vectors`: N × V.
+std::vector<PrimitiveModule> build_primitive_modules(const Eigen::MatrixXd& embedding,
+                                                     const std::vector<int>& primitive_of, int primitive_count,
+                                                     const Eigen::MatrixXf& segment_vectors,
+                                                     const PrimitiveSamplingOptions& options);
+
+}  // namespace mv

@@ -1,0 +1,88 @@
+#include "engine/vocab/vocabulary.hpp"
+
+#include <stdexcept>
+
+namespace mv {
+
+std::string VocabularyOptions::Validate() const {
+  if (std::string why = primitive_embedding.Validate(); !why.empty()) return "primitive_embedding." + why;
+  if (std::string why = primitive_clustering.Validate(); !why.empty()) return "primitive_clustering." + why;
+  if (std::string why = behavior_embedding.Validate(); !why.empty()) return "behavior_embedding." + why;
+  if (std::string why = behavior_clustering.Validate(); !why.empty()) return "behavior_clustering." + why;
+  if (std::string why = sampling.Validate(); !why.empty()) return "sampling." + why;
+  if (std::string why = hop.Validate(); !why.empty()) return "hop." + why;
+  return {};
+}
+
+std::vector<Eigen::Index> sequence_starts(const std::vector<int>& stream_of) {
+  std::vector<Eigen::Index> starts;
+  for (std::size_t i = 1; i < stream_of.size(); ++i) {
+    if (stream_of[i] != stream_of[i - 1]) starts.push_back(static_cast<Eigen::Index>(i));
+  }
+  return starts;
+}
+
+namespace {
+
+StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts, const StIsomapOptions& options,
+                     const char* pass) {
+  StIsomapResult result = st_isomap(std::move(points), starts, options);
+  if (result.summary.status != StIsomapStatus::ok) {
+    throw std::runtime_error(std::string(pass) + " embedding failed: " + result.summary.message);
+  }
+  return result;
+}
+
+}  // namespace
+
+Vocabulary derive_vocabulary(const Eigen::MatrixXf& segment_vectors, const std::vector<int>& stream_of,
+                             int normalized_frames, const VocabularyOptions& options) {
+  if (std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
+  const Eigen::Index n = segment_vectors.rows();
+  if (static_cast<Eigen::Index>(stream_of.size()) != n) {
+    throw std::invalid_argument("derive_vocabulary: " + std::to_string(n) + " segments but " +
+                                std::to_string(stream_of.size()) + " stream indices");
+  }
+  if (normalized_frames < 1 || segment_vectors.cols() % normalized_frames != 0) {
+    throw std::invalid_argument("derive_vocabulary: segment vectors of " + std::to_string(segment_vectors.cols()) +
+                                " values are not normalized_frames = " + std::to_string(normalized_frames) +
+                                " frames of whole DOFs");
+  }
+  const std::vector<Eigen::Index> starts = sequence_starts(stream_of);
+  Vocabulary v;
+
+  // Pass 1: primitive feature groups.
+  StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive");
+  v.embedding1 = std::move(first.embedding);
+  v.primitive_summary = first.summary;
+  v.primitive_residual_variance = first.residual_variance;
+  v.primitive_clustering = cluster_sweep_and_prune(v.embedding1, options.primitive_clustering);
+  v.primitive_of = v.primitive_clustering.label;
+  v.primitive_count = v.primitive_clustering.cluster_count;
+  v.primitives = build_primitive_modules(v.embedding1, v.primitive_of, v.primitive_count, segment_vectors, options.sampling);
+
+  // Pass 2: behavior feature groups, over the first embedding in the same temporal order.
+  StIsomapResult second = embed(v.embedding1, starts, options.behavior_embedding, "behavior");
+  v.embedding2 = std::move(second.embedding);
+  v.behavior_summary = second.summary;
+  v.behavior_residual_variance = second.residual_variance;
+  v.behavior_clustering = cluster_sweep_and_prune(v.embedding2, options.behavior_clustering);
+  v.behavior_of = v.behavior_clustering.label;
+  v.behavior_count = v.behavior_clustering.cluster_count;
+  v.behaviors = behaviors_from_labels(v.behavior_of, v.behavior_count, v.primitive_of);
+
+  // Transitions and which of them are possible without a large hop.
+  v.transition_counts = transition_counts(v.primitive_of, stream_of, v.primitive_count);
+  v.transitions = transition_probabilities(v.transition_counts);
+  Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> tested =
+      (v.transition_counts.array() > 0).cast<std::uint8_t>();
+  for (const Behavior& b : v.behaviors) {
+    for (int x : b.components) {
+      for (int y : b.components) tested(x, y) = 1;
+    }
+  }
+  v.valid = valid_transitions(v.primitives, normalized_frames, tested, options.hop);
+  return v;
+}
+
+}  // namespace mv

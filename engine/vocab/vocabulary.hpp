@@ -1,0 +1,95 @@
+#pragma once
+// Deriving a session's motion vocabulary (paper §4.2-4.3): spatio-temporal Isomap over
+// the normalised segments and sweep-and-prune clustering give primitive feature groups,
+// which become primitive motion modules; a second ST-Isomap pass over the first
+// embedding collapses primitives performed in sequence into behavior feature groups,
+// which become meta-level behaviors with transition probabilities.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "engine/cluster/sweep_and_prune.hpp"
+#include "engine/manifold/st_isomap.hpp"
+#include "engine/vocab/behavior.hpp"
+#include "engine/vocab/primitive_module.hpp"
+
+namespace mv {
+
+struct VocabularyOptions {
+  /// First pass (method-notes): k = 8, c_ctn = 100, c_atn < 0 (keep the spatial distance of
+  /// adjacent temporal neighbours), 3 dimensions. Components are joined so a session whose
+  /// streams share no neighbours still embeds.
+  StIsomapOptions primitive_embedding = [] {
+    StIsomapOptions o;
+    o.k = 8;
+    o.c_ctn = 100;
+    o.c_atn = -1;
+    o.dims = 3;
+    o.join_components = true;
+    return o;
+  }();
+  /// Primitive clusters: boxes of 0.02 × the embedding's RMS radius.
+  SweepAndPruneOptions primitive_clustering = [] {
+    SweepAndPruneOptions o;
+    o.relative_separation = 0.02;
+    return o;
+  }();
+  /// Second pass: k = 4, c_ctn = 1000, c_atn = 10 (primitives performed in sequence
+  /// collapse; primitives do not decompose), 2 dimensions.
+  StIsomapOptions behavior_embedding = [] {
+    StIsomapOptions o;
+    o.k = 4;
+    o.c_ctn = 1000;
+    o.c_atn = 10;
+    o.dims = 2;
+    o.join_components = true;
+    return o;
+  }();
+  /// Behavior clusters: 0.05 × RMS radius.
+  SweepAndPruneOptions behavior_clustering = [] {
+    SweepAndPruneOptions o;
+    o.relative_separation = 0.05;
+    return o;
+  }();
+  PrimitiveSamplingOptions sampling;
+  HopOptions hop;
+
+  std::string Validate() const;
+};
+
+struct Vocabulary {
+  // Primitives (first pass).
+  Eigen::MatrixXd embedding1;
+  std::vector<int> primitive_of;
+  int primitive_count = 0;
+  std::vector<PrimitiveModule> primitives;
+  StIsomapSummary primitive_summary;
+  Eigen::VectorXd primitive_residual_variance;
+  Clustering primitive_clustering;
+  // Behaviors (second pass).
+  Eigen::MatrixXd embedding2;
+  std::vector<int> behavior_of;
+  int behavior_count = 0;
+  std::vector<Behavior> behaviors;
+  StIsomapSummary behavior_summary;
+  Eigen::VectorXd behavior_residual_variance;
+  Clustering behavior_clustering;
+  // Transitions between primitives.
+  Eigen::MatrixXi transition_counts;
+  Eigen::MatrixXd transitions;
+  Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid;
+};
+
+/// `segment_vectors`: one row per segment in temporal order (all streams of the session,
+/// stream after stream), `normalized_frames` × dofs values each, frame-major.
+/// `stream_of[i]`: the stream of segment i (non-decreasing; a change is a sequence break).
+/// Throws std::invalid_argument on bad options or input, std::runtime_error when an
+/// embedding fails (message from the ST-Isomap summary).
+Vocabulary derive_vocabulary(const Eigen::MatrixXf& segment_vectors, const std::vector<int>& stream_of,
+                             int normalized_frames, const VocabularyOptions& options);
+
+/// Indices where a new stream starts (for ST-Isomap's sequence breaks).
+std::vector<Eigen::Index> sequence_starts(const std::vector<int>& stream_of);
+
+}  // namespace mv

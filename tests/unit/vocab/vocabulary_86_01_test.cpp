@@ -1,0 +1,137 @@
+// The whole derivation on real labelled capture (CMU 86_01, walk/jump/punch/kick) with the
+// reference parameters of method-notes, compared with its reference readings.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "engine/eval/clustering_metrics.hpp"
+#include "engine/eval/frame_labels.hpp"
+#include "engine/segment/segmentation.hpp"
+#include "engine/vocab/vocabulary.hpp"
+#include "io/config/profiles.hpp"
+#include "io/motion/motion_file.hpp"
+
+namespace mv {
+namespace {
+
+const std::string kSample = MV_SAMPLE_DATA_DIR;
+
+std::vector<LabelledRange> read_action_labels(const std::string& path, std::map<std::string, int>& ids) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<LabelledRange> ranges;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string session, start, end, label;
+    std::getline(row, session, ',');
+    std::getline(row, start, ',');
+    std::getline(row, end, ',');
+    std::getline(row, label, ',');
+    const int id = ids.emplace(label, static_cast<int>(ids.size())).first->second;
+    ranges.push_back({std::stoll(start), std::stoll(end), id});
+  }
+  return ranges;
+}
+
+struct Derived {
+  SessionSegmentation segmentation;
+  Vocabulary vocabulary;
+  int frames = 0;
+};
+
+const Derived& derived_86_01() {
+  static const Derived d = [] {
+    Derived out;
+    const Motion m = io::read_motion_file(kSample + "/86_01.amc");
+    out.frames = m.frame_count();
+    out.segmentation = segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()),
+                                       SegmentOptions{});
+    const StreamSegmentation& s = out.segmentation.streams[0];
+    out.vocabulary = derive_vocabulary(s.normalized, std::vector<int>(s.segments.size(), 0), 100, VocabularyOptions{});
+    return out;
+  }();
+  return d;
+}
+
+std::vector<int> frame_ids(const Derived& d, const std::vector<int>& segment_label) {
+  std::vector<LabelledRange> ranges;
+  const auto& segs = d.segmentation.streams[0].segments;
+  for (std::size_t i = 0; i < segs.size(); ++i) ranges.push_back({segs[i].start, segs[i].end, segment_label[i]});
+  return frame_labels(ranges, d.frames);
+}
+
+TEST(Vocabulary86_01, ReproducesTheReferenceReading) {
+  const Derived& d = derived_86_01();
+  const Vocabulary& v = d.vocabulary;
+  std::map<std::string, int> ids;
+  const std::vector<LabelledRange> actions = read_action_labels(kSample + "/86_01.labels.csv", ids);
+  const std::vector<int> action_of_frame = frame_labels(actions, d.frames);
+  const LabelledPairs behaviors = labelled_pairs(action_of_frame, frame_ids(d, v.behavior_of));
+  const ClusteringAgreement behavior_agreement = compare_clusterings(behaviors.reference, behaviors.clusters);
+  // Primitive purity at segment level: each segment takes its majority action.
+  std::vector<FrameRange> segs;
+  for (const Segment& s : d.segmentation.streams[0].segments) segs.push_back({s.start, s.end});
+  const std::vector<int> segment_action = majority_labels(segs, actions);
+  const ClusteringAgreement primitive_agreement = compare_clusterings(segment_action, v.primitive_of);
+  std::printf("[ 86_01 ] segments %zu | CTN pairs %ld / %ld | sep %.3f / %.3f | primitives %d (%d singletons) | "
+              "behaviors %d (%d singletons)\n",
+              segs.size(), static_cast<long>(v.primitive_summary.ctn_pairs), static_cast<long>(v.behavior_summary.ctn_pairs),
+              v.primitive_clustering.separation_used, v.behavior_clustering.separation_used, v.primitive_count,
+              v.primitive_clustering.singleton_count(), v.behavior_count, v.behavior_clustering.singleton_count());
+  std::printf("[ 86_01 ] primitive purity %.3f (chance %.3f) | behaviors vs actions frame NMI %.3f ARI %.3f\n",
+              primitive_agreement.purity, primitive_agreement.chance_purity,
+              behavior_agreement.normalized_mutual_information, behavior_agreement.adjusted_rand_index);
+  // Reference (method-notes): 52 segments, 215/44 CTN pairs, 17 primitives (11 singletons),
+  // 8 behaviors (2 singletons), purity 0.96 (chance 0.62), NMI 0.744, ARI 0.773.
+  EXPECT_EQ(segs.size(), 52u);
+  EXPECT_NEAR(static_cast<double>(v.primitive_summary.ctn_pairs), 215.0, 215 * 0.05);
+  EXPECT_NEAR(static_cast<double>(v.behavior_summary.ctn_pairs), 44.0, 44 * 0.1);
+  EXPECT_NEAR(v.primitive_clustering.separation_used, 2.927, 0.01);
+  EXPECT_NEAR(v.behavior_clustering.separation_used, 0.789, 0.01);
+  EXPECT_GE(v.primitive_count, 15);
+  EXPECT_LE(v.primitive_count, 20);
+  EXPECT_GE(v.behavior_count, 6);
+  EXPECT_LE(v.behavior_count, 10);
+  EXPECT_NEAR(primitive_agreement.purity, 0.96, 0.03);
+  EXPECT_NEAR(behavior_agreement.normalized_mutual_information, 0.744, 0.02);
+  EXPECT_NEAR(behavior_agreement.adjusted_rand_index, 0.773, 0.02);
+}
+
+TEST(Vocabulary86_01, Invariants) {
+  const Vocabulary& v = derived_86_01().vocabulary;
+  // Every segment in exactly one primitive, and every primitive's exemplars are its segments.
+  std::vector<int> seen(v.primitive_of.size(), 0);
+  for (int p = 0; p < v.primitive_count; ++p) {
+    for (int s : v.primitives[p].exemplars) {
+      ++seen[s];
+      EXPECT_EQ(v.primitive_of[s], p);
+    }
+  }
+  for (int count : seen) EXPECT_EQ(count, 1);
+  // Transition rows sum to 1 where the primitive has successors.
+  for (int p = 0; p < v.primitive_count; ++p) {
+    const double row = v.transitions.row(p).sum();
+    if (v.transition_counts.row(p).sum() > 0) EXPECT_NEAR(row, 1.0, 1e-12);
+    else EXPECT_EQ(row, 0.0);
+  }
+  // Samples inside the exemplars' per-DOF range.
+  for (const PrimitiveModule& m : v.primitives) {
+    const Eigen::RowVectorXf low = m.exemplar_vectors.colwise().minCoeff();
+    const Eigen::RowVectorXf high = m.exemplar_vectors.colwise().maxCoeff();
+    for (Eigen::Index s = 0; s < m.samples.rows(); ++s) {
+      EXPECT_TRUE(((m.samples.row(s).array() >= low.array() - 1e-3f) && (m.samples.row(s).array() <= high.array() + 1e-3f)).all());
+    }
+  }
+  // Every behavior's components are the primitives of its segments.
+  for (const Behavior& b : v.behaviors) {
+    for (int s : b.segments) EXPECT_TRUE(std::binary_search(b.components.begin(), b.components.end(), v.primitive_of[s]));
+  }
+}
+
+}  // namespace
+}  // namespace mv
