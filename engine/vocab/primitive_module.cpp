@@ -49,10 +49,12 @@ Eigen::MatrixXd sample_points(const Eigen::MatrixXd& exemplar_coordinates, int s
 std::vector<PrimitiveModule> build_primitive_modules(const Eigen::MatrixXd& embedding,
                                                      const std::vector<int>& primitive_of, int primitive_count,
                                                      const Eigen::MatrixXf& segment_vectors,
+                                                     const std::vector<double>& durations_s,
                                                      const PrimitiveSamplingOptions& options) {
   if (std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
   const Eigen::Index n = embedding.rows();
-  if (static_cast<Eigen::Index>(primitive_of.size()) != n || segment_vectors.rows() != n) {
+  if (static_cast<Eigen::Index>(primitive_of.size()) != n || segment_vectors.rows() != n ||
+      static_cast<Eigen::Index>(durations_s.size()) != n) {
     throw std::invalid_argument("build_primitive_modules: expected " + std::to_string(n) +
                                 " labels and segment vectors, got " + std::to_string(primitive_of.size()) +
                                 " and " + std::to_string(segment_vectors.rows()));
@@ -68,16 +70,21 @@ std::vector<PrimitiveModule> build_primitive_modules(const Eigen::MatrixXd& embe
     const Eigen::Index m = static_cast<Eigen::Index>(module.exemplars.size());
     module.exemplar_coordinates.resize(m, embedding.cols());
     module.exemplar_vectors.resize(m, segment_vectors.cols());
+    module.exemplar_durations_s.resize(m);
     for (Eigen::Index e = 0; e < m; ++e) {
       module.exemplar_coordinates.row(e) = embedding.row(module.exemplars[e]);
       module.exemplar_vectors.row(e) = segment_vectors.row(module.exemplars[e]);
+      module.exemplar_durations_s[e] = durations_s[module.exemplars[e]];
     }
     module.sample_coordinates =
         sample_points(module.exemplar_coordinates, options.samples, derived_seed(options.seed, static_cast<std::uint64_t>(p)));
     const ShepardInterpolator shepard(module.exemplar_coordinates, module.exemplar_vectors, options.shepard);
     module.samples.resize(options.samples, segment_vectors.cols());
+    module.sample_durations_s.resize(options.samples);
     for (int s = 0; s < options.samples; ++s) {
-      module.samples.row(s) = shepard.interpolate(module.sample_coordinates.row(s).transpose()).transpose();
+      const Eigen::VectorXd weights = shepard.weights(module.sample_coordinates.row(s).transpose());
+      module.samples.row(s) = shepard.combine(weights).transpose();
+      module.sample_durations_s[s] = weights.dot(module.exemplar_durations_s);
     }
   });
   return modules;

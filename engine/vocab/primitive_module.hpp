@@ -34,6 +34,10 @@ struct PrimitiveModule {
   Eigen::MatrixXd sample_coordinates;
   /// Interpolated motions (samples × V), frame-major like the segment vectors.
   Eigen::MatrixXf samples;
+  /// Exemplars' durations in their streams, seconds.
+  Eigen::VectorXd exemplar_durations_s;
+  /// Each sample's duration: the exemplars' durations under the same Shepard weights.
+  Eigen::VectorXd sample_durations_s;
 };
 
 /// Where a primitive is sampled: a random convex combination (Dirichlet(1,1,1) weights) of
@@ -43,10 +47,11 @@ struct PrimitiveModule {
 Eigen::MatrixXd sample_points(const Eigen::MatrixXd& exemplar_coordinates, int samples, std::uint64_t seed);
 
 /// One module per primitive label 0..primitive_count-1 (parallel, deterministic).
-/// `embedding`: N × d; `primitive_of`: N labels; `segment_vectors`: N × V.
+/// `embedding`: N × d; `primitive_of`: N labels; `segment_vectors`: N × V; `durations_s`: N.
 std::vector<PrimitiveModule> build_primitive_modules(const Eigen::MatrixXd& embedding,
                                                      const std::vector<int>& primitive_of, int primitive_count,
                                                      const Eigen::MatrixXf& segment_vectors,
+                                                     const std::vector<double>& durations_s,
                                                      const PrimitiveSamplingOptions& options);
 
 }  // namespace mv

@@ -38,8 +38,7 @@ Eigen::VectorXd ShepardInterpolator::weights(const Eigen::VectorXd& point) const
   return w / w.sum();
 }
 
-Eigen::VectorXf ShepardInterpolator::interpolate(const Eigen::VectorXd& point) const {
-  const Eigen::VectorXd w = weights(point);
+Eigen::VectorXf ShepardInterpolator::combine(const Eigen::VectorXd& w) const {
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(values_.cols());
   for (Eigen::Index i = 0; i < w.size(); ++i) {
     if (w[i] != 0.0) sum += w[i] * values_.row(i).transpose().cast<double>();

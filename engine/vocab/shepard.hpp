@@ -28,7 +28,10 @@ class ShepardInterpolator {
   Eigen::VectorXd weights(const Eigen::VectorXd& point) const;
 
   /// The interpolated trajectory at `point` (size V).
-  Eigen::VectorXf interpolate(const Eigen::VectorXd& point) const;
+  Eigen::VectorXf interpolate(const Eigen::VectorXd& point) const { return combine(weights(point)); }
+
+  /// The exemplars' trajectories mixed with `weights` (size m), accumulated in double.
+  Eigen::VectorXf combine(const Eigen::VectorXd& weights) const;
 
   int exemplar_count() const { return static_cast<int>(coordinates_.rows()); }
 

@@ -35,13 +35,16 @@ StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts
 
 }  // namespace
 
-Vocabulary derive_vocabulary(const Eigen::MatrixXf& segment_vectors, const std::vector<int>& stream_of,
-                             int normalized_frames, const VocabularyOptions& options) {
+Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions& options) {
   if (std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
+  const Eigen::MatrixXf& segment_vectors = segments.vectors;
+  const std::vector<int>& stream_of = segments.stream_of;
+  const int normalized_frames = segments.normalized_frames;
   const Eigen::Index n = segment_vectors.rows();
-  if (static_cast<Eigen::Index>(stream_of.size()) != n) {
+  if (static_cast<Eigen::Index>(stream_of.size()) != n || static_cast<Eigen::Index>(segments.durations_s.size()) != n) {
     throw std::invalid_argument("derive_vocabulary: " + std::to_string(n) + " segments but " +
-                                std::to_string(stream_of.size()) + " stream indices");
+                                std::to_string(stream_of.size()) + " stream indices and " +
+                                std::to_string(segments.durations_s.size()) + " durations");
   }
   if (normalized_frames < 1 || segment_vectors.cols() % normalized_frames != 0) {
     throw std::invalid_argument("derive_vocabulary: segment vectors of " + std::to_string(segment_vectors.cols()) +
@@ -59,7 +62,8 @@ Vocabulary derive_vocabulary(const Eigen::MatrixXf& segment_vectors, const std::
   v.primitive_clustering = cluster_sweep_and_prune(v.embedding1, options.primitive_clustering);
   v.primitive_of = v.primitive_clustering.label;
   v.primitive_count = v.primitive_clustering.cluster_count;
-  v.primitives = build_primitive_modules(v.embedding1, v.primitive_of, v.primitive_count, segment_vectors, options.sampling);
+  v.primitives = build_primitive_modules(v.embedding1, v.primitive_of, v.primitive_count, segment_vectors,
+                                         segments.durations_s, options.sampling);
 
   // Pass 2: behavior feature groups, over the first embedding in the same temporal order.
   StIsomapResult second = embed(v.embedding1, starts, options.behavior_embedding, "behavior");

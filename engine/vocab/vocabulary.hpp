@@ -81,13 +81,21 @@ struct Vocabulary {
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid;
 };
 
-/// `segment_vectors`: one row per segment in temporal order (all streams of the session,
-/// stream after stream), `normalized_frames` × dofs values each, frame-major.
-/// `stream_of[i]`: the stream of segment i (non-decreasing; a change is a sequence break).
+/// A session's segments as derivation sees them.
+struct SegmentSet {
+  /// One row per segment in temporal order (all streams of the session, stream after
+  /// stream), `normalized_frames` × dofs values each, frame-major.
+  Eigen::MatrixXf vectors;
+  /// The stream of each segment (non-decreasing; a change is a sequence break).
+  std::vector<int> stream_of;
+  /// Duration of each segment in its stream, seconds.
+  std::vector<double> durations_s;
+  int normalized_frames = 100;
+};
+
 /// Throws std::invalid_argument on bad options or input, std::runtime_error when an
 /// embedding fails (message from the ST-Isomap summary).
-Vocabulary derive_vocabulary(const Eigen::MatrixXf& segment_vectors, const std::vector<int>& stream_of,
-                             int normalized_frames, const VocabularyOptions& options);
+Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions& options);
 
 /// Indices where a new stream starts (for ST-Isomap's sequence breaks).
 std::vector<Eigen::Index> sequence_starts(const std::vector<int>& stream_of);

@@ -52,7 +52,11 @@ const Derived& derived_86_01() {
     out.segmentation = segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()),
                                        SegmentOptions{});
     const StreamSegmentation& s = out.segmentation.streams[0];
-    out.vocabulary = derive_vocabulary(s.normalized, std::vector<int>(s.segments.size(), 0), 100, VocabularyOptions{});
+    SegmentSet set;
+    set.vectors = s.normalized;
+    set.stream_of.assign(s.segments.size(), 0);
+    for (const Segment& seg : s.segments) set.durations_s.push_back(seg.length() * m.frame_time_s);
+    out.vocabulary = derive_vocabulary(set, VocabularyOptions{});
     return out;
   }();
   return d;
