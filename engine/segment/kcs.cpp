@@ -23,7 +23,7 @@ ThresholdUnit threshold_unit_from_string(const std::string& text) {
   throw std::invalid_argument("threshold_unit = '" + text + "'; expected body_height or skeleton_units");
 }
 
-std::string KcsOptions::validate() const {
+std::string KcsOptions::Validate() const {
   std::ostringstream why;
   if (!(threshold > 0)) why << "threshold = " << threshold << "; violated: threshold > 0";
   else if (!(window_s >= 0)) why << "window_s = " << window_s << "; violated: window_s >= 0";

@@ -42,7 +42,7 @@ struct KcsOptions {
   double min_segment_s = 0.25;
 
   /// Empty when valid, else "field = value; violated: condition".
-  std::string validate() const;
+  std::string Validate() const;
 };
 
 /// Rest-pose (all channels zero) vertical (Y) extent of joints and End Sites, skeleton units.

@@ -28,7 +28,7 @@ SegmenterKind segmenter_kind_from_string(const std::string& text) {
   throw std::invalid_argument("method = '" + text + "'; expected kcs, fixed or manual");
 }
 
-std::string FixedSegmentOptions::validate() const {
+std::string FixedSegmentOptions::Validate() const {
   std::ostringstream why;
   if (!(length_s > 0)) why << "length_s = " << length_s << "; violated: length_s > 0";
   else if (!(overlap_s >= 0 && overlap_s < length_s))
@@ -36,9 +36,9 @@ std::string FixedSegmentOptions::validate() const {
   return why.str();
 }
 
-std::string SegmentOptions::validate() const {
-  if (std::string why = kcs.validate(); !why.empty()) return "kcs." + why;
-  if (std::string why = fixed.validate(); !why.empty()) return "fixed." + why;
+std::string SegmentOptions::Validate() const {
+  if (std::string why = kcs.Validate(); !why.empty()) return "kcs." + why;
+  if (std::string why = fixed.Validate(); !why.empty()) return "fixed." + why;
   std::ostringstream why;
   if (normalized_frames < 4) why << "normalized_frames = " << normalized_frames << "; violated: normalized_frames >= 4";
   else if (!(moving_channel_tolerance_deg >= 0))
@@ -151,7 +151,7 @@ std::vector<int> columns_by_name(const Motion& motion, const std::vector<std::st
 
 SessionSegmentation segment_session(std::span<const Motion> streams, const ResolvedProfile& profile,
                                     const SegmentOptions& options, const std::vector<std::vector<Segment>>& manual) {
-  if (std::string why = options.validate(); !why.empty()) throw std::invalid_argument(why);
+  if (std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
   if (streams.empty()) throw std::invalid_argument("segment_session: no streams");
   if (options.method == SegmenterKind::kManual && manual.size() != streams.size()) {
     throw std::invalid_argument("manual segmentation needs segments for each of the " +

@@ -23,7 +23,7 @@ struct FixedSegmentOptions {
   double length_s = 0.75;
   /// Overlap between consecutive windows, seconds; 0 = tiling windows.
   double overlap_s = 0.0;
-  std::string validate() const;
+  std::string Validate() const;
 };
 
 struct SegmentOptions {
@@ -37,7 +37,7 @@ struct SegmentOptions {
   /// Channels whose range over the whole session stays below this (degrees) never move
   /// and are left out of segment vectors (DAZ finger, eye and collar channels).
   double moving_channel_tolerance_deg = 0.01;
-  std::string validate() const;
+  std::string Validate() const;
 };
 
 /// A half-open frame range [start, end) of one stream.

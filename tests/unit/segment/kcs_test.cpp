@@ -19,7 +19,7 @@ Skeleton arm_skeleton() {
   test::add_joint(s, "elbow", 1, Eigen::Vector3d(30, 0, 0), test::kZxy);
   test::add_joint(s, "hand", 2, Eigen::Vector3d(25, 0, 0), {});
   s.joints[3].end_site = Eigen::Vector3d(8, 0, 0);
-  s.validate();
+  s.Validate();
   return s;
 }
 
@@ -122,12 +122,12 @@ TEST(MergeBoundaries, AGroupTakesOnlyBoundariesNearItsFirst) {
 
 TEST(KcsOptions, ValidateNamesTheField) {
   KcsOptions o;
-  EXPECT_EQ(o.validate(), "");
+  EXPECT_EQ(o.Validate(), "");
   o.threshold = 0;
-  EXPECT_EQ(o.validate(), "threshold = 0; violated: threshold > 0");
+  EXPECT_EQ(o.Validate(), "threshold = 0; violated: threshold > 0");
   o = {};
   o.window_s = -1;
-  EXPECT_NE(o.validate().find("window_s = -1"), std::string::npos);
+  EXPECT_NE(o.Validate().find("window_s = -1"), std::string::npos);
 }
 
 TEST(BodyHeight, IsTheRestPoseVerticalExtent) {

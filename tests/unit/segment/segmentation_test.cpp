@@ -104,12 +104,12 @@ TEST(SegmentSession, UnwrapsBeforeResampling) {
 
 TEST(SegmentOptions, RejectsOutOfRangeValues) {
   SegmentOptions o;
-  EXPECT_EQ(o.validate(), "");
+  EXPECT_EQ(o.Validate(), "");
   o.normalized_frames = 2;
-  EXPECT_NE(o.validate().find("normalized_frames = 2"), std::string::npos);
+  EXPECT_NE(o.Validate().find("normalized_frames = 2"), std::string::npos);
   o = {};
   o.kcs.threshold = -1;
-  EXPECT_EQ(o.validate().rfind("kcs.threshold = -1", 0), 0u);
+  EXPECT_EQ(o.Validate().rfind("kcs.threshold = -1", 0), 0u);
 }
 
 }  // namespace
