@@ -1,5 +1,5 @@
 # jobs/: stages, orchestration and the CLI.
-mv_add_room(mv_jobs jobs mv_io mv_engine TBB::tbb spdlog::spdlog CLI11::CLI11 nlohmann_json::nlohmann_json)
+mv_add_room(mv_jobs jobs mv_io mv_engine TBB::tbb spdlog::spdlog fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(motionvocab main.cpp)
 target_link_libraries(motionvocab PRIVATE mv_jobs mv_warnings)

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   Action action;
   add_ingest_command(app, globals, action);
   add_inspect_command(app, globals, action);
+  add_config_command(app, globals, action);
 
   try {
     app.parse(argc, argv);

@@ -14,6 +14,7 @@ function(mv_add_tests room dir)
   target_compile_definitions(test_${room} PRIVATE
     MV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     MV_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data/sample"
+    MV_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
     MV_BINARY="$<TARGET_FILE:motionvocab>"
     MV_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
   gtest_discover_tests(test_${room} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${room})
@@ -26,6 +27,9 @@ mv_add_tests(cluster unit/cluster mv_engine_cluster)
 mv_add_tests(eval unit/eval mv_engine_eval)
 mv_add_tests(vocab unit/vocab mv_engine mv_io_config)
 mv_add_tests(synth unit/synth mv_engine mv_io_config)
+mv_add_tests(generator unit/generator mv_engine mv_io_config)
 mv_add_tests(motion unit/motion mv_io_motion)
+mv_add_tests(config unit/config mv_io_config)
 mv_add_tests(archive unit/archive mv_io_archive)
 mv_add_tests(integration integration mv_jobs)
+add_dependencies(test_integration motionvocab)  # the tests run the real binary

@@ -80,6 +80,18 @@ void FieldReader::read(const std::string& key, int& value) {
   value = parsed;
 }
 
+void FieldReader::read(const std::string& key, std::uint64_t& value) {
+  known_.insert(key);
+  if (!has(key)) return;
+  const std::string text = scalar(key, "a non-negative integer").Scalar();
+  std::uint64_t parsed = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), parsed);
+  if (ec != std::errc() || end != text.data() + text.size()) {
+    fail(key, "expected a non-negative integer, found '" + text + "'");
+  }
+  value = parsed;
+}
+
 void FieldReader::read(const std::string& key, bool& value) {
   known_.insert(key);
   if (!has(key)) return;

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,7 @@ class FieldReader {
   /// Reads `key` into `value` when present; keeps the default otherwise.
   void read(const std::string& key, double& value);
   void read(const std::string& key, int& value);
+  void read(const std::string& key, std::uint64_t& value);
   void read(const std::string& key, bool& value);
   void read(const std::string& key, std::string& value);
   void read(const std::string& key, std::vector<std::string>& value);

@@ -8,5 +8,6 @@ namespace mv::cli {
 
 void add_ingest_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_inspect_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_config_command(CLI::App& app, GlobalOptions& globals, Action& action);
 
 }  // namespace mv::cli

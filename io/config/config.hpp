@@ -1,0 +1,80 @@
+#pragma once
+// Experiment configs (YAML). The config maps one to one onto the engine's option structs;
+// its schema is written once (config_schema.hpp) and drives reading, validation, the
+// canonical text whose hash keys resumable stages, and `config --print-defaults`
+// (which is configs/default.yaml).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/segment/segmentation.hpp"
+#include "engine/synth/synthesis.hpp"
+#include "engine/vocab/vocabulary.hpp"
+
+namespace mv::io {
+
+/// How `inputs` are grouped into sessions.
+enum class SessionGrouping {
+  /// Every file is its own session named by its stem.
+  per_file,
+  /// All files of a directory form one session named by the directory.
+  per_directory,
+  /// Files whose names match `session_pattern` share the session named by its first group.
+  per_pattern,
+};
+
+struct IngestConfig {
+  /// Files or directories (all *.bvh / *.amc below) to ingest; `run --input` replaces them.
+  std::vector<std::string> inputs;
+  SessionGrouping grouping = SessionGrouping::per_file;
+  /// ECMAScript regex applied to file stems for per_pattern; group 1 names the session.
+  std::string session_pattern = "^([^_]+)_";
+  /// ASF skeleton for AMC files that have no single .asf beside them.
+  std::string asf;
+  /// Frame rate recorded for AMC files (they carry none): the CMU database's 120 Hz.
+  double amc_fps = 120.0;
+};
+
+struct SegmentConfig {
+  SegmentOptions options;
+  /// Extra skeleton profile files, tried before the built-in ones.
+  std::vector<std::string> profiles;
+  /// CSV of manual boundaries (session,start_frame,end_frame[,label]) for method manual.
+  std::string manual_labels;
+};
+
+struct SynthConfig {
+  SynthesisOptions options;
+  /// Synthesise one stream for every behavior of every session (else one random behavior).
+  bool every_behavior = true;
+};
+
+struct Config {
+  IngestConfig ingest;
+  SegmentConfig segment;
+  VocabularyOptions derive;
+  SynthConfig synth;
+  /// Output directory of `run`: holds archive.h5, synthesised motion and the report.
+  std::string output = "out";
+  /// Worker threads; 0 = all cores.
+  int threads = 0;
+  /// Sessions in flight at once in `run` (bounds memory).
+  int max_sessions_in_flight = 2;
+};
+
+/// Parses and validates config text; `overrides` are "key.path=value" applied first.
+/// Throws ConfigError naming the key path, what was expected and what was found.
+Config parse_config(const std::string& yaml_text, const std::string& source,
+                    const std::vector<std::string>& overrides = {});
+/// Reads and parses a config file.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Every key with its default value and a comment: the text of configs/default.yaml.
+std::string default_config_yaml();
+
+/// Canonical YAML of one stage's parameters ("segment", "derive", "synth"), without
+/// comments: equal parameters give equal text, so its hash decides whether a stage reruns.
+std::string stage_parameters_yaml(const Config& config, const std::string& stage);
+
+}  // namespace mv::io
