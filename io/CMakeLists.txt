@@ -1,6 +1,7 @@
 # io/: everything that touches bytes. May include engine/, never jobs/.
 mv_add_room(mv_io_motion io/motion mv_engine_skeleton TBB::tbb)
 mv_add_room(mv_io_archive io/archive mv_io_motion mv_engine hdf5::hdf5 OpenSSL::Crypto)
+mv_add_room(mv_io_labels io/labels mv_io_motion)
 
 
 # Configs: YAML parsing and validation; the built-in skeleton profiles are embedded.
@@ -15,4 +16,4 @@ mv_add_room(mv_io_config io/config mv_io_motion mv_engine yaml-cpp)
 target_sources(mv_io_config PRIVATE ${embedded_profiles})
 
 add_library(mv_io INTERFACE)
-target_link_libraries(mv_io INTERFACE mv_io_motion mv_io_archive mv_io_config)
+target_link_libraries(mv_io INTERFACE mv_io_motion mv_io_archive mv_io_config mv_io_labels)

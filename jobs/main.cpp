@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
   add_ingest_command(app, globals, action);
   add_inspect_command(app, globals, action);
   add_config_command(app, globals, action);
+  add_segment_command(app, globals, action);
+  add_isomap_command(app, globals, action);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,9 @@
 
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "io/config/config.hpp"
 
 namespace mv::cli {
 
@@ -31,5 +34,18 @@ void add_threads_option(CLI::App& command, GlobalOptions& globals);
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// Options of the commands that read a config: `--config FILE` and `--set key=value`.
+struct ConfigOptions {
+  std::string path;
+  std::vector<std::string> overrides;
+};
+
+/// Adds `--config` and `--set` to a command.
+void add_config_options(CLI::App& command, ConfigOptions& options);
+
+/// The config the options name (defaults when no file), validated; a ConfigError
+/// becomes a UsageError.
+io::Config load_command_config(const ConfigOptions& options);
 
 }  // namespace mv::cli

@@ -9,5 +9,7 @@ namespace mv::cli {
 void add_ingest_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_inspect_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_config_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_segment_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_isomap_command(CLI::App& app, GlobalOptions& globals, Action& action);
 
 }  // namespace mv::cli
