@@ -52,7 +52,9 @@ int main(int argc, char** argv) {
   add_inspect_command(app, globals, action);
   add_config_command(app, globals, action);
   add_segment_command(app, globals, action);
+  add_derive_command(app, globals, action);
   add_isomap_command(app, globals, action);
+  add_generate_command(app, globals, action);
 
   try {
     app.parse(argc, argv);

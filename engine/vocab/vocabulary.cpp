@@ -1,5 +1,6 @@
 #include "engine/vocab/vocabulary.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace mv {
@@ -24,8 +25,16 @@ std::vector<Eigen::Index> sequence_starts(const std::vector<int>& stream_of) {
 
 namespace {
 
-StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts, const StIsomapOptions& options,
+// A session with few segments still embeds: k is capped at N - 1 (recorded in the summary).
+StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts, StIsomapOptions options,
                      const char* pass) {
+  if (points.rows() < 3) {
+    throw std::invalid_argument(std::string(pass) + " embedding needs at least 3 segments; got " + std::to_string(points.rows()));
+  }
+  if (options.neighborhood == NeighborhoodType::k_nearest) {
+    options.k = static_cast<int>(std::min<Eigen::Index>(options.k, points.rows() - 1 - 2 * options.trivial_window));
+    if (options.k < 1) throw std::invalid_argument(std::string(pass) + " embedding: too few segments for the trivial window");
+  }
   StIsomapResult result = st_isomap(std::move(points), starts, options);
   if (result.summary.status != StIsomapStatus::ok) {
     throw std::runtime_error(std::string(pass) + " embedding failed: " + result.summary.message);
@@ -58,6 +67,7 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive");
   v.embedding1 = std::move(first.embedding);
   v.primitive_summary = first.summary;
+  v.primitive_eigenvalues = first.eigenvalues;
   v.primitive_residual_variance = first.residual_variance;
   v.primitive_clustering = cluster_sweep_and_prune(v.embedding1, options.primitive_clustering);
   v.primitive_of = v.primitive_clustering.label;
@@ -69,6 +79,7 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   StIsomapResult second = embed(v.embedding1, starts, options.behavior_embedding, "behavior");
   v.embedding2 = std::move(second.embedding);
   v.behavior_summary = second.summary;
+  v.behavior_eigenvalues = second.eigenvalues;
   v.behavior_residual_variance = second.residual_variance;
   v.behavior_clustering = cluster_sweep_and_prune(v.embedding2, options.behavior_clustering);
   v.behavior_of = v.behavior_clustering.label;

@@ -65,6 +65,7 @@ struct Vocabulary {
   int primitive_count = 0;
   std::vector<PrimitiveModule> primitives;
   StIsomapSummary primitive_summary;
+  Eigen::VectorXd primitive_eigenvalues;
   Eigen::VectorXd primitive_residual_variance;
   Clustering primitive_clustering;
   // Behaviors (second pass).
@@ -73,6 +74,7 @@ struct Vocabulary {
   int behavior_count = 0;
   std::vector<Behavior> behaviors;
   StIsomapSummary behavior_summary;
+  Eigen::VectorXd behavior_eigenvalues;
   Eigen::VectorXd behavior_residual_variance;
   Clustering behavior_clustering;
   // Transitions between primitives.

@@ -10,6 +10,8 @@ void add_ingest_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_inspect_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_config_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_segment_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_derive_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_isomap_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_generate_command(CLI::App& app, GlobalOptions& globals, Action& action);
 
 }  // namespace mv::cli

@@ -1,0 +1,129 @@
+#include "jobs/stages/derive_stage.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "io/archive/segmentation_store.hpp"
+#include "jobs/stages/stage_stamp.hpp"
+
+namespace mv::jobs {
+
+DeriveInput derive_input(const io::ArchiveReader& archive, const std::string& session) {
+  const io::SessionInfo info = archive.session(session);
+  DeriveInput input;
+  Eigen::Index rows = 0, cols = -1;
+  std::vector<io::StoredSegmentation> streams;
+  for (const io::StreamInfo& stream : info.streams) {
+    if (!io::has_stream_segmentation(archive, session, stream.name)) {
+      throw std::invalid_argument("stream '" + stream.name + "' has no segments (run segment first)");
+    }
+    streams.push_back(io::read_stream_segmentation(archive, session, stream.name));
+    const io::StoredSegmentation& s = streams.back();
+    if (cols >= 0 && (s.stream.normalized.cols() != cols || s.dof_names != input.dof_names)) {
+      throw std::invalid_argument("streams were segmented with different DOFs");
+    }
+    cols = s.stream.normalized.cols();
+    input.dof_names = s.dof_names;
+    rows += s.stream.normalized.rows();
+  }
+  if (rows == 0) throw std::invalid_argument("no segments");
+  input.segments.vectors.resize(rows, cols);
+  input.segments.normalized_frames = static_cast<int>(cols / static_cast<Eigen::Index>(input.dof_names.size()));
+  Eigen::Index at = 0;
+  for (std::size_t t = 0; t < streams.size(); ++t) {
+    const StreamSegmentation& s = streams[t].stream;
+    input.segments.vectors.middleRows(at, s.normalized.rows()) = s.normalized;
+    at += s.normalized.rows();
+    for (const Segment& seg : s.segments) {
+      input.segments.stream_of.push_back(static_cast<int>(t));
+      input.segments.durations_s.push_back(seg.length() * info.streams[t].frame_time_s);
+      input.origin.stream_of.push_back(static_cast<int>(t));
+      input.origin.start.push_back(seg.start);
+      input.origin.end.push_back(seg.end);
+    }
+  }
+  return input;
+}
+
+io::StageStamp derive_stamp(const io::ArchiveReader& archive, const std::string& session, const io::Config& config) {
+  std::vector<std::string> inputs;
+  for (const io::StreamInfo& stream : archive.session(session).streams) {
+    const io::StageStamp s = io::read_segmentation_stamp(archive, session, stream.name);
+    inputs.push_back(s.params_hash + ":" + s.input_hash);
+  }
+  return make_stamp(io::stage_parameters_yaml(config, "derive"), inputs);
+}
+
+nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& v, const DeriveInput& input,
+                                  const io::Config& config) {
+  nlohmann::json j;
+  j["session"] = session;
+  j["segments"] = v.primitive_of.size();
+  j["streams"] = input.segments.stream_of.empty() ? 0 : input.segments.stream_of.back() + 1;
+  j["dofs"] = input.dof_names.size();
+  j["primitives"] = v.primitive_count;
+  j["primitive_singletons"] = v.primitive_clustering.singleton_count();
+  j["primitive_sizes"] = v.primitive_clustering.cluster_sizes;
+  j["behaviors"] = v.behavior_count;
+  j["behavior_singletons"] = v.behavior_clustering.singleton_count();
+  j["behavior_sizes"] = v.behavior_clustering.cluster_sizes;
+  std::vector<std::vector<int>> components;
+  for (const Behavior& b : v.behaviors) components.push_back(b.components);
+  j["behavior_components"] = components;
+  j["transitions_observed"] = (v.transition_counts.array() > 0).count();
+  j["transitions_valid"] = (v.valid.array() > 0).count();
+  auto pass = [](const StIsomapSummary& s, const Clustering& c) {
+    nlohmann::json p;
+    p["status"] = std::string(to_string(s.status));
+    p["message"] = s.message;
+    p["ctn_pairs"] = s.ctn_pairs;
+    p["ctn_components"] = s.ctn_components;
+    p["graph_edges"] = s.graph_edges;
+    p["graph_components"] = s.graph_components;
+    p["joining_links"] = s.joining_links;
+    p["separation_used"] = c.separation_used;
+    p["embedding_scale"] = c.embedding_scale;
+    p["seconds"] = s.times.total_s;
+    return p;
+  };
+  j["primitive_pass"] = pass(v.primitive_summary, v.primitive_clustering);
+  j["behavior_pass"] = pass(v.behavior_summary, v.behavior_clustering);
+  j["parameters"] = io::stage_parameters_yaml(config, "derive");
+  return j;
+}
+
+StageSummary run_derive_stage(io::ArchiveWriter& archive, const io::Config& config, const std::vector<std::string>& sessions,
+                              bool force) {
+  StageSummary summary;
+  for (const std::string& session : select_sessions(archive, sessions)) {
+    try {
+      const io::StageStamp stamp = derive_stamp(archive, session, config);
+      const io::StageStamp stored = io::read_vocabulary_stamp(archive, session);
+      if (!force && stored.params_hash == stamp.params_hash && stored.input_hash == stamp.input_hash) {
+        ++summary.skipped;
+        spdlog::info("{}: vocabulary up to date, skipped (--force recomputes)", session);
+        continue;
+      }
+      const DeriveInput input = derive_input(archive, session);
+      const Vocabulary v = derive_vocabulary(input.segments, config.derive);
+      const nlohmann::json json = vocabulary_summary(session, v, input, config);
+      io::write_vocabulary(archive, session, v, input.origin, input.dof_names, input.segments.normalized_frames, stamp,
+                           json.dump());
+      archive.commit();
+      spdlog::info("{}: {} segments -> {} primitives ({} singletons), {} behaviors", session, v.primitive_of.size(),
+                   v.primitive_count, v.primitive_clustering.singleton_count(), v.behavior_count);
+      ++summary.done;
+    } catch (const std::invalid_argument& e) {
+      ++summary.failed;
+      summary.failures.push_back(session + ": " + e.what());
+      spdlog::error("{}: no vocabulary derived: {}", session, e.what());
+    } catch (const std::runtime_error& e) {
+      if (dynamic_cast<const io::ArchiveError*>(&e)) throw;
+      ++summary.failed;
+      summary.failures.push_back(session + ": " + e.what());
+      spdlog::error("{}: no vocabulary derived: {}", session, e.what());
+    }
+  }
+  return summary;
+}
+
+}  // namespace mv::jobs
