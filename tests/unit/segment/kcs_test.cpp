@@ -19,7 +19,7 @@ Skeleton arm_skeleton() {
   test::add_joint(s, "elbow", 1, Eigen::Vector3d(30, 0, 0), test::kZxy);
   test::add_joint(s, "hand", 2, Eigen::Vector3d(25, 0, 0), {});
   s.joints[3].end_site = Eigen::Vector3d(8, 0, 0);
-  s.Validate();
+  s.validate();
   return s;
 }
 
