@@ -6,7 +6,8 @@ mv_add_room(mv_engine_cluster engine/cluster Eigen3::Eigen)
 mv_add_room(mv_engine_eval engine/eval Eigen3::Eigen)
 mv_add_room(mv_engine_vocab engine/vocab mv_engine_manifold mv_engine_cluster TBB::tbb)
 mv_add_room(mv_engine_synth engine/synth mv_engine_vocab mv_engine_segment mv_engine_skeleton)
+mv_add_room(mv_engine_generator engine/generator mv_engine_skeleton)
 
 add_library(mv_engine INTERFACE)
 target_link_libraries(mv_engine INTERFACE mv_engine_skeleton mv_engine_segment mv_engine_manifold
-  mv_engine_cluster mv_engine_eval mv_engine_vocab mv_engine_synth)
+  mv_engine_cluster mv_engine_eval mv_engine_vocab mv_engine_synth mv_engine_generator)

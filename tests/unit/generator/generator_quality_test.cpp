@@ -1,0 +1,262 @@
+// Is the vocabulary derived from generated motion the one the motion was made of? Sessions
+// from the generator, segmented at the ground-truth primitive ranges (the paper's manual
+// segmentation) or by KCS, derived with the default VocabularyOptions (method-notes'
+// reference reading), compared with the ground truth. Every number is printed.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "engine/eval/boundary_metrics.hpp"
+#include "engine/manifold/st_isomap.hpp"
+#include "generated_session.hpp"
+
+namespace mv {
+namespace {
+
+using test::GeneratedSession;
+
+// A realistic mixed session: three streams of 1.5 minutes at 120 Hz, all four behaviors,
+// holds, the default noise and variation (about 420 segments).
+GeneratorOptions mixed_options(std::uint64_t seed, double fps = 120.0) {
+  GeneratorOptions o;
+  o.streams_per_session = 3;
+  o.minutes_per_stream = 1.5;
+  o.seed = seed;
+  o.fps = fps;
+  return o;
+}
+
+// The paper's second stream: only reach out / return to idle, to targets that vary widely.
+GeneratorOptions reaching_options(std::uint64_t seed) {
+  GeneratorOptions o;
+  o.behaviors = {BehaviorKind::kReaching};
+  o.hold_probability = 0;
+  o.minutes_per_stream = 2;
+  o.seed = seed;
+  return o;
+}
+
+VocabularyOptions vocabulary_options() {
+  VocabularyOptions o;  // the defaults; only fewer samples per primitive (not evaluated here)
+  o.sampling.samples = 20;
+  return o;
+}
+
+struct Derived {
+  GeneratedSession session;
+  Vocabulary vocabulary;
+};
+
+const Derived& derived_mixed(std::uint64_t seed, double fps = 120.0) {
+  static std::map<std::pair<std::uint64_t, double>, Derived> cache;
+  auto it = cache.find({seed, fps});
+  if (it == cache.end()) {
+    Derived d;
+    d.session = test::segment_generated(mixed_options(seed, fps), SegmenterKind::kManual);
+    d.vocabulary = derive_vocabulary(d.session.set, vocabulary_options());
+    it = cache.emplace(std::make_pair(seed, fps), std::move(d)).first;
+  }
+  return it->second;
+}
+
+int majority(const std::vector<int>& truth, const std::vector<int>& members) {
+  std::map<int, int> count;
+  for (int s : members) ++count[truth[s]];
+  return std::max_element(count.begin(), count.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+}
+
+TEST(GeneratorQuality, PrimitivesMatchTheGroundTruth) {
+  for (auto [seed, fps] : {std::pair{1ULL, 120.0}, {2ULL, 120.0}, {3ULL, 120.0}, {1ULL, 30.0}}) {
+    const Derived& d = derived_mixed(seed, fps);
+    const ClusteringAgreement a = compare_clusterings(d.session.primitive, d.vocabulary.primitive_of);
+    const LabelledPairs frames =
+        labelled_pairs(test::true_frame_ids(d.session, true), test::frame_ids(d.session, d.vocabulary.primitive_of));
+    const test::InformationAgreement f = test::information_agreement(frames.reference, frames.clusters);
+    std::printf(
+        "[ mixed seed %llu, %.0f Hz ] %ld segments, %d true primitives -> %d derived (%d singletons) | "
+        "purity %.3f (chance %.3f) NMI %.3f ARI %.3f | frames NMI %.3f ARI %.3f\n",
+        static_cast<unsigned long long>(seed), fps, static_cast<long>(a.item_count), a.class_count, a.cluster_count,
+        a.singleton_clusters, a.purity, a.chance_purity, a.normalized_mutual_information, a.adjusted_rand_index,
+        f.normalized_mutual_information, f.adjusted_rand_index);
+    EXPECT_GE(a.purity, 0.9);
+    EXPECT_GE(a.normalized_mutual_information, 0.8);
+  }
+}
+
+TEST(GeneratorQuality, BehaviorsAgainstTheGroundTruth) {
+  for (std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
+    const Derived& d = derived_mixed(seed);
+    const Vocabulary& v = d.vocabulary;
+    const ClusteringAgreement b = compare_clusterings(d.session.behavior, v.behavior_of);
+    // Baseline: the primitives themselves taken as behaviors (no second pass).
+    const ClusteringAgreement p = compare_clusterings(d.session.behavior, v.primitive_of);
+    const LabelledPairs frames =
+        labelled_pairs(test::true_frame_ids(d.session, false), test::frame_ids(d.session, v.behavior_of));
+    const test::InformationAgreement f = test::information_agreement(frames.reference, frames.clusters);
+    const double chance = test::chance_nmi(d.session.behavior, v.behavior_of, 20, seed);
+    std::printf(
+        "[ mixed seed %llu ] %d true behaviors -> %d derived (%d singletons) from %d primitives | purity %.3f "
+        "NMI %.3f (chance %.3f) ARI %.3f | frames NMI %.3f ARI %.3f | primitives as behaviors NMI %.3f "
+        "ARI %.3f\n",
+        static_cast<unsigned long long>(seed), b.class_count, b.cluster_count, b.singleton_clusters, v.primitive_count,
+        b.purity, b.normalized_mutual_information, chance, b.adjusted_rand_index, f.normalized_mutual_information,
+        f.adjusted_rand_index, p.normalized_mutual_information, p.adjusted_rand_index);
+    // What the reference reading achieves here, and why no more (see docs/generator.md): the
+    // second pass collapses primitives (fewer behaviors than primitives) without mixing the
+    // generator's behaviors (purity), far above chance, but it does not gather each behavior
+    // into one group: behaviors NMI stays near the primitives-as-behaviors baseline.
+    EXPECT_LT(v.behavior_count, v.primitive_count);
+    EXPECT_GE(b.purity, 0.9);
+    EXPECT_GE(b.normalized_mutual_information, chance + 0.3);
+    EXPECT_GE(b.normalized_mutual_information, 0.5);
+  }
+}
+
+// The transitions counted between derived primitives follow the generator's grammar: the
+// most likely successor of every derived primitive (by majority ground truth) is one the
+// grammar allows, and a primitive with a single successor in the grammar sends nearly all
+// of its transitions there.
+TEST(GeneratorQuality, TransitionsFollowTheGrammar) {
+  const Derived& d = derived_mixed(1);
+  const Vocabulary& v = d.vocabulary;
+  std::vector<int> label_of(static_cast<std::size_t>(v.primitive_count));
+  for (int p = 0; p < v.primitive_count; ++p) label_of[p] = majority(d.session.primitive, v.primitives[p].exemplars);
+  int checked = 0;
+  for (int p = 0; p < v.primitive_count; ++p) {
+    if (v.primitives[p].exemplars.size() < 5 || v.transition_counts.row(p).sum() == 0) continue;
+    const PrimitiveKind kind = static_cast<PrimitiveKind>(label_of[p]);
+    const std::vector<PrimitiveKind> allowed = test::grammar_successors(kind);
+    Eigen::Index best = 0;
+    v.transitions.row(p).maxCoeff(&best);
+    EXPECT_NE(std::find(allowed.begin(), allowed.end(), static_cast<PrimitiveKind>(label_of[best])), allowed.end())
+        << "derived primitive " << p << " (" << to_string(kind) << ") most often goes to " << best << " ("
+        << to_string(static_cast<PrimitiveKind>(label_of[best])) << ")";
+    if (allowed.size() == 1) {
+      double mass = 0;
+      for (int q = 0; q < v.primitive_count; ++q) {
+        if (label_of[q] == static_cast<int>(allowed[0])) mass += v.transitions(p, q);
+      }
+      EXPECT_GE(mass, 0.9) << to_string(kind) << " -> " << to_string(allowed[0]);
+    }
+    ++checked;
+  }
+  std::printf("[ transitions ] %d derived primitives with >= 5 exemplars checked against the grammar\n", checked);
+  EXPECT_GE(checked, 10);
+}
+
+// The paper's second stream (reach out, return to idle, repeated). With the defaults every
+// reach out lands in one primitive and no return shares it; the returns, however, split into
+// many groups. Why: a CTN pair (x, y) needs y in kNN(x) AND y+1 in kNN(x+1). Reach-outs to
+// nearby targets are followed by returns from nearby targets, so they are CTN-linked and
+// collapse; a return is followed by a reach to an unrelated target, so y+1 is in kNN(x+1)
+// only by chance (about k / #reach-outs), and the returns stay apart at 0.02 × RMS radius.
+TEST(GeneratorQuality, ReachingStreamReachOutIsOnePrimitive) {
+  const GeneratedSession g = test::segment_generated(reaching_options(1), SegmenterKind::kManual);
+  const Vocabulary v = derive_vocabulary(g.set, vocabulary_options());
+  const ClusteringAgreement a = compare_clusterings(g.primitive, v.primitive_of);
+  std::set<int> out_groups, return_groups;
+  for (std::size_t i = 0; i < g.primitive.size(); ++i) {
+    (g.primitive[i] == static_cast<int>(PrimitiveKind::kReachOut) ? out_groups : return_groups)
+        .insert(v.primitive_of[i]);
+  }
+  std::set<int> behaviors(v.behavior_of.begin(), v.behavior_of.end());
+  std::printf(
+      "[ reaching ] %ld segments -> %d primitives (%d singletons), purity %.3f NMI %.3f | reach_out in %zu "
+      "group(s), reach_return in %zu | %d behaviors (%d singletons)\n",
+      static_cast<long>(a.item_count), v.primitive_count, v.primitive_clustering.singleton_count(), a.purity,
+      a.normalized_mutual_information, out_groups.size(), return_groups.size(), v.behavior_count,
+      v.behavior_clustering.singleton_count());
+  EXPECT_EQ(a.purity, 1.0);
+  EXPECT_EQ(out_groups.size(), 1u);
+
+  // The explanation, measured: CTN pairs within each primitive, and CTN components.
+  StIsomapOptions options = VocabularyOptions{}.primitive_embedding;
+  const StIsomapResult r = st_isomap(g.set.vectors.cast<double>(), sequence_starts(g.set.stream_of), options);
+  int out_pairs = 0, return_pairs = 0;
+  for (auto [x, y] : r.ctn_pairs) {
+    if (g.primitive[x] != g.primitive[y]) continue;
+    (g.primitive[x] == static_cast<int>(PrimitiveKind::kReachOut) ? out_pairs : return_pairs)++;
+  }
+  std::set<Eigen::Index> out_components, return_components;
+  for (std::size_t i = 0; i < g.primitive.size(); ++i) {
+    (g.primitive[i] == static_cast<int>(PrimitiveKind::kReachOut) ? out_components : return_components)
+        .insert(r.ctn_components.component_of[i]);
+  }
+  std::printf(
+      "[ reaching ] CTN pairs within reach_out %d, within reach_return %d | CTN components: reach_out %zu, "
+      "reach_return %zu\n",
+      out_pairs, return_pairs, out_components.size(), return_components.size());
+  EXPECT_GT(out_pairs, 3 * return_pairs);
+  EXPECT_EQ(out_components.size(), 1u);
+  EXPECT_GT(return_components.size(), 5u);
+
+  // And the mirror image: played backwards, returns become the primitive whose successor
+  // is predictable, and they collapse instead.
+  SegmentSet reversed = g.set;
+  const Eigen::Index n = g.set.vectors.rows();
+  std::vector<int> reversed_truth(g.primitive.rbegin(), g.primitive.rend());
+  for (Eigen::Index i = 0; i < n; ++i) reversed.vectors.row(i) = g.set.vectors.row(n - 1 - i);
+  const Vocabulary back = derive_vocabulary(reversed, vocabulary_options());
+  std::set<int> back_returns;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (reversed_truth[i] == static_cast<int>(PrimitiveKind::kReachReturn)) back_returns.insert(back.primitive_of[i]);
+  }
+  std::printf("[ reaching, reversed ] reach_return in %zu group(s)\n", back_returns.size());
+  EXPECT_EQ(back_returns.size(), 1u);
+}
+
+// What the paper reports for its second stream: two primitives, "reach out" and "return to
+// idle", forming one reaching behavior. Not reached by the reference reading (see the test
+// above for why); kept, disabled, as the target: run with --gtest_also_run_disabled_tests.
+TEST(GeneratorQuality, DISABLED_ReachingStreamGivesTwoPrimitivesAndOneBehavior) {
+  const GeneratedSession g = test::segment_generated(reaching_options(1), SegmenterKind::kManual);
+  const Vocabulary v = derive_vocabulary(g.set, vocabulary_options());
+  // Two groups hold (nearly) every segment, one per ground-truth primitive...
+  std::vector<int> sizes = v.primitive_clustering.cluster_sizes;
+  std::sort(sizes.rbegin(), sizes.rend());
+  ASSERT_GE(sizes.size(), 2u);
+  EXPECT_GE(sizes[0] + sizes[1], static_cast<int>(0.95 * static_cast<double>(g.primitive.size())));
+  EXPECT_GE(compare_clusterings(g.primitive, v.primitive_of).normalized_mutual_information, 0.9);
+  // ...and one behavior holds (nearly) every segment.
+  std::vector<int> behavior_sizes = v.behavior_clustering.cluster_sizes;
+  std::sort(behavior_sizes.rbegin(), behavior_sizes.rend());
+  EXPECT_GE(behavior_sizes[0], static_cast<int>(0.95 * static_cast<double>(g.primitive.size())));
+}
+
+// KCS (default options) on a generated session against the ground-truth primitive
+// boundaries. Every primitive is a stroke between two postures, so a KCS boundary (the far
+// end of a centroid's stroke) should sit at a primitive boundary.
+TEST(GeneratorQuality, KcsBoundaryRecall) {
+  const GeneratedSession g = test::segment_generated(mixed_options(1), SegmenterKind::kKcs);
+  for (std::int64_t tolerance : {60, 12}) {
+    std::vector<BoundaryAgreement> parts;
+    for (std::size_t i = 0; i < g.streams.size(); ++i) {
+      std::vector<std::int64_t> detected, reference;
+      for (const Segment& s : g.segmentation.streams[i].segments) {
+        if (s.start > 0) detected.push_back(s.start);
+      }
+      for (const GroundTruthRange& r : g.streams[i].ranges) {
+        if (r.start > 0) reference.push_back(r.start);
+      }
+      BoundaryMatchOptions options;
+      options.tolerance_frames = tolerance;
+      parts.push_back(compare_boundaries(detected, reference, g.streams[i].motion.frame_count(), options));
+    }
+    const BoundaryAgreement a = pool_boundary_agreements(parts);
+    std::printf(
+        "[ KCS ] tolerance %ld frames: %ld detected, %ld reference | recall %.3f (chance %.3f) precision "
+        "%.3f F1 %.3f\n",
+        static_cast<long>(tolerance), static_cast<long>(a.detected_count), static_cast<long>(a.reference_count),
+        a.recall, a.chance_recall, a.precision, a.f1);
+    if (tolerance == 12) {
+      EXPECT_GT(a.recall, a.chance_recall + 0.2);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mv
