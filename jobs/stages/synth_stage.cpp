@@ -1,0 +1,95 @@
+#include "jobs/stages/synth_stage.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/synth/synthesized_motion.hpp"
+#include "io/archive/segmentation_store.hpp"
+#include "io/archive/vocabulary_store.hpp"
+#include "io/motion/bvh.hpp"
+
+namespace mv::jobs {
+
+namespace fs = std::filesystem;
+
+nlohmann::json synthesis_record(const std::string& session, const Synthesis& s, const SynthesisOptions& options) {
+  nlohmann::json j;
+  j["session"] = session;
+  j["behavior"] = s.behavior;
+  j["frames"] = s.frames.rows();
+  j["requested_frames"] = options.frames;
+  j["fps"] = options.fps;
+  j["seed"] = options.seed;
+  j["blend_frames"] = options.blend_frames;
+  j["hop_threshold_deg"] = options.hop.threshold_deg;
+  j["stop"] = to_string(s.stop);
+  nlohmann::json pieces = nlohmann::json::array();
+  for (const SynthesisPiece& p : s.pieces) {
+    pieces.push_back({{"primitive", p.primitive},
+                      {"sample", p.sample},
+                      {"start_frame", p.start_frame},
+                      {"end_frame", p.end_frame},
+                      {"seam_hop_deg", p.seam_hop_deg},
+                      {"transition_probability", p.transition_probability}});
+  }
+  j["pieces"] = pieces;
+  return j;
+}
+
+SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::string& session,
+                                   const SynthesisOptions& options, const std::string& bvh_path) {
+  const io::StoredVocabulary stored = io::read_vocabulary(archive, session);
+  SynthesizedFile out;
+  out.synthesis = synthesize(stored.vocabulary, stored.normalized_frames, options);
+
+  // The session's source skeleton and mean pose (reference poses left out).
+  const io::SessionInfo info = archive.session(session);
+  std::vector<Motion> streams;
+  std::vector<int> first_frames;
+  for (const io::StreamInfo& stream : info.streams) {
+    streams.push_back(archive.read_motion(session, stream.name));
+    first_frames.push_back(io::has_stream_segmentation(archive, session, stream.name)
+                               ? io::read_stream_segmentation(archive, session, stream.name).stream.first_motion_frame
+                               : 0);
+  }
+  std::vector<const Motion*> pointers;
+  for (const Motion& m : streams) pointers.push_back(&m);
+  const Skeleton& skeleton = streams.front().skeleton;
+  const std::vector<std::string> names = skeleton.channel_names();
+  std::vector<int> columns;
+  for (const std::string& dof : stored.dof_names) {
+    const auto it = std::find(names.begin(), names.end(), dof);
+    if (it == names.end()) throw io::ArchiveError(archive.path() + ": vocabulary DOF '" + dof + "' is not a channel of " + session);
+    columns.push_back(static_cast<int>(it - names.begin()));
+  }
+  const Motion motion = synthesized_motion(skeleton, columns, mean_pose(pointers, first_frames), out.synthesis.frames, options.fps);
+
+  out.bvh_path = bvh_path;
+  out.json_path = (fs::path(bvh_path).replace_extension(".json")).string();
+  if (!fs::path(bvh_path).parent_path().empty()) fs::create_directories(fs::path(bvh_path).parent_path());
+  io::write_bvh(motion, bvh_path);
+  std::ofstream json(out.json_path);
+  json << synthesis_record(session, out.synthesis, options).dump(2) << "\n";
+  if (!json) throw std::runtime_error("cannot write " + out.json_path);
+  return out;
+}
+
+std::vector<SynthesizedFile> synthesize_every_behavior(const io::ArchiveReader& archive, const std::string& session,
+                                                      const SynthesisOptions& options, const std::string& directory) {
+  const io::StoredVocabulary stored = io::read_vocabulary(archive, session);
+  std::vector<SynthesizedFile> files;
+  for (int b = 0; b < stored.vocabulary.behavior_count; ++b) {
+    SynthesisOptions o = options;
+    o.behavior = b;
+    const std::string path = (fs::path(directory) / session / ("behavior_" + std::to_string(b) + ".bvh")).string();
+    files.push_back(synthesize_to_file(archive, session, o, path));
+    spdlog::info("{}: behavior {} -> {} ({} frames, {} pieces, {})", session, b, path, files.back().synthesis.frames.rows(),
+                 files.back().synthesis.pieces.size(), to_string(files.back().synthesis.stop));
+  }
+  return files;
+}
+
+}  // namespace mv::jobs

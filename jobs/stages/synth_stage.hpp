@@ -1,0 +1,32 @@
+#pragma once
+// The synth stage: motion synthesised from a session's behaviors, written as BVH on the
+// session's source skeleton with a JSON record of every piece beside it.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/synth/synthesis.hpp"
+#include "io/archive/archive.hpp"
+
+namespace mv::jobs {
+
+struct SynthesizedFile {
+  std::string bvh_path;
+  std::string json_path;
+  Synthesis synthesis;
+};
+
+/// Synthesises one stream of `session` and writes `bvh_path` and `<bvh_path minus .bvh>.json`.
+/// Throws std::invalid_argument for a bad request (behavior or primitive out of range)
+/// and io::ArchiveError when the session has no vocabulary.
+SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::string& session,
+                                   const SynthesisOptions& options, const std::string& bvh_path);
+
+/// One stream per behavior of `session` into `directory/<session>/behavior_<b>.bvh`.
+std::vector<SynthesizedFile> synthesize_every_behavior(const io::ArchiveReader& archive, const std::string& session,
+                                                      const SynthesisOptions& options, const std::string& directory);
+
+/// The JSON record of a synthesis (behavior, stop reason, pieces with frame ranges).
+nlohmann::json synthesis_record(const std::string& session, const Synthesis& synthesis, const SynthesisOptions& options);
+
+}  // namespace mv::jobs
