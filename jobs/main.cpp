@@ -53,8 +53,11 @@ int main(int argc, char** argv) {
   add_config_command(app, globals, action);
   add_segment_command(app, globals, action);
   add_derive_command(app, globals, action);
+  add_synth_command(app, globals, action);
+  add_evaluate_command(app, globals, action);
   add_isomap_command(app, globals, action);
   add_generate_command(app, globals, action);
+  add_evaluate_segments_command(app, globals, action);
 
   try {
     app.parse(argc, argv);

@@ -8,7 +8,7 @@ packages=(
   libtbb-dev libeigen3-dev libspectra-dev libhdf5-dev libspdlog-dev libfmt-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libssl-dev hdf5-tools
-  python3 python3-numpy python3-sklearn python3-h5py
+  python3 python3-numpy python3-sklearn python3-h5py libopenblas0-pthread
 )
 
 missing=()
@@ -18,12 +18,23 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "setup: installing ${missing[*]}"
-SUDO=""
-[ "$(id -u)" -ne 0 ] && SUDO="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The JS parser checks (tests/js: three.js's BVHLoader) use the machine's Node.js and npm,
+# which come with the image's nodejs package; installed from the lock file, only once.
+root=$(cd "$(dirname "$0")/.." && pwd)
+if [ -f "$root/tests/js/package-lock.json" ] && [ ! -d "$root/tests/js/node_modules" ]; then
+  if command -v node >/dev/null && command -v npm >/dev/null; then
+    echo "setup: npm ci in tests/js"
+    npm ci --prefix "$root/tests/js" --no-audit --no-fund
+  else
+    echo "setup: node/npm not found; the three.js BVH check will be skipped"
+  fi
+fi

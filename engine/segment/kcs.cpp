@@ -17,10 +17,10 @@ std::string to_string(ThresholdUnit unit) {
   return unit == ThresholdUnit::kBodyHeight ? "body_height" : "skeleton_units";
 }
 
-ThresholdUnit threshold_unit_from_string(const std::string& text) {
+std::optional<ThresholdUnit> threshold_unit_from_string(std::string_view text) {
   if (text == "body_height") return ThresholdUnit::kBodyHeight;
   if (text == "skeleton_units") return ThresholdUnit::kSkeletonUnits;
-  throw std::invalid_argument("threshold_unit = '" + text + "'; expected body_height or skeleton_units");
+  return std::nullopt;
 }
 
 std::string KcsOptions::Validate() const {
@@ -49,12 +49,18 @@ double body_height(const Skeleton& skeleton) {
 
 namespace {
 
-// The point of joint j a centroid averages, given a pose.
 std::vector<int> first_children(const Skeleton& skeleton) {
   std::vector<int> child(skeleton.joint_count(), -1);
   for (int j = skeleton.joint_count() - 1; j > 0; --j) child[skeleton.joints[j].parent] = j;
   return child;
 }
+
+// The point of joint j a centroid averages: the joint, or with kBoneEnd the far end of its
+// bone (its first child, else its End Site).
+struct CentroidPointRef {
+  int joint = 0;
+  bool end_site = false;
+};
 
 }  // namespace
 
@@ -62,26 +68,36 @@ std::vector<Eigen::MatrixX3d> substructure_centroids(const Motion& motion, const
                                                      int first_frame) {
   const int n = motion.frame_count() - first_frame;
   if (first_frame < 0 || n < 0) throw std::invalid_argument("substructure_centroids: first_frame out of range");
-  std::vector<Eigen::MatrixX3d> centroids(profile.substructures.size(), Eigen::MatrixX3d(n, 3));
+  const std::size_t n_sub = profile.substructures.size();
+  std::vector<Eigen::MatrixX3d> centroids(n_sub, Eigen::MatrixX3d(n, 3));
   const std::vector<int> child = first_children(motion.skeleton);
+  std::vector<std::vector<CentroidPointRef>> points(n_sub);
+  std::vector<int> targets;
+  for (std::size_t s = 0; s < n_sub; ++s) {
+    for (int j : profile.substructures[s].joints) {
+      CentroidPointRef point{j, false};
+      if (profile.centroid_point == CentroidPoint::kBoneEnd) point = child[j] >= 0 ? CentroidPointRef{child[j], false}
+                                                                                   : CentroidPointRef{j, true};
+      points[s].push_back(point);
+      targets.push_back(point.joint);
+    }
+  }
+  // Only the joints the centroids need, and their ancestors, are posed; the root's own
+  // transform is the identity, which puts every position in the root frame directly.
+  const std::vector<int> joints = joints_with_ancestors(motion.skeleton, targets);
   const int n_channels = motion.skeleton.channel_count();
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
     Pose pose;
     for (int f = range.begin(); f != range.end(); ++f) {
       forward_kinematics(motion.skeleton,
-                         std::span<const float>(motion.frames.row(first_frame + f).data(), n_channels), pose);
-      const Eigen::Matrix3d to_root = pose.rotation[0].transpose();
-      for (std::size_t s = 0; s < profile.substructures.size(); ++s) {
+                         std::span<const float>(motion.frames.row(first_frame + f).data(), n_channels), joints,
+                         /*in_root_frame=*/true, pose);
+      for (std::size_t s = 0; s < n_sub; ++s) {
         Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        for (int j : profile.substructures[s].joints) {
-          if (profile.centroid_point == CentroidPoint::kBoneEnd) {
-            sum += child[j] >= 0 ? pose.position[child[j]] : pose.end_site[j];
-          } else {
-            sum += pose.position[j];
-          }
+        for (const CentroidPointRef& point : points[s]) {
+          sum += point.end_site ? pose.end_site[point.joint] : pose.position[point.joint];
         }
-        const Eigen::Vector3d mean = sum / static_cast<double>(profile.substructures[s].joints.size());
-        centroids[s].row(f) = (to_root * (mean - pose.position[0])).transpose();
+        centroids[s].row(f) = (sum / static_cast<double>(points[s].size())).transpose();
       }
     }
   });

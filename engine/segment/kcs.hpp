@@ -9,7 +9,9 @@
 // stroke). The boundaries of all substructures are then merged.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/segment/skeleton_profile.hpp"
@@ -25,7 +27,7 @@ enum class ThresholdUnit {
   kSkeletonUnits,
 };
 std::string to_string(ThresholdUnit unit);
-ThresholdUnit threshold_unit_from_string(const std::string& text);
+std::optional<ThresholdUnit> threshold_unit_from_string(std::string_view text);
 
 struct KcsOptions {
   /// Distance a centroid must move away from the last boundary before a new one can be

@@ -21,11 +21,11 @@ std::string to_string(SegmenterKind kind) {
   return "kcs";
 }
 
-SegmenterKind segmenter_kind_from_string(const std::string& text) {
+std::optional<SegmenterKind> segmenter_kind_from_string(std::string_view text) {
   if (text == "kcs") return SegmenterKind::kKcs;
   if (text == "fixed") return SegmenterKind::kFixed;
   if (text == "manual") return SegmenterKind::kManual;
-  throw std::invalid_argument("method = '" + text + "'; expected kcs, fixed or manual");
+  return std::nullopt;
 }
 
 std::string FixedSegmentOptions::Validate() const {

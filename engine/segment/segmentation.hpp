@@ -4,6 +4,7 @@
 // segment of a session lives in one vector space.
 
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@ namespace mv {
 
 enum class SegmenterKind { kKcs, kFixed, kManual };
 std::string to_string(SegmenterKind kind);
-SegmenterKind segmenter_kind_from_string(const std::string& text);
+std::optional<SegmenterKind> segmenter_kind_from_string(std::string_view text);
 
 struct FixedSegmentOptions {
   /// Window length, seconds (0.75 s ≈ the mean KCS segment on 86_01).

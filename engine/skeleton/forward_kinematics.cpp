@@ -12,45 +12,43 @@ namespace mv {
 
 namespace {
 
-Eigen::Matrix3d axis_rotation(int axis, double degrees) {
+// r = r * R_axis(degrees) as column operations: a rotation about one axis mixes only the
+// other two columns (one sin/cos per channel, 12 multiplications instead of 27). The
+// skipped terms of the full product are exact zeros, so the result is the same.
+void post_rotate(Eigen::Matrix3d& r, int axis, double degrees) {
   const double radians = degrees * std::numbers::pi / 180.0;
   const double c = std::cos(radians);
   const double s = std::sin(radians);
-  Eigen::Matrix3d r;
-  switch (axis) {
-    case 0: r << 1, 0, 0, 0, c, -s, 0, s, c; break;
-    case 1: r << c, 0, s, 0, 1, 0, -s, 0, c; break;
-    default: r << c, -s, 0, s, c, 0, 0, 0, 1; break;
-  }
-  return r;
+  const int a = (axis + 1) % 3;
+  const int b = (axis + 2) % 3;
+  const Eigen::Vector3d col_a = r.col(a);
+  const Eigen::Vector3d col_b = r.col(b);
+  r.col(a) = c * col_a + s * col_b;
+  r.col(b) = c * col_b - s * col_a;
 }
 
-}  // namespace
-
-Eigen::Matrix3d channel_rotation(const Joint& joint, std::span<const float> frame) {
-  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-  for (std::size_t c = 0; c < joint.channels.size(); ++c) {
-    const ChannelType type = joint.channels[c];
-    if (is_rotation(type)) r = r * axis_rotation(channel_axis(type), frame[joint.first_channel + c]);
-  }
-  return r;
-}
-
-Eigen::Matrix3d local_rotation(const Joint& joint, std::span<const float> frame) {
-  return joint.axis * channel_rotation(joint, frame) * joint.axis.transpose();
-}
-
-void forward_kinematics(const Skeleton& skeleton, std::span<const float> frame, Pose& pose) {
-  const int n = skeleton.joint_count();
+void check_frame(const Skeleton& skeleton, std::span<const float> frame) {
   if (static_cast<int>(frame.size()) != skeleton.channel_count()) {
     throw std::invalid_argument("forward_kinematics: frame has " + std::to_string(frame.size()) +
                                 " values, expected " + std::to_string(skeleton.channel_count()));
   }
+}
+
+void resize(const Skeleton& skeleton, Pose& pose) {
+  const auto n = static_cast<std::size_t>(skeleton.joint_count());
   pose.rotation.resize(n);
   pose.position.resize(n);
   pose.end_site.resize(n);
-  for (int j = 0; j < n; ++j) {
-    const Joint& joint = skeleton.joints[j];
+}
+
+// Pose of joint j from its parent's (already posed); a root gets the identity transform
+// when `root_identity`.
+void pose_joint(const Skeleton& skeleton, std::span<const float> frame, int j, bool root_identity, Pose& pose) {
+  const Joint& joint = skeleton.joints[j];
+  if (joint.parent < 0 && root_identity) {
+    pose.rotation[j].setIdentity();
+    pose.position[j].setZero();
+  } else {
     Eigen::Vector3d translation = joint.offset;
     for (std::size_t c = 0; c < joint.channels.size(); ++c) {
       const ChannelType type = joint.channels[c];
@@ -64,10 +62,55 @@ void forward_kinematics(const Skeleton& skeleton, std::span<const float> frame, 
       pose.rotation[j] = pose.rotation[joint.parent] * local;
       pose.position[j] = pose.position[joint.parent] + pose.rotation[joint.parent] * translation;
     }
-    pose.end_site[j] =
-        joint.end_site ? Eigen::Vector3d(pose.position[j] + pose.rotation[j] * *joint.end_site)
-                       : pose.position[j];
   }
+  pose.end_site[j] =
+      joint.end_site ? Eigen::Vector3d(pose.position[j] + pose.rotation[j] * *joint.end_site) : pose.position[j];
+}
+
+}  // namespace
+
+Eigen::Matrix3d channel_rotation(const Joint& joint, std::span<const float> frame) {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  for (std::size_t c = 0; c < joint.channels.size(); ++c) {
+    const ChannelType type = joint.channels[c];
+    if (is_rotation(type)) post_rotate(r, channel_axis(type), frame[joint.first_channel + c]);
+  }
+  return r;
+}
+
+Eigen::Matrix3d local_rotation(const Joint& joint, std::span<const float> frame) {
+  // BVH axes are the identity: C * R * C^T would only multiply by exact ones and zeros.
+  if (joint.axis == Eigen::Matrix3d::Identity()) return channel_rotation(joint, frame);
+  return joint.axis * channel_rotation(joint, frame) * joint.axis.transpose();
+}
+
+void forward_kinematics(const Skeleton& skeleton, std::span<const float> frame, Pose& pose) {
+  check_frame(skeleton, frame);
+  resize(skeleton, pose);
+  for (int j = 0; j < skeleton.joint_count(); ++j) pose_joint(skeleton, frame, j, false, pose);
+}
+
+std::vector<int> joints_with_ancestors(const Skeleton& skeleton, std::span<const int> targets) {
+  std::vector<bool> needed(skeleton.joint_count(), false);
+  for (int j : targets) {
+    if (j < 0 || j >= skeleton.joint_count()) {
+      throw std::invalid_argument("joints_with_ancestors: joint index " + std::to_string(j) + " out of range [0, " +
+                                  std::to_string(skeleton.joint_count()) + ")");
+    }
+    for (int a = j; a >= 0 && !needed[a]; a = skeleton.joints[a].parent) needed[a] = true;
+  }
+  std::vector<int> joints;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    if (needed[j]) joints.push_back(j);
+  }
+  return joints;
+}
+
+void forward_kinematics(const Skeleton& skeleton, std::span<const float> frame, std::span<const int> joints,
+                        bool in_root_frame, Pose& pose) {
+  check_frame(skeleton, frame);
+  if (static_cast<int>(pose.rotation.size()) != skeleton.joint_count()) resize(skeleton, pose);
+  for (int j : joints) pose_joint(skeleton, frame, j, in_root_frame, pose);
 }
 
 Eigen::MatrixXd joint_positions(const Motion& motion, std::span<const int> joints,

@@ -31,6 +31,17 @@ Eigen::Matrix3d local_rotation(const Joint& joint, std::span<const float> frame)
 /// Local translation = offset + position channels; world p_j = p_parent + G_parent * local.
 void forward_kinematics(const Skeleton& skeleton, std::span<const float> frame, Pose& pose);
 
+/// The joints whose poses `targets` depend on: the targets and all their ancestors, in
+/// skeleton order (parents before children). Throws std::invalid_argument on a bad index.
+std::vector<int> joints_with_ancestors(const Skeleton& skeleton, std::span<const int> targets);
+
+/// Poses of `joints` only (from joints_with_ancestors); `pose` is sized to the whole
+/// skeleton and its other entries are left as they were. With `in_root_frame` the root's
+/// own transform is taken as the identity, so every pose comes out in the root's frame:
+/// the same as R_root^T (p - p_root) of the world pose, without an inverse.
+void forward_kinematics(const Skeleton& skeleton, std::span<const float> frame, std::span<const int> joints,
+                        bool in_root_frame, Pose& pose);
+
 struct JointPositionsOptions {
   /// Express positions in the root's frame, R_root^T (p - p_root): heading, pitch and roll
   /// removed, so that walking and turning do not dominate (KCS uses this).

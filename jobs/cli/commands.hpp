@@ -11,7 +11,10 @@ void add_inspect_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_config_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_segment_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_derive_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_synth_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_isomap_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_generate_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_evaluate_segments_command(CLI::App& app, GlobalOptions& globals, Action& action);
 
 }  // namespace mv::cli

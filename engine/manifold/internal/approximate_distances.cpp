@@ -1,0 +1,48 @@
+#include "engine/manifold/internal/approximate_distances.hpp"
+
+#include <limits>
+#include <new>
+
+namespace mv::internal {
+
+ApproximateDistances::ApproximateDistances(const Eigen::Ref<const PointMatrix>& points) {
+  const Eigen::Index n = points.rows();
+  const Eigen::Index dims = points.cols();
+  // Mean in a fixed order: deterministic.
+  Eigen::RowVectorXd mean = Eigen::RowVectorXd::Zero(dims);
+  for (Eigen::Index i = 0; i < n; ++i) mean += points.row(i);
+  if (n > 0) mean /= static_cast<double>(n);
+  rows_ = n;
+  dims_ = dims;
+  stride_ = (dims + 15) / 16 * 16;
+  const Eigen::Index padded_rows = (n + kRowPadding - 1) / kRowPadding * kRowPadding;
+  const size_t bytes = sizeof(float) * static_cast<size_t>(padded_rows * stride_);
+  centred_.reset(static_cast<float*>(std::aligned_alloc(64, (bytes + 63) / 64 * 64)));
+  if (!centred_) throw std::bad_alloc();
+  std::fill(centred_.get(), centred_.get() + padded_rows * stride_, 0.0f);
+  norm_squared_.resize(static_cast<size_t>(n));
+  norm_.resize(static_cast<size_t>(n));
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 64),
+                    [&](const tbb::blocked_range<Eigen::Index>& r) {
+                      for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
+                        float* out = centred_.get() + i * stride_;
+                        double s = 0;
+                        for (Eigen::Index c = 0; c < dims; ++c) {
+                          out[c] = static_cast<float>(points(i, c) - mean[c]);
+                          s += static_cast<double>(out[c]) * static_cast<double>(out[c]);
+                        }
+                        norm_squared_[static_cast<size_t>(i)] = s;
+                        norm_[static_cast<size_t>(i)] = std::sqrt(s);
+                      }
+                    });
+  const double u = std::ldexp(1.0, -24);
+  const double du = static_cast<double>(dims) * u;
+  const double gamma = du / (1.0 - du);
+  // γ_D/2 for the Gram entry (‖x‖‖y‖ ≤ (‖x‖+‖y‖)²/4, doubled by the factor 2 of −2xᵀy), 3u
+  // for rounding the points to float (and the norms to sqrt), 1e-12 for the double sums;
+  // 1 % slack on top.
+  coefficient_ = 1.01 * (0.5 * gamma + 3.0 * u + 1e-12);
+  if (!(du < 0.5)) coefficient_ = std::numeric_limits<double>::infinity();
+}
+
+}  // namespace mv::internal

@@ -1,0 +1,191 @@
+#include "engine/manifold/mds.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <Spectra/SymEigsSolver.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+#include "engine/manifold/internal/format.hpp"
+
+namespace mv {
+
+namespace {
+
+/// Σ_j S_ij²·x_j for one row, in double with eight interleaved partial sums (a fixed
+/// order, vectorisable without reassociation).
+double squared_row_dot(const float* row, const double* x, Eigen::Index n) {
+  double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  Eigen::Index j = 0;
+  for (; j + 8 <= n; j += 8) {
+    for (int l = 0; l < 8; ++l) {
+      const double d = row[j + l];
+      acc[l] += d * d * x[j + l];
+    }
+  }
+  double sum = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+  for (; j < n; ++j) {
+    const double d = row[j];
+    sum += d * d * x[j];
+  }
+  return sum;
+}
+
+double ordered_mean(const double* x, Eigen::Index n) {
+  double sum = 0;
+  for (Eigen::Index i = 0; i < n; ++i) sum += x[i];
+  return sum / static_cast<double>(n);
+}
+
+}  // namespace
+
+DoubleCentredSquaredDistances::DoubleCentredSquaredDistances(
+    const Eigen::Ref<const GeodesicMatrix>& distances)
+    : distances_(distances) {
+  if (distances.rows() != distances.cols()) {
+    throw std::invalid_argument("DoubleCentredSquaredDistances: distance matrix is " +
+                                std::to_string(distances.rows()) + "x" +
+                                std::to_string(distances.cols()) + ", expected square");
+  }
+}
+
+void DoubleCentredSquaredDistances::perform_op(const double* x_in, double* y_out) const {
+  const Eigen::Index n = rows();
+  const double mean_x = ordered_mean(x_in, n);
+  Eigen::VectorXd centred(n);
+  for (Eigen::Index j = 0; j < n; ++j) centred[j] = x_in[j] - mean_x;
+  constexpr Eigen::Index kBlock = 64;
+  const Eigen::Index blocks = (n + kBlock - 1) / kBlock;
+  auto rows_of = [&](Eigen::Index b) {
+    const Eigen::Index end = std::min(n, (b + 1) * kBlock);
+    for (Eigen::Index i = b * kBlock; i < end; ++i) {
+      y_out[i] = squared_row_dot(distances_.row(i).data(), centred.data(), n);
+    }
+  };
+  if (n < 512) {
+    for (Eigen::Index b = 0; b < blocks; ++b) rows_of(b);
+  } else {
+    tbb::parallel_for(Eigen::Index{0}, blocks, rows_of);
+  }
+  const double mean_y = ordered_mean(y_out, n);
+  for (Eigen::Index i = 0; i < n; ++i) y_out[i] = -0.5 * (y_out[i] - mean_y);
+}
+
+std::string_view to_string(EigenSolverStatus status) {
+  switch (status) {
+    case EigenSolverStatus::not_run: return "not_run";
+    case EigenSolverStatus::converged: return "converged";
+    case EigenSolverStatus::not_converged: return "not_converged";
+    case EigenSolverStatus::numerical_issue: return "numerical_issue";
+  }
+  return "unknown";
+}
+
+std::string MdsOptions::Validate() const {
+  if (dims < 1) return "dims = " + std::to_string(dims) + "; violated: dims >= 1";
+  if (lanczos_vectors != 0 && lanczos_vectors <= dims) {
+    return "lanczos_vectors = " + std::to_string(lanczos_vectors) +
+           "; violated: lanczos_vectors == 0 or lanczos_vectors > dims";
+  }
+  if (max_restarts < 1) {
+    return "max_restarts = " + std::to_string(max_restarts) + "; violated: max_restarts >= 1";
+  }
+  if (!(tolerance > 0.0 && tolerance < 1.0)) {
+    return "tolerance = " + internal::format_number(tolerance) +
+           "; violated: 0 < tolerance < 1";
+  }
+  return "";
+}
+
+namespace internal {
+
+void fix_column_signs(Eigen::MatrixXd& columns) {
+  for (Eigen::Index c = 0; c < columns.cols(); ++c) {
+    Eigen::Index best = 0;
+    for (Eigen::Index i = 1; i < columns.rows(); ++i) {
+      if (std::abs(columns(i, c)) > std::abs(columns(best, c))) best = i;
+    }
+    if (columns.rows() > 0 && columns(best, c) < 0) columns.col(c) = -columns.col(c);
+  }
+}
+
+Eigen::VectorXd lanczos_start_vector(Eigen::Index n) {
+  // SplitMix64 of the index: a fixed pseudo-random vector, the same on every platform.
+  Eigen::VectorXd v(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::uint64_t z = static_cast<std::uint64_t>(i) + 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    v[i] = static_cast<double>(z >> 11) * 0x1.0p-53 - 0.5;
+  }
+  v.array() -= v.mean();  // B's range is orthogonal to the ones vector
+  return v;
+}
+
+}  // namespace internal
+
+MdsResult classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances,
+                        const MdsOptions& options) {
+  if (const std::string why = options.Validate(); !why.empty()) {
+    throw std::invalid_argument("MdsOptions: " + why);
+  }
+  const Eigen::Index n = distances.rows();
+  if (n < options.dims + 2) {
+    throw std::invalid_argument("classical_mds: " + std::to_string(n) + " points for " +
+                                std::to_string(options.dims) +
+                                " dimensions; need at least dims + 2");
+  }
+  DoubleCentredSquaredDistances op(distances);
+  const Eigen::Index nev = options.dims;
+  const Eigen::Index ncv =
+      options.lanczos_vectors > 0
+          ? std::min<Eigen::Index>(options.lanczos_vectors, n)
+          : std::min<Eigen::Index>(std::max<Eigen::Index>(2 * nev + 1, 20), n);
+  Spectra::SymEigsSolver<DoubleCentredSquaredDistances> solver(
+      op, nev, ncv);
+  const Eigen::VectorXd start = internal::lanczos_start_vector(n);
+  solver.init(start.data());
+  solver.compute(Spectra::SortRule::LargestAlge, options.max_restarts, options.tolerance,
+                 Spectra::SortRule::LargestAlge);
+
+  MdsResult result;
+  result.summary.iterations = solver.num_iterations();
+  result.summary.matrix_vector_products = solver.num_operations();
+  result.summary.lanczos_vectors = ncv;
+  switch (solver.info()) {
+    case Spectra::CompInfo::Successful:
+      result.summary.status = EigenSolverStatus::converged;
+      result.summary.message.clear();
+      break;
+    case Spectra::CompInfo::NotConverging:
+      result.summary.status = EigenSolverStatus::not_converged;
+      result.summary.message = "Lanczos did not converge in " +
+                               std::to_string(options.max_restarts) +
+                               " restarts; raise max_restarts or lanczos_vectors";
+      break;
+    default:
+      result.summary.status = EigenSolverStatus::numerical_issue;
+      result.summary.message = "Lanczos reported a numerical issue";
+      break;
+  }
+  if (result.summary.status == EigenSolverStatus::numerical_issue) return result;
+  // Spectra returns the converged pairs only; with not_converged, fewer than nev may come.
+  const Eigen::VectorXd values = solver.eigenvalues();
+  const Eigen::MatrixXd vectors = solver.eigenvectors();
+  result.eigenvalues = Eigen::VectorXd::Zero(nev);
+  Eigen::MatrixXd v = Eigen::MatrixXd::Zero(n, nev);
+  const Eigen::Index got = std::min<Eigen::Index>(values.size(), nev);
+  result.eigenvalues.head(got) = values.head(got);
+  v.leftCols(got) = vectors.leftCols(got);
+  internal::fix_column_signs(v);
+  result.embedding.resize(n, nev);
+  for (Eigen::Index m = 0; m < nev; ++m) {
+    result.embedding.col(m) = v.col(m) * std::sqrt(std::max(0.0, result.eigenvalues[m]));
+  }
+  return result;
+}
+
+}  // namespace mv

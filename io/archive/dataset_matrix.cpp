@@ -1,0 +1,121 @@
+#include "io/archive/dataset_matrix.hpp"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "io/archive/archive_error.hpp"
+
+namespace mv::io {
+
+namespace {
+
+/// Closes an HDF5 identifier with the given function when it leaves scope.
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+/// Silences HDF5's automatic error printing while in scope (errors become exceptions).
+class QuietErrors {
+ public:
+  QuietErrors() {
+    H5Eget_auto2(H5E_DEFAULT, &function_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, function_, data_); }
+
+ private:
+  H5E_auto2_t function_ = nullptr;
+  void* data_ = nullptr;
+};
+
+}  // namespace
+
+std::pair<std::string, std::string> split_dataset_spec(const std::string& spec) {
+  const size_t at = spec.rfind(":/");
+  if (at == std::string::npos || at == 0) return {};
+  return {spec.substr(0, at), spec.substr(at + 1)};
+}
+
+RowMatrixXd read_matrix_dataset(const std::string& file, const std::string& path) {
+  const QuietErrors quiet;
+  const Handle f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!f.valid()) throw ArchiveError(file, "", "cannot open as an HDF5 file");
+  if (H5Lexists(f.get(), path.c_str(), H5P_DEFAULT) <= 0) {
+    throw ArchiveError(file, path, "no such dataset");
+  }
+  const Handle d(H5Dopen2(f.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) throw ArchiveError(file, path, "cannot open as a dataset");
+  const Handle type(H5Dget_type(d.get()), H5Tclose);
+  const H5T_class_t type_class = H5Tget_class(type.get());
+  if (type_class != H5T_FLOAT && type_class != H5T_INTEGER) {
+    throw ArchiveError(file, path, "not a numeric dataset (expected integers or floats)");
+  }
+  const Handle space(H5Dget_space(d.get()), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank != 1 && rank != 2) {
+    throw ArchiveError(file, path,
+                       "rank " + std::to_string(rank) + "; expected a 2-D [points, dims] dataset");
+  }
+  hsize_t dims[2] = {0, 1};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  RowMatrixXd m(static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
+  if (m.size() > 0 &&
+      H5Dread(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.data()) < 0) {
+    throw ArchiveError(file, path, "cannot read dataset");
+  }
+  if (!m.allFinite()) {
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      if (!m.row(i).allFinite()) {
+        throw ArchiveError(file, path,
+                           "row " + std::to_string(i) + " holds a non-finite value");
+      }
+    }
+  }
+  return m;
+}
+
+void write_matrix_dataset(const std::string& file, const std::string& path,
+                          const Eigen::Ref<const RowMatrixXd>& matrix, bool as_float32) {
+  const QuietErrors quiet;
+  const Handle f(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  if (!f.valid()) throw ArchiveError(file, "", "cannot create HDF5 file");
+  const hsize_t dims[2] = {static_cast<hsize_t>(matrix.rows()),
+                           static_cast<hsize_t>(matrix.cols())};
+  const Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+  const Handle links(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(links.get(), 1);
+  const hid_t file_type = as_float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
+  const Handle d(H5Dcreate2(f.get(), path.c_str(), file_type, space.get(), links.get(),
+                            H5P_DEFAULT, H5P_DEFAULT),
+                 H5Dclose);
+  if (!d.valid()) throw ArchiveError(file, path, "cannot create dataset");
+  // Rows may have padding (a Ref to a block): copy only then.
+  RowMatrixXd copy;
+  const double* data = matrix.data();
+  if (matrix.outerStride() != matrix.cols()) {
+    copy = matrix;
+    data = copy.data();
+  }
+  if (matrix.size() > 0 &&
+      H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+    throw ArchiveError(file, path, "cannot write dataset");
+  }
+  if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw ArchiveError(file, "", "cannot flush");
+}
+
+}  // namespace mv::io
