@@ -88,18 +88,24 @@ Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const 
   out.pieces.push_back({current, sample, 0, static_cast<int>(pieces.back().rows()), 0.0, 1.0});
   int length = static_cast<int>(pieces.back().rows());
 
+  // Seam postures of the components' samples, once per call: each step then compares one
+  // end posture with every start posture instead of unpacking whole samples.
+  using Postures = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Index dofs = start_module.samples.cols() / normalized_frames;
+  std::vector<Postures> starts(vocabulary.primitives.size()), ends(vocabulary.primitives.size());
+  for (int p : components) {
+    starts[p] = vocabulary.primitives[p].samples.leftCols(dofs).cast<double>();
+    ends[p] = vocabulary.primitives[p].samples.rightCols(dofs).cast<double>();
+  }
   const double hop_limit = options.hop.threshold_deg;
   while (length < options.frames) {
-    const PrimitiveModule& now = vocabulary.primitives[current];
     std::vector<Candidate> candidates;
     double total = 0.0;
     for (int next : components) {
       const double probability = vocabulary.transitions(current, next);
       if (probability <= 0.0) continue;
-      const PrimitiveModule& module = vocabulary.primitives[next];
-      for (Eigen::Index s = 0; s < module.samples.rows(); ++s) {
-        const double hop = hop_distance(now.samples.row(sample).transpose(), module.samples.row(s).transpose(),
-                                        normalized_frames);
+      for (Eigen::Index s = 0; s < starts[next].rows(); ++s) {
+        const double hop = std::sqrt((ends[current].row(sample) - starts[next].row(s)).squaredNorm() / static_cast<double>(dofs));
         if (hop <= hop_limit) {
           candidates.push_back({next, static_cast<int>(s), probability, hop});
           total += probability;
