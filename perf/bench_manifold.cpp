@@ -13,6 +13,7 @@
 #include <random>
 
 #include "engine/manifold/geodesics.hpp"
+#include "engine/manifold/internal/gram_kernel.hpp"
 #include "engine/manifold/mds.hpp"
 #include "engine/manifold/neighborhood_graph.hpp"
 #include "engine/manifold/neighbors.hpp"
@@ -80,15 +81,36 @@ void BM_Knn(benchmark::State& state) {
         mv::find_neighborhoods(f.points, mv::SequenceLayout(f.points.rows()), {});
     benchmark::DoNotOptimize(nb.indices.data());
   }
-  state.counters["pairs_per_s"] = benchmark::Counter(
-      double(state.range(0)) * double(state.range(0)) * double(state.iterations()),
-      benchmark::Counter::kIsRate);
+  // Gram work actually done: the upper block triangle, N²/2 pairs × 2·D flops.
+  const double n = double(state.range(0));
+  state.counters["gram_flops"] = benchmark::Counter(n * n * 2700.0 * double(state.iterations()),
+                                                    benchmark::Counter::kIsRate);
+}
+
+/// The float Gram kernel alone: one 256 × 256 tile at depth 2700 (single thread).
+void BM_GramTile(benchmark::State& state) {
+  const Eigen::Index rows = 256 + mv::internal::kRowPadding, stride = 2704;
+  std::vector<float> a(static_cast<size_t>(rows * stride), 0.0f);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
+  for (Eigen::Index i = 0; i < 256; ++i)
+    for (Eigen::Index k = 0; k < 2700; ++k) a[static_cast<size_t>(i * stride + k)] = uniform(rng);
+  std::vector<float> g(260 * 260);
+  for (auto _ : state) {
+    mv::internal::gram_tile(a.data(), 256, a.data(), 256, 2700, stride, g.data(), 260);
+    benchmark::DoNotOptimize(g.data());
+  }
+  state.SetLabel(mv::internal::gram_kernel_name());
+  state.counters["flops"] = benchmark::Counter(2.0 * 256 * 256 * 2700 * double(state.iterations()),
+                                               benchmark::Counter::kIsRate);
 }
 
 void BM_Dijkstra(benchmark::State& state) {
   const Fixture& f = fixture(state.range(0));
   for (auto _ : state) {
-    mv::GeodesicResult g = mv::geodesic_distances(f.graph);
+    mv::GeodesicOptions options;
+    if (state.range(1) > 0) options.source_block = int(state.range(1));
+    mv::GeodesicResult g = mv::geodesic_distances(f.graph, options);
     if (g.status != mv::GeodesicStatus::ok) state.SkipWithError(g.message.c_str());
     benchmark::DoNotOptimize(g.distances.data());
   }
@@ -110,7 +132,8 @@ void BM_LanczosMds(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Knn)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Dijkstra)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GramTile)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Dijkstra)->Args({1000, 0})->Args({2000, 0})->Args({4000, 0})->Args({2000, 1 << 30})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LanczosMds)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -1,10 +1,14 @@
 #pragma once
 // Geodesic distances (Isomap step 2): shortest paths in the neighbourhood graph from every
-// source, by Dijkstra with a binary heap on the CSR graph (geodesics.cpp says why that heap). Sources run in parallel
-// (TBB) in fixed blocks, each block with one O(N) workspace, so the memory beyond the
-// N×N float32 result is O(threads·N). Paths are summed in double and rounded once to float;
-// the result is then made exactly symmetric (the minimum of the two directions, which can
-// differ in the last bit because a path is summed from either end).
+// source, by Dijkstra with a binary heap on the CSR graph (geodesics.cpp says why that heap).
+// Sources run in waves of fixed size, in parallel (TBB) inside a wave, each worker with one
+// O(N) workspace, so the memory beyond the N×N float32 result is O(threads·N + edges).
+// Symmetry saves work: a source already knows its distances to every vertex of an earlier
+// wave and searches only the others, seeded across the boundary. Paths are summed in
+// double and rounded to float; known distances enter the seeds as their float values, so an
+// entry differs from a plain double Dijkstra by a few float ulps (measured: at most
+// 2.3e-7 relative, mean 1.6e-8, at N = 8000 with 125 waves; in the worst case the bound
+// grows with the number of waves). The result is exactly symmetric.
 
 #include <Eigen/Core>
 #include <string>
@@ -16,8 +20,10 @@
 namespace mv {
 
 struct GeodesicOptions {
-  /// Sources per task; ≥ 1. Small blocks balance the load; large ones amortise scheduling.
-  int source_block = 32;
+  /// Sources per wave; ≥ 1. Sources of one wave run in parallel and cannot use each other's
+  /// rows, so small waves save more work and large ones keep more threads busy: about
+  /// 8 × threads is right. The wave size (not the thread count) fixes the exact result.
+  int source_block = 64;
 
   std::string Validate() const;
 };

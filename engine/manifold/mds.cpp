@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/manifold/internal/format.hpp"
 
@@ -14,21 +15,26 @@ namespace mv {
 
 namespace {
 
-/// Σ_j S_ij²·x_j for one row, in double with eight interleaved partial sums (a fixed
-/// order, vectorisable without reassociation).
-double squared_row_dot(const float* row, const double* x, Eigen::Index n) {
+/// For one row i of the upper triangle (columns [begin, n)): returns Σ_j S_ij²·x_j and
+/// adds S_ij²·x_i to z[j]. Eight interleaved partial sums: a fixed order, vectorisable
+/// without reassociation.
+double squared_row_dot_scatter(const float* row, const double* x, double xi, double* z,
+                               Eigen::Index begin, Eigen::Index n) {
   double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  Eigen::Index j = 0;
+  Eigen::Index j = begin;
   for (; j + 8 <= n; j += 8) {
     for (int l = 0; l < 8; ++l) {
       const double d = row[j + l];
-      acc[l] += d * d * x[j + l];
+      const double squared = d * d;
+      acc[l] += squared * x[j + l];
+      z[j + l] += squared * xi;
     }
   }
   double sum = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
   for (; j < n; ++j) {
     const double d = row[j];
     sum += d * d * x[j];
+    z[j] += d * d * xi;
   }
   return sum;
 }
@@ -56,19 +62,41 @@ void DoubleCentredSquaredDistances::perform_op(const double* x_in, double* y_out
   const double mean_x = ordered_mean(x_in, n);
   Eigen::VectorXd centred(n);
   for (Eigen::Index j = 0; j < n; ++j) centred[j] = x_in[j] - mean_x;
-  constexpr Eigen::Index kBlock = 64;
-  const Eigen::Index blocks = (n + kBlock - 1) / kBlock;
-  auto rows_of = [&](Eigen::Index b) {
-    const Eigen::Index end = std::min(n, (b + 1) * kBlock);
-    for (Eigen::Index i = b * kBlock; i < end; ++i) {
-      y_out[i] = squared_row_dot(distances_.row(i).data(), centred.data(), n);
+  const double* x = centred.data();
+  // S is symmetric, so read only its upper triangle: row i adds Σ_{j>i} S_ij²·x_j to y_i
+  // and S_ij²·x_i to y_j. The rows are split into kParts fixed ranges of equal triangle
+  // area; each range scatters into its own vector, and the vectors are added in range
+  // order afterwards — the same sums in the same order for any thread count.
+  const Eigen::Index parts = std::min<Eigen::Index>(kParts, std::max<Eigen::Index>(1, n / 64));
+  std::vector<Eigen::Index> first(static_cast<size_t>(parts) + 1);
+  for (Eigen::Index p = 0; p <= parts; ++p) {
+    const double left = 1.0 - static_cast<double>(p) / static_cast<double>(parts);
+    first[static_cast<size_t>(p)] =
+        p == parts ? n : n - static_cast<Eigen::Index>(std::llround(static_cast<double>(n) * std::sqrt(left)));
+  }
+  scattered_.assign(static_cast<size_t>(parts * n), 0.0);
+  auto part = [&](Eigen::Index p) {
+    double* z = scattered_.data() + p * n;
+    for (Eigen::Index i = first[static_cast<size_t>(p)]; i < first[static_cast<size_t>(p) + 1]; ++i) {
+      y_out[i] = squared_row_dot_scatter(distances_.row(i).data(), x, x[i], z, i + 1, n);
     }
   };
   if (n < 512) {
-    for (Eigen::Index b = 0; b < blocks; ++b) rows_of(b);
+    for (Eigen::Index p = 0; p < parts; ++p) part(p);
   } else {
-    tbb::parallel_for(Eigen::Index{0}, blocks, rows_of);
+    tbb::parallel_for(Eigen::Index{0}, parts, part);
   }
+  auto gather = [&](Eigen::Index begin, Eigen::Index end) {
+    for (Eigen::Index i = begin; i < end; ++i) {
+      double sum = y_out[i];
+      for (Eigen::Index p = 0; p < parts && first[static_cast<size_t>(p)] < i; ++p) {
+        sum += scattered_[static_cast<size_t>(p * n + i)];
+      }
+      y_out[i] = sum;
+    }
+  };
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1024),
+                    [&](const tbb::blocked_range<Eigen::Index>& r) { gather(r.begin(), r.end()); });
   const double mean_y = ordered_mean(y_out, n);
   for (Eigen::Index i = 0; i < n; ++i) y_out[i] = -0.5 * (y_out[i] - mean_y);
 }

@@ -9,15 +9,18 @@
 #include <Eigen/Core>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "engine/manifold/matrix_types.hpp"
 
 namespace mv {
 
 /// The Spectra operator y = B·x = −½·H·(S∘S)·H·x for a symmetric distance matrix S held by
-/// reference (not copied). perform_op centres x, multiplies by the squared distances
-/// (squared on the fly, summed in double; parallel over fixed row blocks, so the result is
-/// identical for any thread count), centres and scales by −½.
+/// reference (not copied; only its upper triangle is read, so S must be exactly symmetric
+/// with a zero diagonal, as geodesic_distances() returns it). perform_op centres x,
+/// multiplies by the squared distances (squared on the fly, summed in double, in parallel
+/// over fixed row ranges, so the result is identical for any thread count), centres and
+/// scales by −½. Memory beyond S: kParts·N doubles of scatter buffers.
 class DoubleCentredSquaredDistances {
  public:
   using Scalar = double;
@@ -29,7 +32,12 @@ class DoubleCentredSquaredDistances {
   void perform_op(const double* x_in, double* y_out) const;
 
  private:
+  /// Row ranges of the upper triangle, each with its own scatter buffer: the product's
+  /// parallelism (fixed, so the result does not depend on the thread count).
+  static constexpr Eigen::Index kParts = 16;
+
   Eigen::Ref<const GeodesicMatrix> distances_;
+  mutable std::vector<double> scattered_;  // perform_op's workspace (Spectra calls it serially)
 };
 
 enum class EigenSolverStatus {

@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "engine/manifold/internal/approximate_distances.hpp"
+#include "engine/numeric/finite.hpp"
 #include "engine/manifold/internal/format.hpp"
 
 namespace mv {
@@ -68,8 +69,10 @@ struct TrivialWindow {
 };
 
 std::string check_points(const Eigen::Ref<const PointMatrix>& points) {
+  // Rows of a Ref may be padded: check row by row.
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    if (!points.row(i).allFinite()) {
+    const size_t cols = static_cast<size_t>(points.cols());
+    if (numeric::first_non_finite(points.row(i).data(), cols) != cols) {
       return "point " + std::to_string(i) + " has a non-finite coordinate";
     }
   }
@@ -178,8 +181,16 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
       if (a - tau <= limit) local.push_back({a - tau, a + tau, j});
     }
     if (knn && local.size() > k) {
-      limit = std::min(limit, kth_upper(local, k, scratch));
-      keep_below(local, limit);
+      const double local_limit = kth_upper(local, k, scratch);
+      if (local_limit < limit) {
+        limit = local_limit;
+        keep_below(local, limit);
+        // Publish at once, so that the next tiles of this point filter early.
+        double current = row.limit.load(std::memory_order_relaxed);
+        while (limit < current &&
+               !row.limit.compare_exchange_weak(current, limit, std::memory_order_relaxed)) {
+        }
+      }
     }
     if (local.empty()) return;
     const tbb::spin_mutex::scoped_lock lock(row.mutex);
@@ -187,8 +198,9 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
     if (knn && row.list.size() > 4 * k + 16) {
       const double merged = kth_upper(row.list, k, scratch);
       keep_below(row.list, merged);
-      if (merged < row.limit.load(std::memory_order_relaxed)) {
-        row.limit.store(merged, std::memory_order_relaxed);
+      double current = row.limit.load(std::memory_order_relaxed);
+      while (merged < current &&
+             !row.limit.compare_exchange_weak(current, merged, std::memory_order_relaxed)) {
       }
     }
   };

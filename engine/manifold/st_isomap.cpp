@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/numeric/finite.hpp"
 #include "engine/manifold/internal/format.hpp"
 #include "engine/manifold/neighborhood_graph.hpp"
 #include "engine/manifold/pca.hpp"
@@ -130,8 +131,11 @@ StIsomapResult st_isomap(PointMatrix points, const std::vector<Eigen::Index>& se
   summary.points = points.rows();
   summary.input_dims = points.cols();
   summary.sequences = layout.sequence_count();
-  if (!points.allFinite()) {
-    throw std::invalid_argument("st_isomap: the points contain a non-finite value");
+  if (const size_t at = numeric::first_non_finite(points.data(), static_cast<size_t>(points.size()));
+      at != static_cast<size_t>(points.size())) {
+    throw std::invalid_argument("st_isomap: point " +
+                                std::to_string(at / static_cast<size_t>(points.cols())) +
+                                " has a non-finite coordinate");
   }
 
   if (options.mode == EmbeddingMode::pca) {

@@ -3,9 +3,13 @@
 #include <hdf5.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <utility>
 #include <vector>
 
+#include "engine/numeric/finite.hpp"
+#include "engine/numeric/huge_pages.hpp"
 #include "io/archive/archive_error.hpp"
 
 namespace mv::io {
@@ -74,17 +78,16 @@ RowMatrixXd read_matrix_dataset(const std::string& file, const std::string& path
   hsize_t dims[2] = {0, 1};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
   RowMatrixXd m(static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
+  numeric::advise_huge_pages(m.data(), sizeof(double) * static_cast<size_t>(m.size()));
   if (m.size() > 0 &&
       H5Dread(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.data()) < 0) {
     throw ArchiveError(file, path, "cannot read dataset");
   }
-  if (!m.allFinite()) {
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
-      if (!m.row(i).allFinite()) {
-        throw ArchiveError(file, path,
-                           "row " + std::to_string(i) + " holds a non-finite value");
-      }
-    }
+  if (const size_t at = numeric::first_non_finite(m.data(), static_cast<size_t>(m.size()));
+      at != static_cast<size_t>(m.size())) {
+    throw ArchiveError(file, path,
+                       "row " + std::to_string(at / static_cast<size_t>(m.cols())) +
+                           " holds a non-finite value");
   }
   return m;
 }

@@ -3,6 +3,8 @@
 #include <limits>
 #include <new>
 
+#include "engine/numeric/huge_pages.hpp"
+
 namespace mv::internal {
 
 ApproximateDistances::ApproximateDistances(const Eigen::Ref<const PointMatrix>& points) {
@@ -19,7 +21,10 @@ ApproximateDistances::ApproximateDistances(const Eigen::Ref<const PointMatrix>& 
   const size_t bytes = sizeof(float) * static_cast<size_t>(padded_rows * stride_);
   centred_.reset(static_cast<float*>(std::aligned_alloc(64, (bytes + 63) / 64 * 64)));
   if (!centred_) throw std::bad_alloc();
-  std::fill(centred_.get(), centred_.get() + padded_rows * stride_, 0.0f);
+  numeric::advise_huge_pages(centred_.get(), bytes);
+  // Zero only the padding here; the rows are first touched by the parallel loop below, so
+  // the kernel's page clearing runs on every thread.
+  std::fill(centred_.get() + n * stride_, centred_.get() + padded_rows * stride_, 0.0f);
   norm_squared_.resize(static_cast<size_t>(n));
   norm_.resize(static_cast<size_t>(n));
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 64),
@@ -31,6 +36,7 @@ ApproximateDistances::ApproximateDistances(const Eigen::Ref<const PointMatrix>& 
                           out[c] = static_cast<float>(points(i, c) - mean[c]);
                           s += static_cast<double>(out[c]) * static_cast<double>(out[c]);
                         }
+                        std::fill(out + dims, out + stride_, 0.0f);
                         norm_squared_[static_cast<size_t>(i)] = s;
                         norm_[static_cast<size_t>(i)] = std::sqrt(s);
                       }

@@ -54,13 +54,31 @@ TEST(Geodesics, DijkstraAgreesWithFloydWarshall) {
     const Eigen::MatrixXd expected = floyd_warshall(g);
     for (Eigen::Index i = 0; i < g.vertex_count(); ++i) {
       for (Eigen::Index j = 0; j < g.vertex_count(); ++j) {
-        // float32 storage: one rounding of the double path length.
-        EXPECT_NEAR(r.distances(i, j), expected(i, j), 1e-7 * expected(i, j));
+        // float32 storage: the path length is rounded to float, and distances known from
+        // earlier waves enter as floats too (2 waves here).
+        EXPECT_NEAR(r.distances(i, j), expected(i, j), 2e-7 * expected(i, j));
         EXPECT_EQ(r.distances(i, j), r.distances(j, i));
       }
       EXPECT_EQ(r.distances(i, i), 0.0f);
     }
   }
+}
+
+TEST(Geodesics, WaveSizeChangesNothingBeyondRounding) {
+  // One wave (no reuse of earlier rows) against waves of one source (maximal reuse: a
+  // chain of up to 300 float roundings, each known distance seeding the next). The errors
+  // do not pile up: a few float ulps.
+  const NeighborhoodGraph g = random_graph(300, 2, 17, true);
+  GeodesicOptions plain;
+  plain.source_block = 1 << 20;
+  GeodesicOptions reuse;
+  reuse.source_block = 1;
+  const GeodesicMatrix a = geodesic_distances(g, plain).distances;
+  const GeodesicMatrix b = geodesic_distances(g, reuse).distances;
+  EXPECT_LT(((a - b).cwiseAbs().array() / a.array().max(1e-30f)).maxCoeff(), 4e-7f);
+  GeodesicOptions bad;
+  bad.source_block = 0;
+  EXPECT_EQ(bad.Validate(), "source_block = 0; violated: source_block >= 1");
 }
 
 TEST(Geodesics, SingleSourceMarksUnreachableVerticesInfinite) {
