@@ -1,7 +1,8 @@
 # The README's main job on the bundled sample data (data/sample/): every stage at its
 # documented default (configs/default.yaml lists every key). Keys not given keep their defaults.
+# Relative paths are relative to this file's directory.
 ingest:
-  inputs: [data/sample]
+  inputs: [../data/sample]
 segment:
   method: kcs
 derive:
@@ -10,4 +11,4 @@ derive:
 synth:
   frames: 500
   fps: 30
-output: out/demo
+output: ../out/demo

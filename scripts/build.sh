@@ -5,5 +5,6 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${MV_BUILD_DIR:-$root/build}
 build_type=${MV_BUILD_TYPE:-Release}
-cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" "$@" >/dev/null
+# MPI (setup.sh installs OpenMPI) gives `mpirun -np R motionvocab run`; it changes nothing else.
+cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" -DMV_WITH_MPI=ON "$@" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"

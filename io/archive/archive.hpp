@@ -104,6 +104,8 @@ struct SessionInfo {
 };
 
 /// Read-only view of a committed archive.
+class ArchiveWriter;
+
 class ArchiveReader {
  public:
   /// Opens `path` read-only; throws ArchiveError when it is missing, not HDF5, not a
@@ -139,6 +141,7 @@ class ArchiveReader {
   T read_attribute(const std::string& object_path, const std::string& name) const;
 
  protected:
+  friend class ArchiveWriter;  // copy_object_from reads another archive's file
   /// For ArchiveWriter, which opens its own file.
   explicit ArchiveReader(std::string path, std::nullptr_t);
   /// The open file reads go to. The writer's override may open one lazily.
@@ -171,6 +174,10 @@ class ArchiveWriter : public ArchiveReader {
   void create_group(const std::string& group_path);
   /// Removes the link at `object_path` (a group with everything below it, or a dataset).
   void remove(const std::string& object_path);
+  /// Copies `object_path` (a group with everything below it, or a dataset) from another
+  /// archive to the same path here, replacing what is there: how part archives written by
+  /// separate processes (MPI ranks) are merged.
+  void copy_object_from(const ArchiveReader& source, const std::string& object_path);
   /// Writes a new dataset; `values.size()` must be the product of `shape`.
   ///
   /// Argument errors (an existing dataset or object) throw before anything changes; a

@@ -162,6 +162,15 @@ void ArchiveWriter::add_stream(const std::string& session, const std::string& st
   })
 }
 
+void ArchiveWriter::copy_object_from(const ArchiveReader& source, const std::string& object_path) {
+  if (!source.exists(object_path)) throw ArchiveError(source.path(), object_path, "cannot copy: no such object");
+  MV_MUTATE({
+    Hdf5File& f = writable();
+    if (f.exists(object_path)) f.remove(object_path);
+    f.copy_from(source.file(), object_path);
+  })
+}
+
 void ArchiveWriter::replace_stream(const std::string& session, const std::string& stream,
                                    const Motion& motion, const StreamSource& source) {
   const std::string path = layout::stream_path(session, stream);

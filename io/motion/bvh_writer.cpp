@@ -11,7 +11,7 @@
 
 #include "engine/skeleton/forward_kinematics.hpp"
 #include "io/motion/bvh.hpp"
-#include "io/motion/internal/atomic_file.hpp"
+#include "io/motion/atomic_file.hpp"
 #include "io/motion/internal/euler_angles.hpp"
 
 namespace mv::io {
@@ -257,7 +257,7 @@ std::string format_bvh(const Motion& motion, const BvhWriteOptions& options) {
 }
 
 void write_bvh(const Motion& motion, const std::string& path, const BvhWriteOptions& options) {
-  internal::write_file_atomically(path, format_bvh(motion, options));
+  write_file_atomically(path, format_bvh(motion, options));
 }
 
 }  // namespace mv::io

@@ -1,5 +1,7 @@
 #include "io/motion/motion_file.hpp"
 
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -52,6 +54,29 @@ Motion read_motion_file(const std::string& path, const std::string& asf_path, do
     return read_amc(path, skeleton, amc_fps);
   }
   throw ParseError(path, 0, "unknown file type '" + ext + "'; expected .bvh or .amc");
+}
+
+std::int64_t probe_frame_count(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return 0;
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::int64_t frames = 0;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    if (ext == ".bvh") {
+      if (line.compare(first, 7, "Frames:") == 0) return std::strtoll(line.c_str() + first + 7, nullptr, 10);
+    } else if (ext == ".amc") {
+      const std::size_t last = line.find_last_not_of(" \t\r");
+      bool digits = true;
+      for (std::size_t i = first; i <= last; ++i) digits = digits && std::isdigit(static_cast<unsigned char>(line[i]));
+      frames += digits ? 1 : 0;
+    } else {
+      return 0;
+    }
+  }
+  return frames;
 }
 
 }  // namespace mv::io

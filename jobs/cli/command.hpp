@@ -45,7 +45,8 @@ struct ConfigOptions {
 void add_config_options(CLI::App& command, ConfigOptions& options);
 
 /// The config the options name (defaults when no file), validated; a ConfigError
-/// becomes a UsageError.
+/// becomes a UsageError. Relative paths in a config file (inputs, asf, profiles,
+/// manual_labels, output) are taken relative to the file's directory; `--set` values too.
 io::Config load_command_config(const ConfigOptions& options);
 
 }  // namespace mv::cli

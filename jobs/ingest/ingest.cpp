@@ -17,6 +17,7 @@
 #include "io/archive/sha256.hpp"
 #include "io/motion/motion_file.hpp"
 #include "io/motion/parse_error.hpp"
+#include "jobs/signals/stop_request.hpp"
 
 namespace mv::jobs {
 
@@ -152,6 +153,11 @@ IngestSummary run_ingest(const IngestOptions& options, io::ArchiveWriter& archiv
     }
   }
   std::unordered_set<std::string> written_this_run;
+  auto note_session = [&summary](const std::string& session) {
+    if (std::find(summary.sessions.begin(), summary.sessions.end(), session) == summary.sessions.end()) {
+      summary.sessions.push_back(session);
+    }
+  };
   std::string shared_session;  // the --session target, once created
 
   const int threads = static_cast<int>(
@@ -160,12 +166,14 @@ IngestSummary run_ingest(const IngestOptions& options, io::ArchiveWriter& archiv
       static_cast<std::size_t>(options.batch_files > 0 ? options.batch_files : 2 * std::max(1, threads));
 
   for (std::size_t begin = 0; begin < files.size(); begin += batch) {
+    throw_if_stop_requested();  // safe point: sessions before this batch are committed
     const std::size_t end = std::min(files.size(), begin + batch);
     std::vector<Parsed> parsed(end - begin);
     tbb::parallel_for(begin, end, [&](std::size_t i) { parsed[i - begin] = parse_one(files[i], options, known); });
 
     // One thread, input order: the archive's content does not depend on scheduling.
     for (std::size_t i = begin; i < end; ++i) {
+      throw_if_stop_requested();  // between files: what is not committed is abandoned
       Parsed& result = parsed[i - begin];
       const std::string& path = files[i];
       if (!result.rejection.empty()) {
@@ -178,6 +186,7 @@ IngestSummary run_ingest(const IngestOptions& options, io::ArchiveWriter& archiv
       if (present != known.end() && (!options.force || written_this_run.contains(result.sha256))) {
         spdlog::info("{}: skipped, identical content already in session '{}' stream '{}'", path,
                      present->second.session, present->second.stream);
+        note_session(present->second.session);
         ++summary.skipped;
         continue;
       }
@@ -212,6 +221,7 @@ IngestSummary run_ingest(const IngestOptions& options, io::ArchiveWriter& archiv
         known.emplace(result.sha256, location);  // invalidates `present`
       }
       written_this_run.insert(result.sha256);
+      note_session(location.session);
       ++summary.added;
       summary.frames_added += motion.frame_count();
       spdlog::info("{}: {} session '{}' stream '{}' ({} frames, {} channels, {:g} fps)", path,
@@ -220,10 +230,10 @@ IngestSummary run_ingest(const IngestOptions& options, io::ArchiveWriter& archiv
                    motion.fps());
       result.motion.reset();  // memory: the batch keeps only what is still to be written
       // Without --session every file is a finished session: publish it now.
-      if (options.session.empty()) archive.commit();
+      if (options.session.empty() && options.commit) archive.commit();
     }
   }
-  archive.commit();  // the --session session (and --force replacements), all at once
+  if (options.commit) archive.commit();  // the --session session (and --force replacements), all at once
   return summary;
 }
 

@@ -35,6 +35,9 @@ struct IngestOptions {
   std::string tool_version;
   /// Files parsed together; bounds memory to this many parsed takes. 0 = 2 per thread.
   int batch_files = 0;
+  /// Commit after every finished session (and at the end). Off: the caller commits, as
+  /// the pipeline does to batch several stages into one copy of the archive.
+  bool commit = true;
 
   /// "" when valid, else "field = value; violated: condition".
   std::string Validate() const;
@@ -55,6 +58,9 @@ struct IngestSummary {
   std::int64_t frames_added = 0;
   /// Sessions created.
   int sessions_created = 0;
+  /// The sessions that hold the inputs' content after the ingest (created now or already
+  /// present), in input order, each once.
+  std::vector<std::string> sessions;
 
   /// "4 added, 0 skipped (already present), 0 rejected".
   std::string BriefReport() const;

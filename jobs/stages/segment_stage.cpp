@@ -10,6 +10,7 @@
 #include "io/config/profiles.hpp"
 #include "io/labels/labels_csv.hpp"
 #include "io/motion/parse_error.hpp"
+#include "jobs/signals/stop_request.hpp"
 #include "jobs/stages/stage_stamp.hpp"
 
 namespace mv::jobs {
@@ -36,23 +37,34 @@ std::vector<Segment> manual_segments(const io::LabelsFile& labels, const std::st
 
 }  // namespace
 
-SessionSegmentation segment_one_session(const io::ArchiveReader& archive, const std::string& session,
-                                        const io::SegmentConfig& config) {
+std::int64_t SegmentInput::frames() const {
+  std::int64_t total = 0;
+  for (const Motion& m : motions) total += m.frame_count();
+  return total;
+}
+
+SegmentInput read_segment_input(const io::ArchiveReader& archive, const std::string& session,
+                                const io::SegmentConfig& config) {
   const io::SessionInfo info = archive.session(session);
-  std::vector<Motion> motions;
-  for (const io::StreamInfo& stream : info.streams) motions.push_back(archive.read_motion(session, stream.name));
-  if (motions.empty()) throw std::invalid_argument("session '" + session + "' has no streams");
-  const ResolvedProfile profile = resolve_profile(motions[0].skeleton, io::load_profiles(config.profiles));
-  spdlog::debug("{}: skeleton profile '{}'", session, profile.name);
-  std::vector<std::vector<Segment>> manual;
+  SegmentInput input;
+  for (const io::StreamInfo& stream : info.streams) input.motions.push_back(archive.read_motion(session, stream.name));
+  if (input.motions.empty()) throw std::invalid_argument("session '" + session + "' has no streams");
+  input.profile = resolve_profile(input.motions[0].skeleton, io::load_profiles(config.profiles));
+  spdlog::debug("{}: skeleton profile '{}'", session, input.profile.name);
   if (config.options.method == SegmenterKind::kManual) {
     if (config.manual_labels.empty()) throw std::invalid_argument("segment.method is manual but segment.manual_labels is empty");
     const io::LabelsFile labels = io::read_labels_csv(config.manual_labels);
     for (const io::StreamInfo& stream : info.streams) {
-      manual.push_back(manual_segments(labels, session, stream.name, info.streams.size() == 1));
+      input.manual.push_back(manual_segments(labels, session, stream.name, info.streams.size() == 1));
     }
   }
-  return segment_session(motions, profile, config.options, manual);
+  return input;
+}
+
+SessionSegmentation segment_one_session(const io::ArchiveReader& archive, const std::string& session,
+                                        const io::SegmentConfig& config) {
+  const SegmentInput input = read_segment_input(archive, session, config);
+  return segment_session(input.motions, input.profile, config.options, input.manual);
 }
 
 io::StageStamp segment_stamp(const io::ArchiveReader& archive, const std::string& session, const io::Config& config) {
@@ -101,6 +113,7 @@ StageSummary run_segment_stage(io::ArchiveWriter& archive, const io::Config& con
                                const std::vector<std::string>& sessions, bool force) {
   StageSummary summary;
   for (const std::string& session : select_sessions(archive, sessions)) {
+    throw_if_stop_requested();  // between sessions: earlier ones are committed
     const io::StageStamp stamp = segment_stamp(archive, session, config);
     if (!force && segmentation_is_current(archive, session, stamp)) {
       ++summary.skipped;

@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include <cstdint>
+
 #include "engine/segment/segmentation.hpp"
+#include "engine/segment/skeleton_profile.hpp"
 #include "io/archive/archive.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "io/config/config.hpp"
@@ -18,6 +21,21 @@ struct SessionSegments {
   std::vector<std::string> streams;
   SessionSegmentation segmentation;
 };
+
+/// What segmenting a session reads from the archive (the pipeline reads under the archive
+/// lock, then computes without it).
+struct SegmentInput {
+  std::vector<Motion> motions;
+  ResolvedProfile profile;
+  /// Per stream, for the manual segmenter.
+  std::vector<std::vector<Segment>> manual;
+  std::int64_t frames() const;
+};
+
+/// Reads a session's streams, resolves its skeleton profile and the manual boundaries.
+/// Throws std::invalid_argument (bad profile, labels, streams) naming the session.
+SegmentInput read_segment_input(const io::ArchiveReader& archive, const std::string& session,
+                                const io::SegmentConfig& config);
 
 /// Segments one session in memory (no archive writes). Throws std::invalid_argument
 /// (bad profile, labels, streams) with a message naming the session.

@@ -9,7 +9,9 @@
 #include "engine/synth/synthesized_motion.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "io/archive/vocabulary_store.hpp"
+#include "io/motion/atomic_file.hpp"
 #include "io/motion/bvh.hpp"
+#include "jobs/stages/stage_stamp.hpp"
 
 namespace mv::jobs {
 
@@ -71,9 +73,7 @@ SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::
   out.json_path = (fs::path(bvh_path).replace_extension(".json")).string();
   if (!fs::path(bvh_path).parent_path().empty()) fs::create_directories(fs::path(bvh_path).parent_path());
   io::write_bvh(motion, bvh_path);
-  std::ofstream json(out.json_path);
-  json << synthesis_record(session, out.synthesis, options).dump(2) << "\n";
-  if (!json) throw std::runtime_error("cannot write " + out.json_path);
+  io::write_file_atomically(out.json_path, synthesis_record(session, out.synthesis, options).dump(2) + "\n");
   return out;
 }
 
@@ -89,6 +89,55 @@ std::vector<SynthesizedFile> synthesize_every_behavior(const io::ArchiveReader& 
     spdlog::info("{}: behavior {} -> {} ({} frames, {} pieces, {})", session, b, path, files.back().synthesis.frames.rows(),
                  files.back().synthesis.pieces.size(), to_string(files.back().synthesis.stop));
   }
+  return files;
+}
+
+io::StageStamp synth_stamp(const io::ArchiveReader& archive, const std::string& session, const io::Config& config) {
+  const io::StageStamp vocabulary = io::read_vocabulary_stamp(archive, session);
+  return make_stamp(io::stage_parameters_yaml(config, "synth"), {vocabulary.params_hash + ":" + vocabulary.input_hash});
+}
+
+namespace {
+
+fs::path manifest_path(const std::string& directory, const std::string& session) {
+  return fs::path(directory) / session / "synth.json";
+}
+
+}  // namespace
+
+bool synthesis_is_current(const std::string& directory, const std::string& session, const io::StageStamp& stamp) {
+  std::ifstream in(manifest_path(directory, session));
+  if (!in) return false;
+  const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return manifest.is_object() && manifest.value("params_hash", "") == stamp.params_hash &&
+         manifest.value("input_hash", "") == stamp.input_hash;
+}
+
+std::vector<SynthesizedFile> synthesize_session(const io::ArchiveReader& archive, const std::string& session,
+                                                const io::Config& config, const std::string& directory,
+                                                const io::StageStamp& stamp) {
+  // Replace the session's earlier files: a rerun with fewer behaviors leaves none behind.
+  const fs::path session_dir = fs::path(directory) / session;
+  fs::remove_all(session_dir);
+  std::vector<SynthesizedFile> files;
+  if (config.synth.every_behavior) {
+    files = synthesize_every_behavior(archive, session, config.synth.options, directory);
+  } else {
+    files.push_back(synthesize_to_file(archive, session, config.synth.options, (session_dir / "synthesized.bvh").string()));
+  }
+  nlohmann::json manifest;
+  manifest["session"] = session;
+  manifest["params_hash"] = stamp.params_hash;
+  manifest["input_hash"] = stamp.input_hash;
+  manifest["files"] = nlohmann::json::array();
+  for (const SynthesizedFile& f : files) {
+    manifest["files"].push_back({{"bvh", fs::path(f.bvh_path).filename().string()},
+                                 {"record", fs::path(f.json_path).filename().string()},
+                                 {"behavior", f.synthesis.behavior},
+                                 {"frames", f.synthesis.frames.rows()}});
+  }
+  fs::create_directories(session_dir);
+  io::write_file_atomically(manifest_path(directory, session).string(), manifest.dump(2) + "\n");
   return files;
 }
 

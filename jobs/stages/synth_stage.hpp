@@ -7,6 +7,8 @@
 
 #include "engine/synth/synthesis.hpp"
 #include "io/archive/archive.hpp"
+#include "io/archive/segmentation_store.hpp"
+#include "io/config/config.hpp"
 
 namespace mv::jobs {
 
@@ -25,6 +27,20 @@ SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::
 /// One stream per behavior of `session` into `directory/<session>/behavior_<b>.bvh`.
 std::vector<SynthesizedFile> synthesize_every_behavior(const io::ArchiveReader& archive, const std::string& session,
                                                       const SynthesisOptions& options, const std::string& directory);
+
+/// The stamp a session's synthesised motion carries: synth parameters over the vocabulary's stamp.
+io::StageStamp synth_stamp(const io::ArchiveReader& archive, const std::string& session, const io::Config& config);
+
+/// True when `directory/<session>/synth.json` (the manifest, written after every file of
+/// the session) records exactly `stamp`.
+bool synthesis_is_current(const std::string& directory, const std::string& session, const io::StageStamp& stamp);
+
+/// The synth stage for one session, as `run` does it: every behavior (synth.every_behavior)
+/// or one behavior drawn from the seed, into `directory/<session>/`, replacing what was
+/// there, then the manifest. Throws like synthesize_to_file.
+std::vector<SynthesizedFile> synthesize_session(const io::ArchiveReader& archive, const std::string& session,
+                                                const io::Config& config, const std::string& directory,
+                                                const io::StageStamp& stamp);
 
 /// The JSON record of a synthesis (behavior, stop reason, pieces with frame ranges).
 nlohmann::json synthesis_record(const std::string& session, const Synthesis& synthesis, const SynthesisOptions& options);

@@ -292,6 +292,16 @@ void Hdf5File::remove(const std::string& object_path) {
   }
 }
 
+void Hdf5File::copy_from(const Hdf5File& source, const std::string& object_path) {
+  if (!source.exists(object_path)) source.fail(object_path, "cannot copy: no such object");
+  if (exists(object_path)) fail(object_path, "cannot copy: the object exists already");
+  const Handle links(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(links.get(), 1);
+  if (H5Ocopy(source.file_.get(), object_path.c_str(), file_.get(), object_path.c_str(), H5P_DEFAULT, links.get()) < 0) {
+    fail(object_path, "cannot copy from " + source.name());
+  }
+}
+
 template <ArchiveNumber T>
 void Hdf5File::write_array(const std::string& dataset_path, const std::vector<std::size_t>& shape,
                            std::span<const T> values, const ArrayOptions& options) {

@@ -37,6 +37,9 @@ class Hdf5File {
 
   void create_group(const std::string& group_path);
   void remove(const std::string& object_path);
+  /// Copies the object at `object_path` of `source` (a group with everything below it, or
+  /// a dataset, attributes included) to the same path here, creating missing parents.
+  void copy_from(const Hdf5File& source, const std::string& object_path);
   template <ArchiveNumber T>
   void write_array(const std::string& dataset_path, const std::vector<std::size_t>& shape,
                    std::span<const T> values, const ArrayOptions& options);

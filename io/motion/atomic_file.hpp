@@ -6,9 +6,9 @@
 #include <string>
 #include <string_view>
 
-namespace mv::io::internal {
+namespace mv::io {
 
 /// Writes `bytes` to `path` atomically. Throws std::runtime_error("path: what failed: reason").
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
-}  // namespace mv::io::internal
+}  // namespace mv::io

@@ -1,4 +1,4 @@
-#include "io/motion/internal/atomic_file.hpp"
+#include "io/motion/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-namespace mv::io::internal {
+namespace mv::io {
 
 namespace {
 
@@ -67,4 +67,4 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
   }
 }
 
-}  // namespace mv::io::internal
+}  // namespace mv::io
