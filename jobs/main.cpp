@@ -11,7 +11,9 @@
 #include <exception>
 #include <memory>
 
+#include "io/archive/archive_error.hpp"
 #include "jobs/cli/commands.hpp"
+#include "jobs/signals/stop_request.hpp"
 
 namespace {
 
@@ -58,6 +60,8 @@ int main(int argc, char** argv) {
   add_isomap_command(app, globals, action);
   add_generate_command(app, globals, action);
   add_evaluate_segments_command(app, globals, action);
+  add_report_command(app, globals, action);
+  add_run_command(app, globals, action);
 
   try {
     app.parse(argc, argv);
@@ -74,12 +78,23 @@ int main(int argc, char** argv) {
   }
   const int threads = globals.threads > 0 ? globals.threads : tbb::info::default_concurrency();
   tbb::global_control thread_budget(tbb::global_control::max_allowed_parallelism, threads);
+  mv::jobs::install_stop_handlers();  // SIGINT/SIGTERM: stop at the next safe point
 
   try {
     return action ? action() : kUsageError;
   } catch (const UsageError& e) {
     spdlog::error("{}", e.what());
     return kUsageError;
+  } catch (const mv::jobs::StopRequested& e) {
+    spdlog::warn("{}", e.what());
+    return e.exit_code();
+  } catch (const mv::io::ArchiveBusyError& e) {
+    spdlog::error("{}; try again when it has finished", e.what());
+    return kUsageError;
+  } catch (const mv::io::ArchiveError& e) {
+    // Disk full, unwritable or damaged archive: the archive stays as last committed.
+    spdlog::error("{}", e.what());
+    return kInternalError;
   } catch (const std::exception& e) {
     spdlog::critical("internal error: {}", e.what());
     return kInternalError;

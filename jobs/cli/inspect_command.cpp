@@ -1,4 +1,5 @@
-// `motionvocab inspect A.h5 [--json]`: what an archive holds and which stages have run.
+// `motionvocab inspect A.h5 [--json] [--verify]`: what an archive holds and which stages have
+// run; --verify reads every dataset in full instead (io/archive/archive_verify.hpp).
 // Stage progress is read from the presence of the objects each stage writes
 // (io/archive/archive_layout.hpp), so later stages show up here without changes.
 
@@ -12,6 +13,7 @@
 
 #include "io/archive/archive.hpp"
 #include "io/archive/archive_layout.hpp"
+#include "io/archive/archive_verify.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "jobs/cli/commands.hpp"
 
@@ -24,6 +26,7 @@ using nlohmann::ordered_json;
 struct InspectArguments {
   std::string archive_path;
   bool json = false;
+  bool verify = false;
 };
 
 // Segment count and length distribution (seconds) of a segmented stream; null otherwise.
@@ -170,10 +173,40 @@ std::string format_text(const ordered_json& model) {
   return text;
 }
 
+// --verify: every dataset read in full; each damaged one named; exit 2 when any is.
+int run_verify(const InspectArguments& arguments) {
+  io::ArchiveVerification result;
+  try {
+    result = io::verify_archive(arguments.archive_path);
+  } catch (const io::ArchiveError& e) {
+    spdlog::error("{}", e.what());
+    return kInputRejected;
+  }
+  if (arguments.json) {
+    ordered_json damaged = ordered_json::array();
+    for (const io::DamagedObject& d : result.damaged) damaged.push_back({{"path", d.path}, {"error", d.error}});
+    const ordered_json model = {{"archive", arguments.archive_path},
+                                {"datasets_ok", result.datasets_ok},
+                                {"bytes_read", result.bytes_read},
+                                {"damaged", damaged}};
+    const std::string output = model.dump(2) + "\n";
+    std::fwrite(output.data(), 1, output.size(), stdout);
+  } else {
+    for (const io::DamagedObject& d : result.damaged) {
+      fmt::print(stdout, "damaged: {}:{}: {}\n", arguments.archive_path, d.path, d.error);
+    }
+    fmt::print(stdout, "{}: {} datasets read in full ({:.1f} MB), {} damaged\n", arguments.archive_path,
+               result.datasets_ok, static_cast<double>(result.bytes_read) / 1e6, result.damaged.size());
+  }
+  std::fflush(stdout);
+  return result.damaged.empty() ? kOk : kInputRejected;
+}
+
 int run_inspect_command(const InspectArguments& arguments) {
   if (!std::filesystem::exists(arguments.archive_path)) {
     throw UsageError("archive '" + arguments.archive_path + "' does not exist");
   }
+  if (arguments.verify) return run_verify(arguments);
   std::unique_ptr<io::ArchiveReader> archive;
   ordered_json model;
   try {
@@ -197,6 +230,8 @@ void add_inspect_command(CLI::App& app, GlobalOptions& /*globals*/, Action& acti
       app.add_subcommand("inspect", "Show the sessions and streams of an archive and which stages have run");
   command->add_option("archive", arguments->archive_path, "Archive file (HDF5)")->required();
   command->add_flag("--json", arguments->json, "Machine-readable output (JSON) instead of tables");
+  command->add_flag("--verify", arguments->verify,
+                    "Read every dataset in full (checksums checked), name each damaged one; exit 2 if any");
   command->callback([&action, arguments] { action = [arguments] { return run_inspect_command(*arguments); }; });
 }
 

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "io/archive/segmentation_store.hpp"
+#include "jobs/signals/stop_request.hpp"
 #include "jobs/stages/stage_stamp.hpp"
 
 namespace mv::jobs {
@@ -95,6 +96,7 @@ StageSummary run_derive_stage(io::ArchiveWriter& archive, const io::Config& conf
                               bool force) {
   StageSummary summary;
   for (const std::string& session : select_sessions(archive, sessions)) {
+    throw_if_stop_requested();  // between sessions: earlier ones are committed
     try {
       const io::StageStamp stamp = derive_stamp(archive, session, config);
       const io::StageStamp stored = io::read_vocabulary_stamp(archive, session);

@@ -7,7 +7,14 @@ namespace mv::io::internal {
 
 void silence_hdf5_errors() {
   static std::once_flag once;
-  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+  std::call_once(once, [] {
+    // No HDF5 cleanup at exit: after a failed close (a full disk during the flush), HDF5's
+    // atexit handler closes the file again and crashes. Every file is closed explicitly
+    // (commit), and a partial still open at exit is abandoned anyway (copy-on-write).
+    // Must come before any other HDF5 call; it only fails when it is too late.
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  });
 }
 
 namespace {

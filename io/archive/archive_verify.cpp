@@ -1,0 +1,105 @@
+#include "io/archive/archive_verify.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "io/archive/archive_error.hpp"
+#include "io/archive/internal/hdf5_handle.hpp"
+
+namespace mv::io {
+
+namespace {
+
+using internal::Handle;
+
+// Reads are made in blocks of whole rows of about this many bytes, so verifying a large
+// archive needs little memory.
+constexpr std::size_t kBlockBytes = std::size_t{32} << 20;
+
+herr_t collect_link(hid_t /*group*/, const char* name, const H5L_info_t* info, void* data) {
+  if (info->type == H5L_TYPE_HARD) static_cast<std::vector<std::string>*>(data)->push_back(std::string("/") + name);
+  return 0;
+}
+
+// "" when every value of the dataset reads back, else what failed.
+std::string read_dataset(hid_t file, const std::string& path, std::size_t& bytes_read) {
+  // Taken at once: the next HDF5 call (even a close) clears the error stack.
+  const auto failed = [](const std::string& what) { return what + " (HDF5: " + internal::take_hdf5_error_stack() + ")"; };
+  const Handle dataset(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!dataset.valid()) return failed("cannot open dataset");
+  const Handle stored_type(H5Dget_type(dataset.get()), H5Tclose);
+  const Handle space(H5Dget_space(dataset.get()), H5Sclose);
+  if (!stored_type.valid() || !space.valid()) return failed("cannot read the dataset's type or shape");
+  const Handle type(H5Tget_native_type(stored_type.get(), H5T_DIR_ASCEND), H5Tclose);
+  if (!type.valid()) return failed("unsupported element type");
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) return failed("cannot read the dataset's shape");
+  if (rank == 0) {  // scalar
+    std::vector<unsigned char> one(H5Tget_size(type.get()));
+    if (H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, one.data()) < 0) return failed("cannot read");
+    if (H5Tdetect_class(type.get(), H5T_VLEN) > 0 || H5Tis_variable_str(type.get()) > 0) {
+      H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, one.data());
+    }
+    bytes_read += one.size();
+    return "";
+  }
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  const std::size_t element = H5Tget_size(type.get());
+  std::size_t row_elements = 1;
+  for (int d = 1; d < rank; ++d) row_elements *= dims[static_cast<std::size_t>(d)];
+  const std::size_t row_bytes = std::max<std::size_t>(1, row_elements * element);
+  const hsize_t block_rows = std::max<hsize_t>(1, kBlockBytes / row_bytes);
+  const bool variable = H5Tdetect_class(type.get(), H5T_VLEN) > 0 || H5Tis_variable_str(type.get()) > 0;
+  std::vector<unsigned char> buffer;
+  for (hsize_t first = 0; first < dims[0]; first += block_rows) {
+    std::vector<hsize_t> start(dims.size(), 0), count = dims;
+    count[0] = std::min(block_rows, dims[0] - first);
+    start[0] = first;
+    if (H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0) {
+      return failed("cannot select rows");
+    }
+    const Handle memory(H5Screate_simple(rank, count.data(), nullptr), H5Sclose);
+    buffer.resize(static_cast<std::size_t>(count[0]) * row_bytes);
+    if (H5Dread(dataset.get(), type.get(), memory.get(), space.get(), H5P_DEFAULT, buffer.data()) < 0) {
+      return failed("cannot read rows " + std::to_string(first) + ".." + std::to_string(first + count[0] - 1));
+    }
+    if (variable) H5Dvlen_reclaim(type.get(), memory.get(), H5P_DEFAULT, buffer.data());
+    bytes_read += buffer.size();
+  }
+  return "";
+}
+
+}  // namespace
+
+ArchiveVerification verify_archive(const std::string& path) {
+  internal::silence_hdf5_errors();
+  const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) throw ArchiveError(path, "", "cannot open as HDF5 (" + internal::take_hdf5_error_stack() + ")");
+  ArchiveVerification result;
+  std::vector<std::string> links;
+  if (H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_INC, collect_link, &links) < 0) {
+    // A damaged group stops the walk; what was collected before it is still checked.
+    result.damaged.push_back({"/", "cannot walk every group (HDF5: " + internal::take_hdf5_error_stack() + ")"});
+  }
+  for (const std::string& link : links) {
+    H5O_info_t info;
+    if (H5Oget_info_by_name2(file.get(), link.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) {
+      result.damaged.push_back({link, "cannot read the object header (" + internal::take_hdf5_error_stack() + ")"});
+      continue;
+    }
+    if (info.type != H5O_TYPE_DATASET) continue;
+    const std::string problem = read_dataset(file.get(), link, result.bytes_read);
+    if (problem.empty()) {
+      ++result.datasets_ok;
+    } else {
+      result.damaged.push_back({link, problem});
+    }
+  }
+  return result;
+}
+
+}  // namespace mv::io
