@@ -16,5 +16,7 @@ void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action)
 void add_isomap_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_generate_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_evaluate_segments_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_report_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_run_command(CLI::App& app, GlobalOptions& globals, Action& action);
 
 }  // namespace mv::cli
