@@ -28,14 +28,13 @@ std::string to_string(SynthesisStop stop) {
 
 namespace {
 
-// A sample as a normalized_frames × dofs matrix.
+// A sample as a normalized_frames × dofs matrix, mixed from the module's exemplars.
 Eigen::MatrixXd sample_frames(const PrimitiveModule& module, int sample, int normalized_frames) {
-  const Eigen::Index dofs = module.samples.cols() / normalized_frames;
-  Eigen::MatrixXd out(normalized_frames, dofs);
-  for (int f = 0; f < normalized_frames; ++f) {
-    out.row(f) = module.samples.row(sample).segment(f * dofs, dofs).cast<double>();
-  }
-  return out;
+  const Eigen::VectorXf trajectory = sample_trajectory(module, sample);
+  const Eigen::Index dofs = trajectory.size() / normalized_frames;
+  return Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(trajectory.data(),
+                                                                                                  normalized_frames, dofs)
+      .cast<double>();
 }
 
 // The piece in output time: resampled from its normalised frames to its duration at fps.
@@ -82,7 +81,7 @@ Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const 
 
   // The first piece: a random sample of the start primitive.
   const auto& start_module = vocabulary.primitives.at(current);
-  int sample = static_cast<int>(uniform_index(rng, static_cast<std::uint64_t>(start_module.samples.rows())));
+  int sample = static_cast<int>(uniform_index(rng, static_cast<std::uint64_t>(start_module.sample_count())));
   std::vector<Eigen::MatrixXd> pieces;
   pieces.push_back(piece_frames(start_module, sample, normalized_frames, options.fps));
   out.pieces.push_back({current, sample, 0, static_cast<int>(pieces.back().rows()), 0.0, 1.0});
@@ -91,11 +90,12 @@ Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const 
   // Seam postures of the components' samples, once per call: each step then compares one
   // end posture with every start posture instead of unpacking whole samples.
   using Postures = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const Eigen::Index dofs = start_module.samples.cols() / normalized_frames;
+  const Eigen::Index values = start_module.exemplar_vectors.cols();
+  const Eigen::Index dofs = values / normalized_frames;
   std::vector<Postures> starts(vocabulary.primitives.size()), ends(vocabulary.primitives.size());
   for (int p : components) {
-    starts[p] = vocabulary.primitives[p].samples.leftCols(dofs).cast<double>();
-    ends[p] = vocabulary.primitives[p].samples.rightCols(dofs).cast<double>();
+    starts[p] = sample_values(vocabulary.primitives[p], 0, dofs).cast<double>();
+    ends[p] = sample_values(vocabulary.primitives[p], values - dofs, dofs).cast<double>();
   }
   const double hop_limit = options.hop.threshold_deg;
   while (length < options.frames) {

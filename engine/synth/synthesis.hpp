@@ -55,7 +55,8 @@ struct Synthesis {
   SynthesisStop stop = SynthesisStop::reached_length;
 };
 
-/// Synthesises from `vocabulary` (its primitives with samples, behaviors and transitions).
+/// Synthesises from `vocabulary` (its primitives with exemplars and sample weights, behaviors
+/// and transitions); samples are mixed from their exemplars as they are drawn.
 /// `normalized_frames` is the sample length the vocabulary was built with.
 /// Throws std::invalid_argument for bad options or a behavior/primitive out of range.
 Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const SynthesisOptions& options);

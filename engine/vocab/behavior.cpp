@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -68,28 +67,37 @@ Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid_transitions(
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid =
       Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>::Zero(p, p);
   if (p == 0) return valid;
-  const Eigen::Index dofs = modules[0].samples.cols() / frames;
-  // End postures of every module's samples and start postures, as double matrices
-  // (samples × dofs), so each pair is one small matrix product.
-  std::vector<Eigen::MatrixXd> ends(p), starts(p);
-  for (int m = 0; m < p; ++m) {
-    ends[m] = modules[m].samples.rightCols(dofs).cast<double>();
-    starts[m] = modules[m].samples.leftCols(dofs).cast<double>();
-  }
+  const Eigen::Index values = modules[0].exemplar_vectors.cols();
+  const Eigen::Index dofs = values / frames;
+  // End postures of every module's samples and start postures (samples × dofs, row-major so
+  // a posture is contiguous). Only the seam postures are mixed from the exemplars, never
+  // whole samples.
+  using Postures = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  std::vector<Postures> ends(p), starts(p);
+  std::vector<Eigen::RowVectorXd> end_low(p), end_high(p), start_low(p), start_high(p);
+  tbb::parallel_for(0, p, [&](int m) {
+    ends[m] = sample_values(modules[m], values - dofs, dofs).cast<double>();
+    starts[m] = sample_values(modules[m], 0, dofs).cast<double>();
+    end_low[m] = ends[m].colwise().minCoeff();
+    end_high[m] = ends[m].colwise().maxCoeff();
+    start_low[m] = starts[m].colwise().minCoeff();
+    start_high[m] = starts[m].colwise().maxCoeff();
+  });
   const double limit = options.threshold_deg * options.threshold_deg * static_cast<double>(dofs);
   tbb::parallel_for(0, p, [&](int a) {
-    const Eigen::VectorXd end_norms = ends[a].rowwise().squaredNorm();
     for (int b = 0; b < p; ++b) {
       if (!tested(a, b)) continue;
-      const Eigen::VectorXd start_norms = starts[b].rowwise().squaredNorm();
-      const Eigen::MatrixXd cross = ends[a] * starts[b].transpose();
-      double best = std::numeric_limits<double>::infinity();
-      for (Eigen::Index i = 0; i < cross.rows(); ++i) {
-        for (Eigen::Index j = 0; j < cross.cols(); ++j) {
-          best = std::min(best, end_norms[i] + start_norms[j] - 2.0 * cross(i, j));
-        }
+      // The gap between the boxes around a's end postures and b's start postures bounds
+      // every pair's distance from below: most pairs of a large behavior are settled here
+      // (a behavior with 70 components has 4,900 pairs of 200 × 200 samples).
+      const double gap = (start_low[b] - end_high[a]).cwiseMax(end_low[a] - start_high[b]).cwiseMax(0.0).squaredNorm();
+      if (gap > limit) continue;
+      // Otherwise look for one close pair, stopping at the first.
+      bool found = false;
+      for (Eigen::Index i = 0; i < ends[a].rows() && !found; ++i) {
+        found = ((starts[b].rowwise() - ends[a].row(i)).rowwise().squaredNorm().array() <= limit).any();
       }
-      valid(a, b) = best <= limit ? 1 : 0;
+      valid(a, b) = found ? 1 : 0;
     }
   });
   return valid;

@@ -46,6 +46,47 @@ Eigen::MatrixXd sample_points(const Eigen::MatrixXd& exemplar_coordinates, int s
   return points;
 }
 
+namespace {
+
+void check_values(const PrimitiveModule& module, Eigen::Index first, Eigen::Index count, const char* who) {
+  const Eigen::MatrixXf& values = module.exemplar_vectors;
+  if (module.sample_weights.cols() != values.rows() || first < 0 || count < 0 || first + count > values.cols()) {
+    throw std::invalid_argument(std::string(who) + ": values [" + std::to_string(first) + ", " +
+                                std::to_string(first + count) + ") of " + std::to_string(values.cols()) +
+                                "; weights over " + std::to_string(module.sample_weights.cols()) + " exemplars, " +
+                                std::to_string(values.rows()) + " exemplar vectors");
+  }
+}
+
+// Values [first, first + count) of sample s: exemplar by exemplar in index order, in double
+// (the sum ShepardInterpolator::combine forms). The one kernel behind both readers.
+Eigen::VectorXf mix(const PrimitiveModule& module, Eigen::Index s, Eigen::Index first, Eigen::Index count) {
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(count);
+  for (Eigen::Index e = 0; e < module.sample_weights.cols(); ++e) {
+    const double w = module.sample_weights(s, e);
+    if (w != 0.0) sum += w * module.exemplar_vectors.row(e).segment(first, count).transpose().cast<double>();
+  }
+  return sum.cast<float>();
+}
+
+}  // namespace
+
+Eigen::MatrixXf sample_values(const PrimitiveModule& module, Eigen::Index first, Eigen::Index count) {
+  check_values(module, first, count, "sample_values");
+  Eigen::MatrixXf out(module.sample_count(), count);
+  for (Eigen::Index s = 0; s < out.rows(); ++s) out.row(s) = mix(module, s, first, count).transpose();
+  return out;
+}
+
+Eigen::VectorXf sample_trajectory(const PrimitiveModule& module, int sample) {
+  if (sample < 0 || sample >= module.sample_count()) {
+    throw std::out_of_range("sample_trajectory: sample " + std::to_string(sample) + " of a primitive with " +
+                            std::to_string(module.sample_count()) + " samples");
+  }
+  check_values(module, 0, module.exemplar_vectors.cols(), "sample_trajectory");
+  return mix(module, sample, 0, module.exemplar_vectors.cols());
+}
+
 std::vector<PrimitiveModule> build_primitive_modules(const Eigen::MatrixXd& embedding,
                                                      const std::vector<int>& primitive_of, int primitive_count,
                                                      const Eigen::MatrixXf& segment_vectors,
@@ -79,13 +120,11 @@ std::vector<PrimitiveModule> build_primitive_modules(const Eigen::MatrixXd& embe
     module.sample_coordinates =
         sample_points(module.exemplar_coordinates, options.samples, derived_seed(options.seed, static_cast<std::uint64_t>(p)));
     const ShepardInterpolator shepard(module.exemplar_coordinates, module.exemplar_vectors, options.shepard);
-    module.samples.resize(options.samples, segment_vectors.cols());
-    module.sample_durations_s.resize(options.samples);
+    module.sample_weights.resize(options.samples, m);
     for (int s = 0; s < options.samples; ++s) {
-      const Eigen::VectorXd weights = shepard.weights(module.sample_coordinates.row(s).transpose());
-      module.samples.row(s) = shepard.combine(weights).transpose();
-      module.sample_durations_s[s] = weights.dot(module.exemplar_durations_s);
+      module.sample_weights.row(s) = shepard.weights(module.sample_coordinates.row(s).transpose()).transpose();
     }
+    module.sample_durations_s = module.sample_weights * module.exemplar_durations_s;
   });
   return modules;
 }

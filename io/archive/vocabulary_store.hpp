@@ -1,8 +1,10 @@
 #pragma once
-// A session's vocabulary in the archive, under /vocab/<session>/ (ARCHITECTURE.md):
-// which stream and frames each segment came from, both embeddings, primitive and
-// behavior labels, primitive samples, behaviors with their components, transitions and
-// their validity, with the parameters and inputs they were derived from.
+// A session's vocabulary in the archive, under /vocab/<session>/ (ARCHITECTURE.md; the
+// datasets are listed in archive_layout.hpp): which stream and frames each segment came
+// from, both embeddings, primitive and behavior labels, each primitive's sample points with
+// their Shepard weights over its exemplars (not the sampled trajectories, which are mixed
+// on demand from the streams' normalized segments), behaviors with their components,
+// transitions and their validity, with the parameters and inputs they were derived from.
 
 #include <string>
 #include <vector>
@@ -37,9 +39,17 @@ void write_vocabulary(ArchiveWriter& archive, const std::string& session, const 
 bool has_vocabulary(const ArchiveReader& archive, const std::string& session);
 StageStamp read_vocabulary_stamp(const ArchiveReader& archive, const std::string& session);
 
-/// Reads a stored vocabulary: embeddings, labels, primitives with their samples (not the
-/// exemplar vectors, which live in the streams' normalized datasets), behaviors,
-/// transitions and validity. Throws ArchiveError when absent or inconsistent.
+/// Reads a stored vocabulary: embeddings, labels, primitives (exemplars with their
+/// coordinates, vectors and durations, sample points, weights and durations), behaviors,
+/// transitions and validity. The exemplar vectors come from the streams' normalized
+/// datasets, so a sample's frames are `sample_trajectory(primitive, s)` (primitive_module.hpp).
+/// Throws ArchiveError when absent or inconsistent, or when the streams were segmented again
+/// since the vocabulary was derived (their segments no longer match).
 StoredVocabulary read_vocabulary(const ArchiveReader& archive, const std::string& session);
+
+/// The normalized_frames × dofs joint angles (degrees, `dof_names` order) of sample `sample`
+/// of primitive `primitive` of a stored vocabulary. Throws std::out_of_range for indices
+/// outside the vocabulary.
+Eigen::MatrixXf sample_frames(const StoredVocabulary& stored, int primitive, int sample);
 
 }  // namespace mv::io

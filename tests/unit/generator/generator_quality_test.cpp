@@ -210,8 +210,25 @@ TEST(GeneratorQuality, ReachingStreamReachOutIsOnePrimitive) {
 }
 
 // What the paper reports for its second stream: two primitives, "reach out" and "return to
-// idle", forming one reaching behavior. Not reached by the reference reading (see the test
-// above for why); kept, disabled, as the target: run with --gtest_also_run_disabled_tests.
+// idle", forming one reaching behavior. Not reached by the reference reading; kept, disabled,
+// as the target: run with --gtest_also_run_disabled_tests. Measured (seed 1, manual segments):
+// - Primitives (2 min: 21 groups, NMI 0.525; 5 min: 118 groups, 86 singletons, NMI 0.375).
+//   The test above shows the successor side. It is not the reach targets' spread: with
+//   amplitude_variation 0 (every reach identical up to noise and speed) the returns still
+//   split (20 groups, NMI 0.50). Among near-identical motions the k = 8 nearest are drawn
+//   by noise, so "y+1 ∈ kNN(x+1)" holds with chance ≈ k / family size; once a family is
+//   much larger than k its CTN graph falls apart (and more so on longer streams, which is
+//   why fixed k fragments paper-scale streams). A CTN that also accepts a common predecessor
+//   (y−1 ∈ kNN(x−1)) gives exactly 2 primitives, NMI 1.000, at 2 and 5 min, and mixed-session
+//   primitive NMI 0.99 instead of 0.86 — but on 86_01 it gives 47 primitives (43 singletons)
+//   instead of 18 (12), so it cannot be the default while the reference reading is.
+// - Behaviors: even from those 2 exact primitives the second pass gives 5 behaviors (c_atn
+//   10; 8 / 24 / 45 at c_atn 30 / 100 / 1000). With two tight primitive blobs joined only by
+//   WTN edges, the gap in the second embedding is D/c_atn while the RMS radius is about half
+//   of it, so a relative separation of 0.05 × RMS radius can never bridge the gap: the
+//   relative separation is scale-free and c_atn only rescales. Within each blob the k = 4
+//   graph fragments and the fragments join through the other blob, which splits each
+//   primitive too.
 TEST(GeneratorQuality, DISABLED_ReachingStreamGivesTwoPrimitivesAndOneBehavior) {
   const GeneratedSession g = test::segment_generated(reaching_options(1), SegmenterKind::kManual);
   const Vocabulary v = derive_vocabulary(g.set, vocabulary_options());

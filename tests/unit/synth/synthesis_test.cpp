@@ -71,8 +71,8 @@ TEST(Synthesis, SeamsRespectTheHopAndStepsFollowTransitions) {
       if (i == 0) continue;
       const SynthesisPiece& q = s.pieces[i - 1];
       EXPECT_GT(v.transitions(q.primitive, p.primitive), 0.0) << "behavior " << b << " step " << i;
-      const double hop = hop_distance(v.primitives[q.primitive].samples.row(q.sample).transpose(),
-                                      v.primitives[p.primitive].samples.row(p.sample).transpose(), 100);
+      const double hop = hop_distance(sample_trajectory(v.primitives[q.primitive], q.sample),
+                                      sample_trajectory(v.primitives[p.primitive], p.sample), 100);
       EXPECT_LE(hop, o.hop.threshold_deg);
       EXPECT_EQ(p.start_frame, q.end_frame);
     }

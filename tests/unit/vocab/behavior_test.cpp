@@ -34,15 +34,17 @@ TEST(Behaviors, ComponentsAreThePrimitivesOfTheirSegments) {
 
 TEST(ValidTransitions, NeedSomeSampleEndNearSomeSampleStart) {
   // 2 frames × 1 DOF per sample. Module 0 ends at 10 or 50; module 1 starts at 12 or 90;
-  // module 2 starts at 30.
+  // module 2 starts at 30. Each sample is one exemplar (weight 1), a third sample of module
+  // 0 mixes its two exemplars half and half (ends at 30).
   auto module = [](std::vector<std::pair<float, float>> start_end) {
     PrimitiveModule m;
-    m.samples.resize(static_cast<Eigen::Index>(start_end.size()), 2);
-    for (std::size_t s = 0; s < start_end.size(); ++s) m.samples.row(s) << start_end[s].first, start_end[s].second;
+    const Eigen::Index e = static_cast<Eigen::Index>(start_end.size());
+    m.exemplar_vectors.resize(e, 2);
+    for (Eigen::Index s = 0; s < e; ++s) m.exemplar_vectors.row(s) << start_end[s].first, start_end[s].second;
+    m.sample_weights = Eigen::MatrixXd::Identity(e, e);
     return m;
   };
-  const std::vector<PrimitiveModule> modules = {module({{0, 10}, {0, 50}}), module({{12, 0}, {90, 0}}),
-                                                module({{30, 0}})};
+  std::vector<PrimitiveModule> modules = {module({{0, 10}, {0, 50}}), module({{12, 0}, {90, 0}}), module({{30, 0}})};
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> tested(3, 3);
   tested.setOnes();
   tested(2, 2) = 0;
@@ -52,6 +54,10 @@ TEST(ValidTransitions, NeedSomeSampleEndNearSomeSampleStart) {
   EXPECT_EQ(valid(1, 1), 0);  // ends at 0, starts at 12 or 90
   EXPECT_EQ(valid(2, 2), 0);  // not tested
   EXPECT_EQ(valid_transitions(modules, 2, tested, HopOptions{25.0})(0, 2), 1);
+  // A mixed sample of module 0 ends at 0.5 · 10 + 0.5 · 50 = 30: now 0 -> 2 is valid.
+  modules[0].sample_weights.conservativeResize(3, 2);
+  modules[0].sample_weights.row(2) << 0.5, 0.5;
+  EXPECT_EQ(valid_transitions(modules, 2, tested, HopOptions{5.0})(0, 2), 1);
 }
 
 TEST(HopDistance, IsTheRmsOverDofsAtTheSeam) {

@@ -123,14 +123,24 @@ TEST(Vocabulary86_01, Invariants) {
     if (v.transition_counts.row(p).sum() > 0) EXPECT_NEAR(row, 1.0, 1e-12);
     else EXPECT_EQ(row, 0.0);
   }
-  // Samples inside the exemplars' per-DOF range.
+  // Interpolation exact at exemplars; samples (mixed from the exemplars on demand) inside
+  // the exemplars' per-DOF range.
+  int samples = 0, exact = 0;
   for (const PrimitiveModule& m : v.primitives) {
+    const ShepardInterpolator shepard(m.exemplar_coordinates, m.exemplar_vectors, VocabularyOptions{}.sampling.shepard);
+    for (Eigen::Index e = 0; e < m.exemplar_coordinates.rows(); ++e) {
+      exact += shepard.interpolate(m.exemplar_coordinates.row(e).transpose()) == m.exemplar_vectors.row(e).transpose();
+    }
     const Eigen::RowVectorXf low = m.exemplar_vectors.colwise().minCoeff();
     const Eigen::RowVectorXf high = m.exemplar_vectors.colwise().maxCoeff();
-    for (Eigen::Index s = 0; s < m.samples.rows(); ++s) {
-      EXPECT_TRUE(((m.samples.row(s).array() >= low.array() - 1e-3f) && (m.samples.row(s).array() <= high.array() + 1e-3f)).all());
+    for (int s = 0; s < m.sample_count(); ++s, ++samples) {
+      const Eigen::RowVectorXf sample = sample_trajectory(m, s).transpose();
+      EXPECT_TRUE(((sample.array() >= low.array() - 1e-3f) && (sample.array() <= high.array() + 1e-3f)).all());
     }
   }
+  EXPECT_EQ(exact, static_cast<int>(v.primitive_of.size()));
+  std::printf("[ 86_01 ] %zu segments in %d primitives, %d exact at their exemplar; %d samples inside their exemplars' range\n",
+              v.primitive_of.size(), v.primitive_count, exact, samples);
   // Every behavior's components are the primitives of its segments.
   for (const Behavior& b : v.behaviors) {
     for (int s : b.segments) EXPECT_TRUE(std::binary_search(b.components.begin(), b.components.end(), v.primitive_of[s]));
