@@ -85,6 +85,16 @@ derive:
   hop:
     threshold_deg: 5  # largest RMS-over-DOFs posture jump at a seam, degrees, >= 0
 
+# one vocabulary across all sessions of an archive (derive --global)
+global:
+  method: "auto"  # auto (exact, blockwise or landmark by the number of segments), exact, blockwise or landmark
+  exact_max_points: 20000  # auto: exact (N x N in memory) up to this many segments
+  blockwise_max_points: 60000  # auto: blockwise (N x N on disk) up to this many, landmark above
+  block_rows: 64  # sources per block of shortest paths, >= 1
+  landmarks: 500  # landmarks of the landmark method, >= 3
+  landmark_seed: 1  # seed of the first landmark
+  scratch_dir: ""  # directory of the blockwise scratch file; empty = beside the archive
+
 # motion synthesis from behaviors (paper 5)
 synth:
   frames: 500  # frames of each synthesised stream, >= 1

@@ -10,6 +10,9 @@
 #include "engine/manifold/pca.hpp"
 #include "engine/manifold/residual_variance.hpp"
 #include "engine/manifold/sequences.hpp"
+#include "engine/manifold/blockwise_geodesics.hpp"
+#include "engine/manifold/streamed_mds.hpp"
+#include <memory>
 
 namespace mv {
 
@@ -48,6 +51,31 @@ std::optional<EmbeddingMode> embedding_mode_from_string(std::string_view text) {
   if (text == "st") return EmbeddingMode::st;
   if (text == "pca") return EmbeddingMode::pca;
   return std::nullopt;
+}
+
+std::string_view to_string(GeodesicMethod method) {
+  switch (method) {
+    case GeodesicMethod::automatic: return "auto";
+    case GeodesicMethod::exact: return "exact";
+    case GeodesicMethod::blockwise: return "blockwise";
+    case GeodesicMethod::landmark: return "landmark";
+  }
+  return "unknown";
+}
+
+std::optional<GeodesicMethod> geodesic_method_from_string(std::string_view text) {
+  if (text == "auto") return GeodesicMethod::automatic;
+  if (text == "exact") return GeodesicMethod::exact;
+  if (text == "blockwise") return GeodesicMethod::blockwise;
+  if (text == "landmark") return GeodesicMethod::landmark;
+  return std::nullopt;
+}
+
+GeodesicMethod StIsomapOptions::method_for(Eigen::Index points) const {
+  if (geodesic_method != GeodesicMethod::automatic) return geodesic_method;
+  if (points <= exact_max_points) return GeodesicMethod::exact;
+  if (points <= blockwise_max_points) return GeodesicMethod::blockwise;
+  return GeodesicMethod::landmark;
 }
 
 std::string_view to_string(StIsomapStatus status) {
@@ -97,6 +125,12 @@ std::string StIsomapOptions::Validate() const {
     return "velocity_weight = " + format_number(velocity_weight) +
            "; violated: 0 < velocity_weight < inf";
   }
+  if (geodesic_block < 1) return "geodesic_block = " + std::to_string(geodesic_block) + "; violated: geodesic_block >= 1";
+  if (exact_max_points < 0 || blockwise_max_points < exact_max_points) {
+    return "blockwise_max_points = " + std::to_string(blockwise_max_points) +
+           "; violated: 0 <= exact_max_points <= blockwise_max_points";
+  }
+  if (std::string why = landmark.Validate(); !why.empty()) return "landmark." + why;
   return mds_options().Validate();
 }
 
@@ -115,6 +149,136 @@ std::string StIsomapSummary::BriefReport() const {
   }
   line += ", " + format_number(std::round(times.total_s * 1000.0) / 1000.0) + " s";
   return line;
+}
+
+namespace {
+
+/// Step 1: phase space, neighbourhoods, temporal neighbours, graph, joining links.
+NeighborhoodGraph internal_graph(PointMatrix points, const SequenceLayout& layout, const StIsomapOptions& options,
+                                 StIsomapResult& result, Stopwatch& phase) {
+  StIsomapSummary& summary = result.summary;
+  if (options.metric == DistanceMetric::phase_space) {
+    points = phase_space_points(points, layout, options.velocity_weight);
+  }
+  const Neighborhoods neighborhoods =
+      find_neighborhoods(points, layout, options.neighborhood_options());
+  summary.spatial_neighbors = neighborhoods.entry_count();
+  summary.times.neighbors_s = phase.lap();
+
+  GraphEdges edges;
+  if (options.mode == EmbeddingMode::st) {
+    const TemporalNeighborOptions temporal = options.temporal_options();
+    edges.temporal = weighted_temporal_edges(points, layout, temporal);
+    result.ctn_pairs = common_temporal_neighbors(neighborhoods, layout);
+    edges.common = common_temporal_edges(neighborhoods, result.ctn_pairs, temporal);
+    result.ctn_components = link_components(points.rows(), result.ctn_pairs);
+    summary.wtn_edges = static_cast<Eigen::Index>(edges.temporal.size());
+    summary.ctn_pairs = static_cast<Eigen::Index>(result.ctn_pairs.size());
+    summary.ctn_components = result.ctn_components.non_singleton_count();
+    summary.times.temporal_neighbors_s = phase.lap();
+  }
+  edges.spatial = spatial_edges(neighborhoods);
+  NeighborhoodGraph graph = build_neighborhood_graph(points.rows(), edges);
+  result.graph_components = graph_components(graph);
+  summary.graph_components = result.graph_components.count();
+  summary.joining_links = 0;
+  if (result.graph_components.count() > 1 && options.join_components) {
+    const std::vector<PointLink> links = shortest_component_links(
+        points, result.graph_components.component_of, result.graph_components.count());
+    graph = add_links(graph, links);
+    summary.joining_links = static_cast<Eigen::Index>(links.size());
+  }
+  summary.graph_edges = graph.edge_count();
+  summary.times.graph_s = phase.lap();
+
+  return graph;  // `points` is released here, before the N×N matrix
+}
+
+void finish_eigensolve(const MdsResult& mds, StIsomapResult& result) {
+  StIsomapSummary& summary = result.summary;
+  summary.eigensolver = mds.summary;
+  result.embedding = mds.embedding;
+  result.eigenvalues = mds.eigenvalues;
+  if (mds.summary.status != EigenSolverStatus::converged) {
+    summary.status = StIsomapStatus::eigensolver_failed;
+    summary.message = mds.summary.message;
+  }
+}
+
+StIsomapResult finish_blockwise(const NeighborhoodGraph& graph, const StIsomapOptions& options, StIsomapResult& result,
+                                Stopwatch& total, Stopwatch& phase) {
+  StIsomapSummary& summary = result.summary;
+  std::unique_ptr<GeodesicStore> store = options.geodesic_store ? options.geodesic_store(graph.vertex_count())
+                                                                 : std::make_unique<MemoryGeodesicStore>(graph.vertex_count());
+  GeodesicOptions geodesic_options;
+  geodesic_options.source_block = options.geodesic_block;
+  const BlockwiseGeodesicResult geodesics = blockwise_geodesic_distances(graph, *store, geodesic_options);
+  summary.times.geodesics_s = phase.lap();
+  if (geodesics.status != GeodesicStatus::ok) {
+    summary.status = StIsomapStatus::disconnected_graph;
+    summary.message = geodesics.message;
+    summary.times.total_s = total.seconds();
+    return std::move(result);
+  }
+  const MdsResult mds = streamed_classical_mds(*store, options.mds_options());
+  summary.times.eigensolve_s = phase.lap();
+  finish_eigensolve(mds, result);
+  if (summary.status == StIsomapStatus::eigensolver_failed) {
+    summary.times.total_s = total.seconds();
+    return std::move(result);
+  }
+  if (options.residual_variance) {
+    result.residual_variance = streamed_residual_variance(*store, result.embedding);
+    summary.times.residual_variance_s = phase.lap();
+  }
+  summary.status = StIsomapStatus::ok;
+  summary.message.clear();
+  summary.times.total_s = total.seconds();
+  return std::move(result);
+}
+
+StIsomapResult finish_landmark(const NeighborhoodGraph& graph, const StIsomapOptions& options, StIsomapResult& result,
+                               Stopwatch& total, Stopwatch& phase) {
+  StIsomapSummary& summary = result.summary;
+  if (graph_components(graph).count() > 1) {
+    summary.status = StIsomapStatus::disconnected_graph;
+    summary.message = "the neighbourhood graph is disconnected; raise k or join the components (join_components)";
+    summary.times.total_s = total.seconds();
+    return std::move(result);
+  }
+  LandmarkResult landmark = landmark_isomap(graph, options.landmark, options.mds_options());
+  summary.times.geodesics_s = phase.lap();
+  summary.landmarks = static_cast<Eigen::Index>(landmark.landmarks.size());
+  result.landmarks = landmark.landmarks;
+  MdsResult mds;
+  mds.embedding = std::move(landmark.embedding);
+  mds.eigenvalues = std::move(landmark.eigenvalues);
+  mds.summary = landmark.summary;
+  finish_eigensolve(mds, result);
+  // No N×N matrix exists: the residual variance is not computed (it would need one).
+  if (summary.status != StIsomapStatus::eigensolver_failed) {
+    summary.status = StIsomapStatus::ok;
+    summary.message.clear();
+  }
+  summary.times.total_s = total.seconds();
+  return std::move(result);
+}
+
+}  // namespace
+
+NeighborhoodGraph st_isomap_graph(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
+                                  const StIsomapOptions& options, StIsomapResult& result) {
+  if (const std::string why = options.Validate(); !why.empty()) {
+    throw std::invalid_argument("StIsomapOptions: " + why);
+  }
+  if (options.mode == EmbeddingMode::pca) throw std::invalid_argument("st_isomap_graph: mode pca has no graph");
+  const SequenceLayout layout(points.rows(), sequence_starts);
+  result.summary.mode = options.mode;
+  result.summary.points = points.rows();
+  result.summary.input_dims = points.cols();
+  result.summary.sequences = layout.sequence_count();
+  Stopwatch phase;
+  return internal_graph(std::move(points), layout, options, result, phase);
 }
 
 StIsomapResult st_isomap(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
@@ -163,42 +327,14 @@ StIsomapResult st_isomap(PointMatrix points, const std::vector<Eigen::Index>& se
     return result;
   }
 
-  if (options.metric == DistanceMetric::phase_space) {
-    points = phase_space_points(points, layout, options.velocity_weight);
-  }
-  const Neighborhoods neighborhoods =
-      find_neighborhoods(points, layout, options.neighborhood_options());
-  summary.spatial_neighbors = neighborhoods.entry_count();
-  summary.times.neighbors_s = phase.lap();
+  NeighborhoodGraph graph = internal_graph(std::move(points), layout, options, result, phase);
+  summary.geodesic_method = options.method_for(summary.points);
+  if (summary.geodesic_method == GeodesicMethod::blockwise) return finish_blockwise(graph, options, result, total, phase);
+  if (summary.geodesic_method == GeodesicMethod::landmark) return finish_landmark(graph, options, result, total, phase);
 
-  GraphEdges edges;
-  if (options.mode == EmbeddingMode::st) {
-    const TemporalNeighborOptions temporal = options.temporal_options();
-    edges.temporal = weighted_temporal_edges(points, layout, temporal);
-    result.ctn_pairs = common_temporal_neighbors(neighborhoods, layout);
-    edges.common = common_temporal_edges(neighborhoods, result.ctn_pairs, temporal);
-    result.ctn_components = link_components(points.rows(), result.ctn_pairs);
-    summary.wtn_edges = static_cast<Eigen::Index>(edges.temporal.size());
-    summary.ctn_pairs = static_cast<Eigen::Index>(result.ctn_pairs.size());
-    summary.ctn_components = result.ctn_components.non_singleton_count();
-    summary.times.temporal_neighbors_s = phase.lap();
-  }
-  edges.spatial = spatial_edges(neighborhoods);
-  NeighborhoodGraph graph = build_neighborhood_graph(points.rows(), edges);
-  result.graph_components = graph_components(graph);
-  summary.graph_components = result.graph_components.count();
-  summary.joining_links = 0;
-  if (result.graph_components.count() > 1 && options.join_components) {
-    const std::vector<PointLink> links = shortest_component_links(
-        points, result.graph_components.component_of, result.graph_components.count());
-    graph = add_links(graph, links);
-    summary.joining_links = static_cast<Eigen::Index>(links.size());
-  }
-  summary.graph_edges = graph.edge_count();
-  summary.times.graph_s = phase.lap();
-  points = PointMatrix();  // not needed any more: free it before the N×N matrix
-
-  GeodesicResult geodesics = geodesic_distances(graph);
+  GeodesicOptions geodesic_options;
+  geodesic_options.source_block = options.geodesic_block;
+  GeodesicResult geodesics = geodesic_distances(graph, geodesic_options);
   summary.times.geodesics_s = phase.lap();
   if (geodesics.status != GeodesicStatus::ok) {
     summary.status = StIsomapStatus::disconnected_graph;

@@ -16,7 +16,9 @@
 #include <utility>
 #include <vector>
 
+#include "engine/manifold/geodesic_store.hpp"
 #include "engine/manifold/geodesics.hpp"
+#include "engine/manifold/landmark_isomap.hpp"
 #include "engine/manifold/matrix_types.hpp"
 #include "engine/manifold/mds.hpp"
 #include "engine/manifold/neighbors.hpp"
@@ -25,6 +27,15 @@
 namespace mv {
 
 enum class EmbeddingMode { spatial, st, pca };
+
+/// How geodesics and the eigensolve run at scale (hours-scale archives):
+///   exact:     N×N in memory (geodesics.hpp, mds.hpp);
+///   blockwise: rows in blocks into a GeodesicStore, MDS streamed over them (same result);
+///   landmark:  de Silva & Tenenbaum's landmark MDS (m × N; an approximation);
+///   automatic: exact up to exact_max_points, blockwise up to blockwise_max_points, else landmark.
+enum class GeodesicMethod { automatic, exact, blockwise, landmark };
+std::string_view to_string(GeodesicMethod method);
+std::optional<GeodesicMethod> geodesic_method_from_string(std::string_view text);
 std::string_view to_string(EmbeddingMode mode);
 std::optional<EmbeddingMode> embedding_mode_from_string(std::string_view text);
 
@@ -60,8 +71,22 @@ struct StIsomapOptions {
   /// Compute the residual variance per dimension (an O(N²·d) pass; O(N²·D) for pca).
   bool residual_variance = true;
 
+  /// Method of steps 2-3 (GeodesicMethod). Not part of a session's derive config (a
+  /// session is small); the global vocabulary sets these from its `global:` section.
+  GeodesicMethod geodesic_method = GeodesicMethod::exact;
+  Eigen::Index exact_max_points = 20000;
+  Eigen::Index blockwise_max_points = 60000;
+  /// Sources per block (blockwise) and per wave (exact); equal values give equal results.
+  int geodesic_block = 64;
+  LandmarkOptions landmark;
+  /// Where blockwise puts the N×N rows (e.g. a chunked HDF5 file); empty = in memory.
+  GeodesicStoreFactory geodesic_store;
+
   /// "" when valid, otherwise "field = value; violated: condition".
   std::string Validate() const;
+
+  /// The method used for N points (resolves automatic).
+  GeodesicMethod method_for(Eigen::Index points) const;
 
   NeighborhoodOptions neighborhood_options() const;
   TemporalNeighborOptions temporal_options() const;
@@ -111,6 +136,10 @@ struct StIsomapSummary {
   /// Links added by join_components.
   Eigen::Index joining_links = -1;
   MdsSummary eigensolver;
+  /// Method of steps 2-3 actually used (spatial and st).
+  GeodesicMethod geodesic_method = GeodesicMethod::exact;
+  /// Landmarks used (landmark method); −1 otherwise.
+  Eigen::Index landmarks = -1;
   StIsomapTimes times;
 
   /// One line: status, counts and total time.
@@ -130,8 +159,16 @@ struct StIsomapResult {
   Components ctn_components;
   /// Connected components of the neighbourhood graph, before any joining.
   Components graph_components;
+  /// Landmark vertices (landmark method).
+  std::vector<Eigen::Index> landmarks;
   StIsomapSummary summary;
 };
+
+/// The neighbourhood graph of step 1 as st_isomap builds it (phase space, neighbourhoods,
+/// WTN and CTN for st, joining links); `result` receives the step-1 parts of the result
+/// and summary. For callers that keep the graph (incremental updates, benchmarks).
+NeighborhoodGraph st_isomap_graph(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
+                                  const StIsomapOptions& options, StIsomapResult& result);
 
 /// Runs the chosen mode. `points` is taken by value so a caller can move a large matrix in
 /// and have it released as soon as the neighbourhoods are known. `sequence_starts`: indices

@@ -195,6 +195,33 @@ std::string default_config_yaml() {
          emit(defaults, true);
 }
 
+void GlobalConfig::apply(VocabularyOptions& options) const {
+  for (StIsomapOptions* o : {&options.primitive_embedding, &options.behavior_embedding}) {
+    o->geodesic_method = method;
+    o->exact_max_points = exact_max_points;
+    o->blockwise_max_points = blockwise_max_points;
+    o->geodesic_block = block_rows;
+    o->landmark.landmarks = landmarks;
+    o->landmark.seed = landmark_seed;
+  }
+}
+
+std::string GlobalConfig::Validate() const {
+  if (exact_max_points < 0) return "exact_max_points = " + std::to_string(exact_max_points) + "; violated: exact_max_points >= 0";
+  if (blockwise_max_points < exact_max_points) {
+    return "blockwise_max_points = " + std::to_string(blockwise_max_points) +
+           "; violated: blockwise_max_points >= exact_max_points";
+  }
+  if (block_rows < 1) return "block_rows = " + std::to_string(block_rows) + "; violated: block_rows >= 1";
+  if (landmarks < 3) return "landmarks = " + std::to_string(landmarks) + "; violated: landmarks >= 3";
+  return "";
+}
+
+std::string config_yaml(const Config& config) {
+  Config copy = config;
+  return emit(copy, false);
+}
+
 std::string stage_parameters_yaml(const Config& config, const std::string& stage) {
   Config copy = config;
   YAML::Emitter out;
@@ -203,6 +230,10 @@ std::string stage_parameters_yaml(const Config& config, const std::string& stage
   if (stage == "segment") writer.section("segment", "", [&](WriteVisitor& s) { schema::visit(s, copy.segment); });
   else if (stage == "derive") writer.section("derive", "", [&](WriteVisitor& s) { schema::visit(s, copy.derive); });
   else if (stage == "synth") writer.section("synth", "", [&](WriteVisitor& s) { schema::visit(s, copy.synth); });
+  else if (stage == "global") {
+    writer.section("derive", "", [&](WriteVisitor& s) { schema::visit(s, copy.derive); });
+    writer.section("global", "", [&](WriteVisitor& s) { schema::visit(s, copy.global); });
+  }
   else throw std::invalid_argument("stage_parameters_yaml: unknown stage '" + stage + "'");
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -50,10 +50,33 @@ struct SynthConfig {
   bool every_behavior = true;
 };
 
+/// The global vocabulary over every session of an archive (`derive --global`).
+struct GlobalConfig {
+  /// auto (by size: exact, then blockwise, then landmark), exact, blockwise or landmark.
+  GeodesicMethod method = GeodesicMethod::automatic;
+  /// auto: exact for N <= exact_max_points segments (N x N floats in memory).
+  int exact_max_points = 20000;
+  /// auto: blockwise for N <= blockwise_max_points (N x N floats on disk), landmark above.
+  int blockwise_max_points = 60000;
+  /// Sources per block of the shortest paths (blockwise) and per wave (exact).
+  int block_rows = 64;
+  /// Landmarks (landmark method).
+  int landmarks = 500;
+  /// Seed of the first landmark.
+  std::uint64_t landmark_seed = 1;
+  /// Directory of the blockwise scratch file; "" = beside the archive.
+  std::string scratch_dir;
+
+  /// Applies the method settings to both ST-Isomap passes of `options`.
+  void apply(VocabularyOptions& options) const;
+  std::string Validate() const;
+};
+
 struct Config {
   IngestConfig ingest;
   SegmentConfig segment;
   VocabularyOptions derive;
+  GlobalConfig global;
   SynthConfig synth;
   /// Output directory of `run`: holds archive.h5, synthesised motion and the report.
   std::string output = "out";
@@ -73,7 +96,12 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
 /// Every key with its default value and a comment: the text of configs/default.yaml.
 std::string default_config_yaml();
 
-/// Canonical YAML of one stage's parameters ("segment", "derive", "synth"), without
+/// The whole config as canonical YAML, without comments (what a run records as provenance:
+/// the effective values after defaults and overrides, so a run can be repeated from it).
+std::string config_yaml(const Config& config);
+
+/// Canonical YAML of one stage's parameters ("segment", "derive", "synth"; "global" is
+/// derive's parameters with the global section), without
 /// comments: equal parameters give equal text, so its hash decides whether a stage reruns.
 std::string stage_parameters_yaml(const Config& config, const std::string& stage);
 

@@ -122,10 +122,26 @@ void visit(V& v, IngestConfig& c) {
 }
 
 template <class V>
+void visit(V& v, GlobalConfig& c) {
+  v.choice("method", c.method,
+           Choices<GeodesicMethod>{{"auto", GeodesicMethod::automatic}, {"exact", GeodesicMethod::exact},
+                                   {"blockwise", GeodesicMethod::blockwise}, {"landmark", GeodesicMethod::landmark}},
+           "auto (exact, blockwise or landmark by the number of segments), exact, blockwise or landmark");
+  v.field("exact_max_points", c.exact_max_points, "auto: exact (N x N in memory) up to this many segments");
+  v.field("blockwise_max_points", c.blockwise_max_points, "auto: blockwise (N x N on disk) up to this many, landmark above");
+  v.field("block_rows", c.block_rows, "sources per block of shortest paths, >= 1");
+  v.field("landmarks", c.landmarks, "landmarks of the landmark method, >= 3");
+  v.field("landmark_seed", c.landmark_seed, "seed of the first landmark");
+  v.field("scratch_dir", c.scratch_dir, "directory of the blockwise scratch file; empty = beside the archive");
+  v.validate(c.Validate());
+}
+
+template <class V>
 void visit(V& v, Config& c) {
   v.section("ingest", "reading capture files into the archive", [&](V& s) { visit(s, c.ingest); });
   v.section("segment", "segmentation and time normalisation (paper 4.1)", [&](V& s) { visit(s, c.segment); });
   v.section("derive", "primitives and behaviors (paper 4.2-4.3)", [&](V& s) { visit(s, c.derive); });
+  v.section("global", "one vocabulary across all sessions of an archive (derive --global)", [&](V& s) { visit(s, c.global); });
   v.section("synth", "motion synthesis from behaviors (paper 5)", [&](V& s) { visit(s, c.synth); });
   v.field("output", c.output, "output directory of run: archive.h5, synthesised motion, report");
   v.field("threads", c.threads, "worker threads, 0 = all cores");

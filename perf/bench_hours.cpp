@@ -1,0 +1,177 @@
+// Hours-scale ST-Isomap: exact, blockwise (HDF5 scratch file) and landmark on N designed
+// points, and the incremental update against a full recompute. One method per process, so
+// /usr/bin/time's peak RSS is that method's (perf/hours_scale.sh runs them all and compares).
+//
+//   bench_hours --points N --method exact|blockwise|landmark [--landmarks M] [--scratch DIR] [--out Y.bin]
+//   bench_hours --points N --append FRACTION      (incremental vs full, both timed here)
+//
+// Data: trajectories across a swiss roll (tests/unit/manifold/hours_scale_test.cpp's design),
+// sampled about evenly along and across it, mode st (WTN + CTN, k = 8, c_atn < 0).
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "engine/manifold/blockwise_geodesics.hpp"
+#include "engine/manifold/incremental.hpp"
+#include "engine/manifold/st_isomap.hpp"
+#include "engine/manifold/streamed_mds.hpp"
+#include "io/archive/geodesic_file.hpp"
+
+namespace {
+
+using namespace mv;
+
+struct Roll {
+  PointMatrix points;
+  std::vector<Eigen::Index> starts;
+};
+
+/// `sequences` trajectories of `samples` points; spacing ≈ 1 along and across.
+Roll swiss_roll_paths(int sequences, int samples, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  const double along = 1.5 * std::numbers::pi;
+  // Arc length of the spiral from t = 1.5π to 4.5π ≈ 88.5: pick the height for even spacing.
+  const double height = 88.5 * (sequences - 1) / std::max(1, samples - 1);
+  Roll roll;
+  roll.points.resize(static_cast<Eigen::Index>(sequences) * samples, 3);
+  for (int q = 0; q < sequences; ++q) {
+    if (q > 0) roll.starts.push_back(static_cast<Eigen::Index>(q) * samples);
+    const double y = height * q / std::max(1, sequences - 1) + jitter(rng);
+    for (int i = 0; i < samples; ++i) {
+      const double t = along * (1.0 + 2.0 * (i + 0.5 * jitter(rng)) / (samples - 1));
+      const Eigen::Index r = static_cast<Eigen::Index>(q) * samples + i;
+      roll.points(r, 0) = t * std::cos(t) + jitter(rng);
+      roll.points(r, 1) = y;
+      roll.points(r, 2) = t * std::sin(t) + jitter(rng);
+    }
+  }
+  return roll;
+}
+
+StIsomapOptions options() {
+  StIsomapOptions o;
+  o.k = 8;
+  o.c_atn = -1;
+  o.c_ctn = 100;
+  o.dims = 2;
+  o.join_components = true;
+  o.residual_variance = false;
+  return o;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+const char* arg(int argc, char** argv, const std::string& name, const char* fallback) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (name == argv[i]) return argv[i + 1];
+  }
+  return fallback;
+}
+
+int run_method(const Roll& roll, const std::string& method, int landmarks, const std::string& scratch, const std::string& out) {
+  StIsomapOptions o = options();
+  o.landmark.landmarks = landmarks;
+  if (method == "exact") o.geodesic_method = GeodesicMethod::exact;
+  else if (method == "blockwise") o.geodesic_method = GeodesicMethod::blockwise;
+  else if (method == "landmark") o.geodesic_method = GeodesicMethod::landmark;
+  else {
+    std::fprintf(stderr, "unknown method %s\n", method.c_str());
+    return 1;
+  }
+  o.geodesic_store = [&](Eigen::Index n) -> std::unique_ptr<GeodesicStore> {
+    return std::make_unique<io::Hdf5GeodesicStore>(scratch + "/bench_hours_geodesics.h5", n, 256);
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const StIsomapResult r = st_isomap(roll.points, roll.starts, o);
+  const double wall = seconds_since(t0);
+  if (r.summary.status != StIsomapStatus::ok) {
+    std::fprintf(stderr, "%s\n", r.summary.BriefReport().c_str());
+    return 2;
+  }
+  std::printf("method %s N %lld wall_s %.2f graph_s %.2f geodesics_s %.2f eigensolve_s %.2f products %lld\n", method.c_str(),
+              static_cast<long long>(roll.points.rows()), wall, r.summary.times.neighbors_s + r.summary.times.graph_s +
+              std::max(0.0, r.summary.times.temporal_neighbors_s), r.summary.times.geodesics_s, r.summary.times.eigensolve_s,
+              static_cast<long long>(r.summary.eigensolver.matrix_vector_products));
+  if (!out.empty()) {
+    std::ofstream file(out, std::ios::binary);
+    const Eigen::MatrixXd y = r.embedding;  // column-major N×d doubles
+    file.write(reinterpret_cast<const char*>(y.data()), static_cast<std::streamsize>(sizeof(double) * y.size()));
+  }
+  return 0;
+}
+
+int run_append(const Roll& all, int sequences, int samples, double fraction) {
+  const int new_sequences = std::max(1, static_cast<int>(std::lround(fraction * sequences)));
+  const Eigen::Index n_old = static_cast<Eigen::Index>(sequences - new_sequences) * samples;
+  Roll old;
+  old.points = all.points.topRows(n_old);
+  old.starts.assign(all.starts.begin(), all.starts.end() - new_sequences);
+  const StIsomapOptions o = options();
+  StIsomapResult step1_old, step1_new;
+  const NeighborhoodGraph old_graph = st_isomap_graph(old.points, old.starts, o, step1_old);
+  // The state an earlier run left: old geodesics and embedding (not timed).
+  GeodesicResult old_geo = geodesic_distances(old_graph);
+  MemoryGeodesicStore old_store(n_old);
+  old_store.write_rows(0, old_geo.distances);
+  old_geo.distances = GeodesicMatrix();
+  const MdsResult old_mds = streamed_classical_mds(old_store, o.mds_options());
+
+  // Full recompute: graph, all-pairs geodesics, cold Lanczos.
+  auto t0 = std::chrono::steady_clock::now();
+  const NeighborhoodGraph new_graph = st_isomap_graph(all.points, all.starts, o, step1_new);
+  const double graph_s = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const GeodesicResult full = geodesic_distances(new_graph);
+  const double full_geo_s = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const MdsResult cold = classical_mds(full.distances, o.mds_options());
+  const double cold_s = seconds_since(t0);
+
+  // Incremental: the same new graph, geodesics updated from the old ones, warm Lanczos.
+  t0 = std::chrono::steady_clock::now();
+  MemoryGeodesicStore out(all.points.rows());
+  const IncrementalGeodesicResult inc = incremental_geodesic_distances(old_graph, old_store, new_graph, out);
+  const double inc_geo_s = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const MdsResult warm = classical_mds_from(out.matrix(), o.mds_options(), warm_start_vector(old_mds.embedding, all.points.rows()));
+  const double warm_s = seconds_since(t0);
+
+  const Eigen::ArrayXXf rel = (out.matrix() - full.distances).array().abs() / full.distances.array().max(1e-30f);
+  const double embed_rel = (warm.embedding - cold.embedding).norm() / cold.embedding.norm();
+  std::printf("append N_old %lld N_new %lld (%.1f %%)\n", static_cast<long long>(n_old),
+              static_cast<long long>(all.points.rows() - n_old), 100.0 * (all.points.rows() - n_old) / all.points.rows());
+  std::printf("  graph (both) %.2f s\n", graph_s);
+  std::printf("  full:        geodesics %.2f s + Lanczos %.2f s (%lld products) = %.2f s\n", full_geo_s, cold_s,
+              static_cast<long long>(cold.summary.matrix_vector_products), full_geo_s + cold_s);
+  std::printf("  incremental: geodesics %.2f s + Lanczos %.2f s (%lld products) = %.2f s  (%.1f %% of full)\n", inc_geo_s, warm_s,
+              static_cast<long long>(warm.summary.matrix_vector_products), inc_geo_s + warm_s,
+              100.0 * (inc_geo_s + warm_s) / (full_geo_s + cold_s));
+  std::printf("  old sources updated %lld, recomputed %lld; raised edges %lld, lowered %lld; shortened entries %lld\n",
+              static_cast<long long>(inc.updated_sources), static_cast<long long>(inc.recomputed_sources),
+              static_cast<long long>(inc.raised_edges), static_cast<long long>(inc.lowered_edges),
+              static_cast<long long>(inc.shortened_entries));
+  std::printf("  agreement: distances max rel %.2e, embedding rel %.2e\n", static_cast<double>(rel.maxCoeff()), embed_rel);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const long points = std::atol(arg(argc, argv, "--points", "8000"));
+  const int samples = 100;
+  const int sequences = static_cast<int>(std::max(2L, points / samples));
+  const Roll roll = swiss_roll_paths(sequences, samples, 1);
+  const std::string append = arg(argc, argv, "--append", "");
+  if (!append.empty()) return run_append(roll, sequences, samples, std::atof(append.c_str()));
+  return run_method(roll, arg(argc, argv, "--method", "exact"), std::atoi(arg(argc, argv, "--landmarks", "500")),
+                    arg(argc, argv, "--scratch", "/tmp"), arg(argc, argv, "--out", ""));
+}
