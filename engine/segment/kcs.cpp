@@ -8,8 +8,10 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "engine/skeleton/forward_kinematics.hpp"
+#include "engine/skeleton/kinematic_chain.hpp"
 
 namespace mv {
 
@@ -69,7 +71,11 @@ std::vector<Eigen::MatrixX3d> substructure_centroids(const Motion& motion, const
   const int n = motion.frame_count() - first_frame;
   if (first_frame < 0 || n < 0) throw std::invalid_argument("substructure_centroids: first_frame out of range");
   const std::size_t n_sub = profile.substructures.size();
-  std::vector<Eigen::MatrixX3d> centroids(n_sub, Eigen::MatrixX3d(n, 3));
+  // Built one by one (not copied from a prototype): the parallel loop below is their
+  // first touch.
+  std::vector<Eigen::MatrixX3d> centroids;
+  centroids.reserve(n_sub);
+  for (std::size_t s = 0; s < n_sub; ++s) centroids.emplace_back(n, 3);
   const std::vector<int> child = first_children(motion.skeleton);
   std::vector<std::vector<CentroidPointRef>> points(n_sub);
   std::vector<int> targets;
@@ -82,20 +88,29 @@ std::vector<Eigen::MatrixX3d> substructure_centroids(const Motion& motion, const
       targets.push_back(point.joint);
     }
   }
-  // Only the joints the centroids need, and their ancestors, are posed; the root's own
-  // transform is the identity, which puts every position in the root frame directly.
-  const std::vector<int> joints = joints_with_ancestors(motion.skeleton, targets);
-  const int n_channels = motion.skeleton.channel_count();
+  if (motion.frames.cols() != motion.skeleton.channel_count()) {
+    throw std::invalid_argument("substructure_centroids: frames have " + std::to_string(motion.frames.cols()) +
+                                " columns, the skeleton " + std::to_string(motion.skeleton.channel_count()) +
+                                " channels");
+  }
+  std::vector<int> end_site_targets;
+  for (const std::vector<CentroidPointRef>& list : points) {
+    for (const CentroidPointRef& point : list) {
+      if (point.end_site) end_site_targets.push_back(point.joint);
+    }
+  }
+  // Only the joints the centroids need, and their ancestors, are posed, by a chain compiled
+  // once (kinematic_chain.hpp); the root's own transform is the identity, which puts every
+  // position in the root frame directly.
+  const KinematicChain prototype(motion.skeleton, targets, end_site_targets, /*in_root_frame=*/true);
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
-    Pose pose;
+    KinematicChain chain = prototype;
     for (int f = range.begin(); f != range.end(); ++f) {
-      forward_kinematics(motion.skeleton,
-                         std::span<const float>(motion.frames.row(first_frame + f).data(), n_channels), joints,
-                         /*in_root_frame=*/true, pose);
+      chain.pose(motion.frames.row(first_frame + f).data());
       for (std::size_t s = 0; s < n_sub; ++s) {
         Eigen::Vector3d sum = Eigen::Vector3d::Zero();
         for (const CentroidPointRef& point : points[s]) {
-          sum += point.end_site ? pose.end_site[point.joint] : pose.position[point.joint];
+          sum += point.end_site ? chain.end_site(point.joint) : chain.position(point.joint);
         }
         centroids[s].row(f) = (sum / static_cast<double>(points[s].size())).transpose();
       }
@@ -123,8 +138,15 @@ std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double thresho
       const int lo = std::max(b + 1, t - window);
       const int hi = std::min(n - 1, t + window);
       distance_up_to(hi);
-      const double window_max = *std::max_element(distance.begin() + lo, distance.begin() + hi + 1);
-      if (distance[t] >= window_max) next = t;
+      const double before_max = *std::max_element(distance.begin() + lo, distance.begin() + t + 1);
+      const auto after = std::max_element(distance.begin() + t + 1, distance.begin() + hi + 1);
+      if (after == distance.begin() + hi + 1 || distance[t] >= *after) {
+        if (distance[t] >= before_max) next = t;
+        continue;
+      }
+      // The first maximum u of (t, hi] beats t, and every t' in (t, u) too: d(t') < d(u)
+      // and u lies in the window of t'. Resume at u (same boundaries, fewer windows).
+      t = static_cast<int>(after - distance.begin()) - 1;
     }
     if (next < 0) break;
     boundaries.push_back(next);

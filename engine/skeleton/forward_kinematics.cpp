@@ -3,29 +3,19 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "engine/skeleton/axis_rotation.hpp"
 
 namespace mv {
 
 namespace {
 
-// r = r * R_axis(degrees) as column operations: a rotation about one axis mixes only the
-// other two columns (one sin/cos per channel, 12 multiplications instead of 27). The
-// skipped terms of the full product are exact zeros, so the result is the same.
-void post_rotate(Eigen::Matrix3d& r, int axis, double degrees) {
-  const double radians = degrees * std::numbers::pi / 180.0;
-  const double c = std::cos(radians);
-  const double s = std::sin(radians);
-  const int a = (axis + 1) % 3;
-  const int b = (axis + 2) % 3;
-  const Eigen::Vector3d col_a = r.col(a);
-  const Eigen::Vector3d col_b = r.col(b);
-  r.col(a) = c * col_a + s * col_b;
-  r.col(b) = c * col_b - s * col_a;
-}
+using skeleton_detail::conjugate;
+using skeleton_detail::multiply;
+using skeleton_detail::post_rotate;
+using skeleton_detail::transform;
 
 void check_frame(const Skeleton& skeleton, std::span<const float> frame) {
   if (static_cast<int>(frame.size()) != skeleton.channel_count()) {
@@ -59,12 +49,12 @@ void pose_joint(const Skeleton& skeleton, std::span<const float> frame, int j, b
       pose.rotation[j] = local;
       pose.position[j] = translation;
     } else {
-      pose.rotation[j] = pose.rotation[joint.parent] * local;
-      pose.position[j] = pose.position[joint.parent] + pose.rotation[joint.parent] * translation;
+      pose.rotation[j] = multiply(pose.rotation[joint.parent], local);
+      pose.position[j] = transform(pose.position[joint.parent], pose.rotation[joint.parent], translation);
     }
   }
   pose.end_site[j] =
-      joint.end_site ? Eigen::Vector3d(pose.position[j] + pose.rotation[j] * *joint.end_site) : pose.position[j];
+      joint.end_site ? transform(pose.position[j], pose.rotation[j], *joint.end_site) : pose.position[j];
 }
 
 }  // namespace
@@ -81,7 +71,7 @@ Eigen::Matrix3d channel_rotation(const Joint& joint, std::span<const float> fram
 Eigen::Matrix3d local_rotation(const Joint& joint, std::span<const float> frame) {
   // BVH axes are the identity: C * R * C^T would only multiply by exact ones and zeros.
   if (joint.axis == Eigen::Matrix3d::Identity()) return channel_rotation(joint, frame);
-  return joint.axis * channel_rotation(joint, frame) * joint.axis.transpose();
+  return conjugate(joint.axis, channel_rotation(joint, frame));
 }
 
 void forward_kinematics(const Skeleton& skeleton, std::span<const float> frame, Pose& pose) {
