@@ -8,6 +8,9 @@ packages=(
   libtbb-dev libeigen3-dev libspectra-dev libhdf5-dev libspdlog-dev libfmt-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libssl-dev hdf5-tools
+  valgrind
+  openmpi-bin libopenmpi-dev
+  esbuild chromium chromium-driver
   python3 python3-numpy python3-sklearn python3-h5py libopenblas0-pthread
 )
 
@@ -36,5 +39,15 @@ if [ -f "$root/tests/js/package-lock.json" ] && [ ! -d "$root/tests/js/node_modu
     npm ci --prefix "$root/tests/js" --no-audit --no-fund
   else
     echo "setup: node/npm not found; the three.js BVH check will be skipped"
+  fi
+fi
+
+# The report's 3D player: three.js from web/package-lock.json, bundled by esbuild at build time.
+if [ -f "$root/web/package-lock.json" ] && [ ! -d "$root/web/node_modules/three" ]; then
+  if command -v npm >/dev/null; then
+    echo "setup: npm ci in web"
+    npm ci --prefix "$root/web" --no-audit --no-fund
+  else
+    echo "setup: npm not found; reports will be written without the 3D player"
   fi
 fi

@@ -31,5 +31,15 @@ mv_add_tests(generator unit/generator mv_engine mv_io_config)
 mv_add_tests(motion unit/motion mv_io_motion)
 mv_add_tests(config unit/config mv_io_config)
 mv_add_tests(archive unit/archive mv_io_archive)
+mv_add_tests(fuzz_regressions unit/fuzz_regressions mv_io)  # inputs the fuzzers found (tests/fuzz)
 mv_add_tests(integration integration mv_jobs)
 add_dependencies(test_integration motionvocab)  # the tests run the real binary
+# The report in headless Chromium (tests/js/check_report.mjs): its own executable, as it is slow.
+mv_add_tests(report report mv_jobs)
+add_dependencies(test_report motionvocab)
+
+# The 2-rank MPI run on localhost (jobs/pipeline/distributed.hpp) against the 1-process run.
+if(MV_WITH_MPI)
+  add_test(NAME run_mpi_two_ranks COMMAND test_integration --gtest_filter=RunMpi.*)
+  set_tests_properties(run_mpi_two_ranks PROPERTIES ENVIRONMENT "MV_MPIEXEC=${MV_MPIEXEC}" LABELS integration TIMEOUT 600)
+endif()
