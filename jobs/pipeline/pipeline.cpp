@@ -35,11 +35,13 @@ std::string host_name() {
   return gethostname(name, sizeof(name) - 1) == 0 ? std::string(name) : std::string();
 }
 
-/// Start time (sortable) and a short hash that tells apart runs started in the same second.
+/// Start time to the millisecond (ids sort as the runs started: runs on one archive never
+/// overlap, its writer lock sees to that), then a short hash naming the run across archives.
 std::string new_run_id(const std::string& config_hash) {
-  const auto ns = std::chrono::system_clock::now().time_since_epoch().count();
-  const std::string salt = config_hash + host_name() + std::to_string(getpid()) + std::to_string(ns);
-  return utc_now("%Y%m%dT%H%M%SZ") + "-" + io::sha256_hex(salt).substr(0, 8);
+  const auto now = std::chrono::system_clock::now();
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  const std::string salt = config_hash + host_name() + std::to_string(getpid()) + std::to_string(now.time_since_epoch().count());
+  return utc_now("%Y%m%dT%H%M%S") + fmt::format(".{:03}Z-", ms) + io::sha256_hex(salt).substr(0, 8);
 }
 
 std::int64_t file_bytes(const std::string& path) {
@@ -168,7 +170,11 @@ PipelineResult run_pipeline(const io::Config& config, const PipelineOptions& opt
   progress.finish();
 
   // Provenance: sessions in input order, each archive session once.
-  result.stopped = stop();
+  // Stopped: some session did not get through because of the request (a request that came
+  // after the last stage changes nothing).
+  for (const SessionWork& work : works) {
+    for (const io::RunStage& s : work.run.stages) result.stopped = result.stopped || s.status == "stopped";
+  }
   result.inputs_rejected = static_cast<int>(grouped.rejections.size());
   for (SessionWork& work : works) {
     result.inputs_rejected += static_cast<int>(work.rejections.size());
