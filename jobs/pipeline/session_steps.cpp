@@ -7,9 +7,9 @@
 #include <filesystem>
 
 #include "engine/vocab/vocabulary.hpp"
+#include "io/archive/archive_layout.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "io/archive/vocabulary_store.hpp"
-#include "io/motion/parse_error.hpp"
 #include "jobs/ingest/ingest.hpp"
 #include "jobs/stages/derive_stage.hpp"
 #include "jobs/stages/segment_stage.hpp"
@@ -39,10 +39,7 @@ void run_stage(SessionWork& work, std::size_t index, Body body) {
   } catch (const std::invalid_argument& e) {
     entry.status = "failed";
     entry.message = e.what();
-  } catch (const io::ParseError& e) {
-    entry.status = "failed";
-    entry.message = e.what();
-  } catch (const std::runtime_error& e) {
+  } catch (const std::runtime_error& e) {  // parse errors and methods that cannot proceed
     entry.status = "failed";
     entry.message = e.what();
   }
@@ -54,10 +51,13 @@ void run_stage(SessionWork& work, std::size_t index, Body body) {
   }
 }
 
+/// Segments stored for the session, from the segments datasets' extents alone (the
+/// normalised segments, by far the larger part, are not read on a skipped stage).
 int stored_segment_count(const io::ArchiveReader& archive, const std::string& session) {
   int count = 0;
   for (const io::StreamInfo& stream : archive.session(session).streams) {
-    count += static_cast<int>(io::read_stream_segmentation(archive, session, stream.name).stream.segments.size());
+    const std::string segments = io::layout::stream_path(session, stream.name) + "/segments";
+    count += static_cast<int>(archive.read_array<std::int64_t>(segments).shape.at(0));
   }
   return count;
 }
@@ -131,7 +131,7 @@ void derive_step(const StepContext& context, SessionWork& work) {
     });
     if (current && !context.force) {
       context.archive.with([&](io::ArchiveWriter& w) {
-        const std::string group = "/vocab/" + session;
+        const std::string group = io::layout::vocab_path(session);
         work.run.primitives = static_cast<int>(w.read_attribute<std::int64_t>(group, "primitive_count"));
         work.run.behaviors = static_cast<int>(w.read_attribute<std::int64_t>(group, "behavior_count"));
       });
