@@ -133,7 +133,8 @@ try {
   s.playerPresent = await evaluate(`!!document.getElementById('player-view')`);
   s.ready = await waitFor('window.MV_PLAYER_STATE && window.MV_PLAYER_STATE.ready', 20000);
   s.first = await evaluate('({...window.MV_PLAYER_STATE, counter: document.getElementById("frame-counter").dataset.frame})');
-  await sleep(1500);
+  // A loaded runner may skip animation frames for a while: wait for a change, not a fixed time.
+  await waitFor(`window.MV_PLAYER_STATE.frame !== ${s.first.frame}`, 10000);
   s.second = await evaluate('({...window.MV_PLAYER_STATE, counter: document.getElementById("frame-counter").dataset.frame})');
   // The canvas must show the figure: count pixels far from the background colour.
   s.canvas = await evaluate(`(() => {
@@ -171,7 +172,7 @@ try {
       sel.dispatchEvent(new Event('change')); })()`);
     const ready = await waitFor(`window.MV_PLAYER_STATE.loaded > ${before} && window.MV_PLAYER_STATE.ready`, 20000);
     const a = await evaluate('window.MV_PLAYER_STATE.frame');
-    await sleep(700);
+    await waitFor(`window.MV_PLAYER_STATE.frame !== ${a}`, 10000);
     const b = await evaluate('window.MV_PLAYER_STATE');
     s.kinds[kind] = { ready, label: await evaluate(`window.MV_PLAYER.sources[${index}].label`), frames: b.frames,
                       first: a, second: b.frame, source: b.source, index };
