@@ -15,14 +15,44 @@ constexpr Eigen::Index kDepthChunk = 512;
 // Each kernel accumulates an R×C block of dot products over one depth chunk [k0, k1) and
 // adds the sums to g. The reduction order is fixed, so results are reproducible.
 
-/// Pairwise sum of the 16 lanes (GCC 12's _mm512_reduce_add_ps trips -Wuninitialized).
-[[gnu::target("avx512f")]] float hsum512(__m512 v) {
-  alignas(64) float lane[16];
-  _mm512_store_ps(lane, v);
-  for (int width = 8; width > 0; width /= 2) {
-    for (int i = 0; i < width; ++i) lane[i] += lane[i + width];
+/// Adds the 128-bit lanes (0, 2) of x and y to their lanes (1, 3): [x0+x1, x2+x3, y0+y1, y2+y3].
+[[gnu::target("avx512f")]] __m512 fold_lanes(__m512 x, __m512 y) {
+  constexpr __mmask16 kAll = 0xFFFF;
+  return _mm512_add_ps(_mm512_mask_shuffle_f32x4(x, kAll, x, y, 0x88),
+                       _mm512_mask_shuffle_f32x4(x, kAll, x, y, 0xDD));
+}
+
+/// Lane sums of the 16 accumulators acc[r][c] (r, c < 4), added to g[r·ldg + c]. A shuffle
+/// tree (15 vector adds) instead of 16 separate horizontal sums: per depth chunk, those cost
+/// a third as many instructions as the FMAs themselves. The shuffles are the masked forms
+/// with a full mask and a defined source: GCC 12's unmasked ones read an uninitialised
+/// vector and trip -Wuninitialized.
+[[gnu::target("avx512f")]] void add_lane_sums(const __m512 (&acc)[4][4], float* g, Eigen::Index ldg) {
+  constexpr __mmask16 kAll = 0xFFFF;
+  // Level 1, 16 → 8: within each 128-bit lane, positions 0 and 2 hold partial sums of the
+  // first vector, 1 and 3 of the second.
+  __m512 pair[8];
+  for (int p = 0; p < 8; ++p) {
+    const __m512 x = acc[(2 * p) / 4][(2 * p) % 4];
+    const __m512 y = acc[(2 * p + 1) / 4][(2 * p + 1) % 4];
+    pair[p] = _mm512_add_ps(_mm512_mask_unpacklo_ps(x, kAll, x, y), _mm512_mask_unpackhi_ps(x, kAll, x, y));
   }
-  return lane[0];
+  // Level 2, 8 → 4: each 128-bit lane holds one partial sum of four consecutive vectors.
+  __m512 quad[4];
+  for (int q = 0; q < 4; ++q) {
+    const __m512d x = _mm512_castps_pd(pair[2 * q]);
+    const __m512d y = _mm512_castps_pd(pair[2 * q + 1]);
+    quad[q] = _mm512_add_ps(_mm512_castpd_ps(_mm512_mask_unpacklo_pd(x, 0xFF, x, y)),
+                            _mm512_castpd_ps(_mm512_mask_unpackhi_pd(x, 0xFF, x, y)));
+  }
+  // Levels 3 and 4 fold the four 128-bit lanes.
+  const __m512 sums = fold_lanes(fold_lanes(quad[0], quad[1]), fold_lanes(quad[2], quad[3]));
+  // 128-bit lane r now holds row r's four column sums.
+  alignas(64) float lane[16];
+  _mm512_store_ps(lane, sums);
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) g[r * ldg + c] += lane[4 * r + c];
+  }
 }
 
 [[gnu::target("avx512f")]] void block_avx512(const float* a, const float* b, Eigen::Index stride,
@@ -40,8 +70,7 @@ constexpr Eigen::Index kDepthChunk = 512;
       for (int r = 0; r < R; ++r) acc[r][c] = _mm512_fmadd_ps(av[r], bv, acc[r][c]);
     }
   }
-  for (int r = 0; r < R; ++r)
-    for (int c = 0; c < C; ++c) g[r * ldg + c] += hsum512(acc[r][c]);
+  add_lane_sums(acc, g, ldg);
 }
 
 [[gnu::target("avx2,fma")]] float hsum256(__m256 v) {
