@@ -243,6 +243,45 @@ void single_source_distances(const NeighborhoodGraph& graph, Eigen::Index source
   Dijkstra(compact.size()).run(compact, static_cast<std::uint32_t>(source), out);
 }
 
+GeodesicMatrix geodesic_rows(const NeighborhoodGraph& graph, const std::vector<Eigen::Index>& sources) {
+  const CompactGraph compact(graph);
+  const Eigen::Index n = graph.vertex_count();
+  for (const Eigen::Index s : sources) {
+    if (s < 0 || s >= n) {
+      throw std::invalid_argument("geodesic_rows: source " + std::to_string(s) + " outside [0, " + std::to_string(n) + ")");
+    }
+  }
+  GeodesicMatrix rows(static_cast<Eigen::Index>(sources.size()), n);
+  tbb::enumerable_thread_specific<Dijkstra> workspaces([&] { return Dijkstra(compact.size()); });
+  tbb::parallel_for(size_t{0}, sources.size(), [&](size_t r) {
+    workspaces.local().run(compact, static_cast<std::uint32_t>(sources[r]), rows.row(static_cast<Eigen::Index>(r)).data());
+  });
+  return rows;
+}
+
+Eigen::VectorXd mean_squared_geodesics(const NeighborhoodGraph& graph) {
+  if (const Components components = graph_components(graph); components.count() > 1) {
+    throw std::invalid_argument("mean_squared_geodesics: " + component_message(components));
+  }
+  const CompactGraph compact(graph);
+  const Eigen::Index n = graph.vertex_count();
+  Eigen::VectorXd mean(n);
+  struct Workspace {
+    Dijkstra dijkstra;
+    std::vector<float> row;
+  };
+  tbb::enumerable_thread_specific<Workspace> workspaces(
+      [&] { return Workspace{Dijkstra(compact.size()), std::vector<float>(static_cast<size_t>(n))}; });
+  tbb::parallel_for(Eigen::Index{0}, n, [&](Eigen::Index s) {
+    Workspace& w = workspaces.local();
+    w.dijkstra.run(compact, static_cast<std::uint32_t>(s), w.row.data());
+    double sum = 0;
+    for (const float d : w.row) sum += static_cast<double>(d) * static_cast<double>(d);
+    mean[s] = sum / static_cast<double>(n);
+  });
+  return mean;
+}
+
 GeodesicResult geodesic_distances(const NeighborhoodGraph& graph, const GeodesicOptions& options) {
   if (const std::string why = options.Validate(); !why.empty()) {
     throw std::invalid_argument("GeodesicOptions: " + why);

@@ -58,4 +58,14 @@ GeodesicResult geodesic_distances(const NeighborhoodGraph& graph,
 /// kernel, exposed for tests and benchmarks.
 void single_source_distances(const NeighborhoodGraph& graph, Eigen::Index source, float* out);
 
+/// Rows of the geodesic matrix for `sources` only (|sources| × N, +∞ when unreachable), one
+/// Dijkstra per source in parallel: what an out-of-sample point needs from its neighbours.
+GeodesicMatrix geodesic_rows(const NeighborhoodGraph& graph, const std::vector<Eigen::Index>& sources);
+
+/// Mean over j of D(i, j)² for every i, a row at a time (O(threads·N) memory, no N×N
+/// matrix): the column means of the squared geodesics that classical MDS centres with.
+/// Summed in double in index order, so the result does not depend on the thread count.
+/// Throws std::invalid_argument on a disconnected graph.
+Eigen::VectorXd mean_squared_geodesics(const NeighborhoodGraph& graph);
+
 }  // namespace mv

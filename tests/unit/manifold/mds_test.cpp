@@ -66,6 +66,36 @@ TEST(ClassicalMds, RecoversAPlanarConfigurationExactly) {
   }
 }
 
+// Collinear points: B has rank 1, so its Krylov space is invariant after two steps, where
+// Spectra 1.0's Lanczos returns a wrong "converged" pair (yixuan/spectra#159). The result
+// must be right (checked residual, dense fallback), or an honest numerical_issue status.
+TEST(ClassicalMds, CollinearPointsGiveTheirCentredCoordinateOrAnHonestStatus) {
+  for (const Eigen::Index n : {Eigen::Index{40}, Eigen::Index{300}, Eigen::Index{1600}}) {
+    for (const int dims : {1, 2}) {
+      SCOPED_TRACE("n = " + std::to_string(n) + ", dims = " + std::to_string(dims));
+      Eigen::MatrixXd y0 = Eigen::MatrixXd::Zero(n, 2);
+      y0.col(0) = Eigen::VectorXd::LinSpaced(n, -3.0, 5.0);
+      y0.rowwise() -= y0.colwise().mean();
+      MdsOptions o;
+      o.dims = dims;
+      const MdsResult r = classical_mds(euclidean_distances(y0), o);
+      if (r.summary.status == EigenSolverStatus::numerical_issue) {
+        EXPECT_GT(n, 1500) << "small problems are solved densely when Lanczos fails";
+        EXPECT_FALSE(r.summary.message.empty());
+        continue;
+      }
+      ASSERT_EQ(r.summary.status, EigenSolverStatus::converged) << r.summary.message;
+      const double expected = y0.col(0).squaredNorm();
+      EXPECT_NEAR(r.eigenvalues[0], expected, 1e-6 * expected);
+      if (dims == 2) {
+        EXPECT_LT(std::abs(r.eigenvalues[1]), 1e-6 * expected);
+      }
+      const double sign = r.embedding(n - 1, 0) > 0 ? 1.0 : -1.0;
+      EXPECT_LT((sign * r.embedding.col(0) - y0.col(0)).cwiseAbs().maxCoeff(), 1e-6 * 8.0);
+    }
+  }
+}
+
 TEST(ClassicalMds, FindsTheLargestAlgebraicEigenvaluesOfAnIndefiniteMatrix) {
   // Shortest-path distances on a cycle of 50 with uneven edge lengths (even ones would
   // give repeated eigenvalues, which one Krylov space cannot resolve) are not Euclidean:
