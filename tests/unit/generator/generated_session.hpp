@@ -27,10 +27,10 @@ struct GeneratedSession {
   std::vector<int> behavior;
 };
 
-/// Segments session 0 of `options`: kManual = the ground-truth primitive ranges.
-inline GeneratedSession segment_generated(const GeneratorOptions& options, SegmenterKind method) {
+/// Segments session `session` of `options`: kManual = the ground-truth primitive ranges.
+inline GeneratedSession segment_generated(const GeneratorOptions& options, SegmenterKind method, int session = 0) {
   GeneratedSession g;
-  g.streams = generate_session(options, 0);
+  g.streams = generate_session(options, session);
   std::vector<Motion> motions;
   std::vector<std::vector<Segment>> manual;
   for (const GeneratedStream& s : g.streams) {
