@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   add_evaluate_segments_command(app, globals, action);
   add_report_command(app, globals, action);
   add_run_command(app, globals, action);
+  add_classify_command(app, globals, action);
 
   try {
     app.parse(argc, argv);

@@ -7,11 +7,11 @@
 
 namespace mv {
 
-EmbeddingExtension primitive_extension(const SegmentSet& segments, const Vocabulary& vocabulary,
+EmbeddingExtension primitive_extension(const SegmentSet& segments, const Eigen::MatrixXd& embedding1,
                                        const VocabularyOptions& options) {
   const Eigen::Index n = segments.vectors.rows();
-  if (vocabulary.embedding1.rows() != n) {
-    throw std::invalid_argument("primitive_extension: a vocabulary of " + std::to_string(vocabulary.embedding1.rows()) +
+  if (embedding1.rows() != n) {
+    throw std::invalid_argument("primitive_extension: an embedding of " + std::to_string(embedding1.rows()) +
                                 " segments for " + std::to_string(n) + " segments");
   }
   const StIsomapOptions& first = options.primitive_embedding;
@@ -22,7 +22,7 @@ EmbeddingExtension primitive_extension(const SegmentSet& segments, const Vocabul
   PointMatrix points = segments.vectors.cast<double>();
   StIsomapResult scratch;
   NeighborhoodGraph graph = st_isomap_graph(points, starts, first, scratch);
-  return EmbeddingExtension(std::move(points), SequenceLayout(n, starts), std::move(graph), vocabulary.embedding1);
+  return EmbeddingExtension(std::move(points), SequenceLayout(n, starts), std::move(graph), embedding1);
 }
 
 std::vector<PrimitiveAssignment> classify_segments(const EmbeddingExtension& extension, const std::vector<int>& primitive_of,

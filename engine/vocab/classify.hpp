@@ -24,11 +24,12 @@ struct PrimitiveAssignment {
   PlacedPoint placement;
 };
 
-/// The extension of a derived vocabulary's primitive embedding: its neighbourhood graph
-/// rebuilt from `segments` with the options it was derived with (the first pass of
-/// `options`). Throws std::invalid_argument when the vocabulary does not match the segments,
-/// or its first pass used the phase-space metric (a new segment has no velocity there).
-EmbeddingExtension primitive_extension(const SegmentSet& segments, const Vocabulary& vocabulary,
+/// The extension of a derived vocabulary's primitive embedding (`embedding1`): its
+/// neighbourhood graph rebuilt from `segments` with the options it was derived with (the
+/// first pass of `options`). Throws std::invalid_argument when the embedding does not match
+/// the segments, or the first pass used the phase-space metric (a new segment has no
+/// velocity there) or PCA.
+EmbeddingExtension primitive_extension(const SegmentSet& segments, const Eigen::MatrixXd& embedding1,
                                        const VocabularyOptions& options);
 
 /// Assigns every row of `segments` (one new take, in temporal order). `primitive_of`: the

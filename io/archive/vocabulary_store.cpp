@@ -172,25 +172,39 @@ StageStamp read_vocabulary_stamp(const ArchiveReader& archive, const std::string
   return stamp;
 }
 
-StoredVocabulary read_vocabulary(const ArchiveReader& archive, const std::string& session) {
+StoredPrimitiveEmbedding read_primitive_embedding(const ArchiveReader& archive, const std::string& session) {
   const std::string root = layout::vocab_path(session);
   if (!has_vocabulary(archive, session)) throw ArchiveError(archive.path() + ": no vocabulary for session '" + session + "' (run derive)");
-  StoredVocabulary out;
+  StoredPrimitiveEmbedding out;
   out.stamp = read_vocabulary_stamp(archive, session);
   out.normalized_frames = static_cast<int>(archive.read_attribute<std::int64_t>(root, "normalized_frames"));
   out.dof_names = archive.read_strings(root + "/dof_names");
-  Vocabulary& v = out.vocabulary;
   out.origin.stream_of = to_int(archive.read_array<std::int32_t>(root + "/segment_stream").values);
   const std::vector<std::int64_t> ranges = archive.read_array<std::int64_t>(root + "/segment_range").values;
   for (std::size_t i = 0; i + 1 < ranges.size(); i += 2) {
     out.origin.start.push_back(ranges[i]);
     out.origin.end.push_back(ranges[i + 1]);
   }
-  v.embedding1 = read_matrix<double>(archive, root + "/embedding1");
+  out.embedding = read_matrix<double>(archive, root + "/embedding1");
+  out.primitive_of = to_int(archive.read_array<std::int32_t>(root + "/primitive_of").values);
+  out.primitive_count = static_cast<int>(archive.read_attribute<std::int64_t>(root, "primitive_count"));
+  return out;
+}
+
+StoredVocabulary read_vocabulary(const ArchiveReader& archive, const std::string& session) {
+  const std::string root = layout::vocab_path(session);
+  StoredPrimitiveEmbedding first = read_primitive_embedding(archive, session);
+  StoredVocabulary out;
+  out.stamp = std::move(first.stamp);
+  out.normalized_frames = first.normalized_frames;
+  out.dof_names = std::move(first.dof_names);
+  out.origin = std::move(first.origin);
+  Vocabulary& v = out.vocabulary;
+  v.embedding1 = std::move(first.embedding);
+  v.primitive_of = std::move(first.primitive_of);
+  v.primitive_count = first.primitive_count;
   v.embedding2 = read_matrix<double>(archive, root + "/embedding2");
-  v.primitive_of = to_int(archive.read_array<std::int32_t>(root + "/primitive_of").values);
   v.behavior_of = to_int(archive.read_array<std::int32_t>(root + "/behavior_of").values);
-  v.primitive_count = static_cast<int>(archive.read_attribute<std::int64_t>(root, "primitive_count"));
   v.behavior_count = static_cast<int>(archive.read_attribute<std::int64_t>(root, "behavior_count"));
   v.transition_counts = read_matrix<std::int32_t>(archive, root + "/transition_counts").cast<int>();
   v.transitions = read_matrix<double>(archive, root + "/transitions");

@@ -39,6 +39,20 @@ void write_vocabulary(ArchiveWriter& archive, const std::string& session, const 
 bool has_vocabulary(const ArchiveReader& archive, const std::string& session);
 StageStamp read_vocabulary_stamp(const ArchiveReader& archive, const std::string& session);
 
+/// The first pass of a stored vocabulary only (session or _global): where its segments came
+/// from, their primitive embedding and labels, with the DOFs and stamp. No exemplar vectors
+/// are read, so this works for the global vocabulary too (its segments span sessions).
+struct StoredPrimitiveEmbedding {
+  SegmentOrigin origin;
+  Eigen::MatrixXd embedding;
+  std::vector<int> primitive_of;
+  int primitive_count = 0;
+  std::vector<std::string> dof_names;
+  int normalized_frames = 0;
+  StageStamp stamp;
+};
+StoredPrimitiveEmbedding read_primitive_embedding(const ArchiveReader& archive, const std::string& session);
+
 /// Reads a stored vocabulary: embeddings, labels, primitives (exemplars with their
 /// coordinates, vectors and durations, sample points, weights and durations), behaviors,
 /// transitions and validity. The exemplar vectors come from the streams' normalized

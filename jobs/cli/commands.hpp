@@ -18,5 +18,6 @@ void add_generate_command(CLI::App& app, GlobalOptions& globals, Action& action)
 void add_evaluate_segments_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_report_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_run_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_classify_command(CLI::App& app, GlobalOptions& globals, Action& action);
 
 }  // namespace mv::cli

@@ -42,7 +42,7 @@ TEST(ClassifyQuality, HeldOutSegmentsGetThePrimitiveOfTheirKind) {
   vo.sampling.samples = 10;
   const Vocabulary v = derive_vocabulary(train.set, vo);
   const std::vector<int> kind = majority_kind(train.primitive, v.primitive_of, v.primitive_count);
-  const EmbeddingExtension extension = primitive_extension(train.set, v, vo);
+  const EmbeddingExtension extension = primitive_extension(train.set, v.embedding1, vo);
 
   int correct = 0, total = 0, exemplar_correct = 0;
   double confidence_right = 0, confidence_wrong = 0;
@@ -83,7 +83,7 @@ TEST(ClassifyQuality, TrainingSegmentsGetTheirOwnPrimitive) {
   VocabularyOptions vo;
   vo.sampling.samples = 10;
   const Vocabulary v = derive_vocabulary(train.set, vo);
-  const EmbeddingExtension extension = primitive_extension(train.set, v, vo);
+  const EmbeddingExtension extension = primitive_extension(train.set, v.embedding1, vo);
   // The first take again, as a new take: every segment lands on itself.
   const Eigen::Index m = train.segmentation.streams[0].normalized.rows();
   const std::vector<PrimitiveAssignment> assigned = classify_segments(
