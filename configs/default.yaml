@@ -87,6 +87,7 @@ derive:
 
 # one vocabulary across all sessions of an archive (derive --global)
 global:
+  enabled: false  # run: derive the global vocabulary after every session (derive --global does it on demand)
   method: "auto"  # auto (exact, blockwise or landmark by the number of segments), exact, blockwise or landmark
   exact_max_points: 20000  # auto: exact (N x N in memory) up to this many segments
   blockwise_max_points: 60000  # auto: blockwise (N x N on disk) up to this many, landmark above

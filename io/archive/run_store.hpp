@@ -14,7 +14,8 @@ namespace mv::io {
 /// One stage of one session in a run.
 struct RunStage {
   std::string stage;
-  /// "done", "skipped" (up to date), "failed", "stopped" (run interrupted) or "not run".
+  /// "done", "skipped" (up to date), "failed", "stopped" (run interrupted), "not run", or
+  /// "n/a" (the stage does not apply: the global vocabulary's pseudo-session).
   std::string status;
   double seconds = 0.0;
   std::string message;

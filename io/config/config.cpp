@@ -231,6 +231,7 @@ std::string stage_parameters_yaml(const Config& config, const std::string& stage
   else if (stage == "derive") writer.section("derive", "", [&](WriteVisitor& s) { schema::visit(s, copy.derive); });
   else if (stage == "synth") writer.section("synth", "", [&](WriteVisitor& s) { schema::visit(s, copy.synth); });
   else if (stage == "global") {
+    copy.global.enabled = false;  // whether `run` derives it, not how: not in the stamp
     writer.section("derive", "", [&](WriteVisitor& s) { schema::visit(s, copy.derive); });
     writer.section("global", "", [&](WriteVisitor& s) { schema::visit(s, copy.global); });
   }

@@ -52,6 +52,9 @@ struct SynthConfig {
 
 /// The global vocabulary over every session of an archive (`derive --global`).
 struct GlobalConfig {
+  /// `run`: derive the global vocabulary once every session is through. Not a parameter of
+  /// the vocabulary (it is left out of the stage stamp).
+  bool enabled = false;
   /// auto (by size: exact, then blockwise, then landmark), exact, blockwise or landmark.
   GeodesicMethod method = GeodesicMethod::automatic;
   /// auto: exact for N <= exact_max_points segments (N x N floats in memory).

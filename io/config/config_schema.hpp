@@ -123,6 +123,7 @@ void visit(V& v, IngestConfig& c) {
 
 template <class V>
 void visit(V& v, GlobalConfig& c) {
+  v.field("enabled", c.enabled, "run: derive the global vocabulary after every session (derive --global does it on demand)");
   v.choice("method", c.method,
            Choices<GeodesicMethod>{{"auto", GeodesicMethod::automatic}, {"exact", GeodesicMethod::exact},
                                    {"blockwise", GeodesicMethod::blockwise}, {"landmark", GeodesicMethod::landmark}},

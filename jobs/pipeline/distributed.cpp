@@ -9,6 +9,7 @@
 #include "io/archive/archive_layout.hpp"
 #include "io/motion/motion_file.hpp"
 #include "jobs/ingest/session_grouping.hpp"
+#include "jobs/pipeline/global_step.hpp"
 #include "jobs/pipeline/partition.hpp"
 
 #if defined(MV_WITH_MPI)
@@ -59,7 +60,7 @@ std::string part_path(const io::Config& config, int rank, int ranks) {
 /// Copies each session's groups from the parts into the run archive, in input order, and
 /// records the merged run.
 io::RunRecord merge_parts(const io::Config& config, const PipelineOptions& options, const std::vector<int>& rank_of,
-                          int ranks, const io::RunRecord& own) {
+                          int ranks, const io::RunRecord& own, bool stopped) {
   io::ArchiveWriter archive(run_archive_path(config), options.tool_version);
   std::vector<io::RunRecord> parts;
   std::vector<std::unique_ptr<io::ArchiveReader>> readers;
@@ -93,6 +94,10 @@ io::RunRecord merge_parts(const io::Config& config, const PipelineOptions& optio
     merged.wall_s = std::max(merged.wall_s, part.wall_s);
     if (part.status != "complete") merged.status = part.status;
   }
+  if (config.global.enabled) {
+    archive.commit();  // the sessions first: a failed global derivation keeps them
+    merged.sessions.push_back(global_step(archive, config, options.force, stopped));
+  }
   io::write_run_record(archive, merged);
   archive.commit();
   return merged;
@@ -121,6 +126,7 @@ PipelineResult run_pipeline_distributed(const io::Config& config, const Pipeline
     if (own.take_session[i]) own_frames += frames[i];
   }
   own.report = nullptr;
+  own.global = false;
   spdlog::info("rank {}/{}: {} of {} sessions, {} frames", mpi.rank, mpi.size,
                std::count(rank_of.begin(), rank_of.end(), mpi.rank), rank_of.size(), own_frames);
 
@@ -142,7 +148,7 @@ PipelineResult run_pipeline_distributed(const io::Config& config, const Pipeline
   result.stopped = total[2] > 0;
   result.archive_path = run_archive_path(config);
   if (is_root) {
-    result.record = merge_parts(config, options, rank_of, mpi.size, result.record);
+    result.record = merge_parts(config, options, rank_of, mpi.size, result.record, result.stopped);
     if (options.report && !result.stopped) result.report_error = options.report(result.archive_path, config.output);
   }
   MPI_Barrier(MPI_COMM_WORLD);

@@ -13,7 +13,9 @@
 #include <set>
 
 #include "io/archive/sha256.hpp"
+#include "jobs/pipeline/global_step.hpp"
 #include "jobs/pipeline/session_steps.hpp"
+#include "jobs/stages/global_derive_stage.hpp"
 
 namespace mv::jobs {
 
@@ -189,6 +191,14 @@ PipelineResult run_pipeline(const io::Config& config, const PipelineOptions& opt
     if (work.run.session.empty()) work.run.session = fs::path(work.inputs.files.front()).stem().string();
     record.sessions.push_back(work.run);
   }
+  if (config.global.enabled && options.global) {
+    io::RunSession global = archive.with(
+        [&](io::ArchiveWriter& w) { return global_step(w, config, options.force, result.stopped || stop()); });
+    const io::RunStage& derived = global.stages[2];
+    if (derived.status == "failed") ++result.sessions_failed;
+    result.stopped = result.stopped || derived.status == "stopped";
+    record.sessions.push_back(std::move(global));
+  }
   record.finished = utc_now("%Y-%m-%dT%H:%M:%SZ");
   record.status = result.stopped ? "stopped"
                   : (result.inputs_rejected > 0 || result.sessions_failed > 0) ? "complete with rejected inputs"
@@ -223,14 +233,17 @@ std::string session_table(const io::RunRecord& record) {
       else if (stage.status == "stopped" && status == "ok") status = "stopped before " + stage.stage;
       else if (stage.status == "not run" && status == "ok") status = stage.message.empty() ? "not run" : stage.message;
     }
-    if (status == "ok" && !s.stages.empty() && !s.stages.front().message.empty()) status = s.stages.front().message;
+    for (const io::RunStage& stage : s.stages) {  // e.g. a duplicate input, the global method
+      if (status == "ok" && !stage.message.empty()) status = stage.message;
+    }
     table += fmt::format("{:<24} {:>10} {:>9} {:>11} {:>10} {:>9.2f}  {}\n", s.session, s.frames, s.segments, s.primitives,
                          s.behaviors, t, status);
+    seconds += t;
+    if (s.session == kGlobalVocabulary) continue;  // its segments are the sessions' again
     frames += s.frames;
     segments += s.segments;
     primitives += s.primitives;
     behaviors += s.behaviors;
-    seconds += t;
   }
   table += fmt::format("{:<24} {:>10} {:>9} {:>11} {:>10} {:>9.2f}  {} (wall {:.2f} s)\n", "total", frames, segments,
                        primitives, behaviors, seconds, record.status, record.wall_s);

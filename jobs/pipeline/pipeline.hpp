@@ -38,6 +38,9 @@ struct PipelineOptions {
   std::string archive_path;
   /// Which of the config's sessions (in input order) this process takes; empty: all.
   std::vector<bool> take_session;
+  /// Derive the global vocabulary at the end when config.global.enabled (a distributed
+  /// run's ranks do not: the root derives it after merging their parts).
+  bool global = true;
   /// The last stage: given the committed archive's path and the output directory.
   /// Returns an error message, empty on success. Null: no report.
   std::function<std::string(const std::string& archive, const std::string& output)> report;

@@ -329,14 +329,48 @@ TEST(Run, PerDirectoryGroupingMakesOneSessionOfSeveralStreams) {
 
 // Runs only as the ctest `run_mpi_two_ranks` (tests/CMakeLists.txt), which sets
 // MV_MPIEXEC when the build has MPI: a 2-rank run on localhost equals the 1-process run.
+TEST(Run, GlobalVocabularyAfterTheSessionsWithItsOwnProvenanceEntry) {
+  const fs::path out = fresh_dir("global");
+  std::vector<std::string> args = small_job(out, {"--set", "global.enabled=true"});
+  // Two takes of one skeleton convention: both in the global vocabulary.
+  args[6] = (kSample / "14_07.bvh").string();
+  const test::RunResult first = test::run(args);
+  ASSERT_EQ(first.code, 0) << first.err;
+  const test::RunResult again = test::run(args);
+  ASSERT_EQ(again.code, 0) << again.err;
+  io::ArchiveReader archive((out / "archive.h5").string());
+  ASSERT_TRUE(archive.exists("/vocab/_global/primitive_of"));
+  const auto runs = io::read_run_records(archive);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(stage_status(runs[0], "_global", "derive"), "done");
+  EXPECT_EQ(stage_status(runs[1], "_global", "derive"), "skipped");
+  const io::RunSession& global = runs[0].sessions.back();
+  ASSERT_EQ(global.session, "_global");
+  ASSERT_EQ(global.stages.size(), 4u);
+  EXPECT_EQ(global.stages[2].message, "method exact / exact");
+  EXPECT_EQ(stage_status(runs[0], "_global", "ingest"), "n/a");
+  EXPECT_EQ(global.segments, runs[0].sessions[0].segments + runs[0].sessions[1].segments);
+  EXPECT_EQ(global.primitives, static_cast<int>(archive.read_attribute<std::int64_t>("/vocab/_global", "primitive_count")));
+  EXPECT_EQ(archive.read_strings("/vocab/_global/session_names"), archive.session_names());
+
+  // Another skeleton convention cannot join: the global vocabulary says which was left out.
+  const fs::path mixed = fresh_dir("global-mixed");
+  ASSERT_EQ(test::run(small_job(mixed, {"--set", "global.enabled=true"})).code, 0);
+  const auto mixed_runs = io::read_run_records(io::ArchiveReader((mixed / "archive.h5").string()));
+  EXPECT_EQ(stage_status(mixed_runs[0], "_global", "derive"), "done");
+  EXPECT_NE(mixed_runs[0].sessions.back().stages[2].message.find("left out cmu-13_26"), std::string::npos)
+      << mixed_runs[0].sessions.back().stages[2].message;
+}
+
 TEST(RunMpi, TwoRanksGiveTheSingleProcessResults) {
   const char* mpiexec = std::getenv("MV_MPIEXEC");
   if (mpiexec == nullptr) GTEST_SKIP() << "not built with MV_WITH_MPI (or not run through ctest's run_mpi_two_ranks)";
+  // With the global vocabulary: the root derives it after merging the ranks' parts.
   const fs::path single = fresh_dir("mpi-single");
-  ASSERT_EQ(test::run(small_job(single)).code, 0);
+  ASSERT_EQ(test::run(small_job(single, {"--set", "global.enabled=true"})).code, 0);
   const fs::path out = fresh_dir("mpi-two");
   std::string command = std::string(mpiexec) + " --allow-run-as-root --oversubscribe -np 2 " + MV_BINARY;
-  for (const std::string& arg : small_job(out, {"--threads", "1"})) command += " '" + arg + "'";
+  for (const std::string& arg : small_job(out, {"--threads", "1", "--set", "global.enabled=true"})) command += " '" + arg + "'";
   command += " > '" + (out.parent_path() / "mpi.log").string() + "' 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << test::file_bytes(out.parent_path() / "mpi.log");
   EXPECT_EQ(vocabulary_datasets(out / "archive.h5"), vocabulary_datasets(single / "archive.h5"));
@@ -346,7 +380,8 @@ TEST(RunMpi, TwoRanksGiveTheSingleProcessResults) {
   const auto runs = io::read_run_records(archive);
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_EQ(runs[0].ranks, 2);
-  EXPECT_EQ(runs[0].sessions.size(), 2u);
+  ASSERT_EQ(runs[0].sessions.size(), 3u);
+  EXPECT_EQ(stage_status(runs[0], "_global", "derive"), "done");
   // Each rank wrote its own part.
   EXPECT_TRUE(fs::exists(out / "parts" / "rank-0-of-2.h5"));
   EXPECT_TRUE(fs::exists(out / "parts" / "rank-1-of-2.h5"));
