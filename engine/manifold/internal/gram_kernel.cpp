@@ -9,7 +9,7 @@ namespace mv::internal {
 
 namespace {
 
-// Depth chunk: a 4-row strip of A (8 KB) stays in L1 while the B strips stream from L2.
+// Depth chunk: a strip of 4–6 rows of A (8–12 KB) stays in L1 while the B strips stream from L2.
 constexpr Eigen::Index kDepthChunk = 512;
 
 // Each kernel accumulates an R×C block of dot products over one depth chunk [k0, k1) and
@@ -22,12 +22,12 @@ constexpr Eigen::Index kDepthChunk = 512;
                        _mm512_mask_shuffle_f32x4(x, kAll, x, y, 0xDD));
 }
 
-/// Lane sums of the 16 accumulators acc[r][c] (r, c < 4), added to g[r·ldg + c]. A shuffle
-/// tree (15 vector adds) instead of 16 separate horizontal sums: per depth chunk, those cost
+/// Lane sums of the 16 accumulators acc[r][c] (r, c < 4), added to g[r·ldg + c] for r < rows.
+/// A shuffle tree (15 vector adds) instead of 16 separate horizontal sums: per depth chunk, those cost
 /// a third as many instructions as the FMAs themselves. The shuffles are the masked forms
 /// with a full mask and a defined source: GCC 12's unmasked ones read an uninitialised
 /// vector and trip -Wuninitialized.
-[[gnu::target("avx512f")]] void add_lane_sums(const __m512 (&acc)[4][4], float* g, Eigen::Index ldg) {
+[[gnu::target("avx512f")]] void add_lane_sums(const __m512 (&acc)[4][4], float* g, Eigen::Index ldg, int rows) {
   constexpr __mmask16 kAll = 0xFFFF;
   // Level 1, 16 → 8: within each 128-bit lane, positions 0 and 2 hold partial sums of the
   // first vector, 1 and 3 of the second.
@@ -50,15 +50,17 @@ constexpr Eigen::Index kDepthChunk = 512;
   // 128-bit lane r now holds row r's four column sums.
   alignas(64) float lane[16];
   _mm512_store_ps(lane, sums);
-  for (int r = 0; r < 4; ++r) {
+  for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < 4; ++c) g[r * ldg + c] += lane[4 * r + c];
   }
 }
 
+/// Six rows of A against four of B: 24 accumulators, 10 loads per 24 FMAs (a 4 × 4 block
+/// needs 8 per 16), which the L2-streamed B rows favour.
 [[gnu::target("avx512f")]] void block_avx512(const float* a, const float* b, Eigen::Index stride,
                                               Eigen::Index k0, Eigen::Index k1, float* g,
                                               Eigen::Index ldg) {
-  constexpr int R = 4, C = 4;
+  constexpr int R = 6, C = 4;
   __m512 acc[R][C];
   for (int r = 0; r < R; ++r)
     for (int c = 0; c < C; ++c) acc[r][c] = _mm512_setzero_ps();
@@ -70,7 +72,18 @@ constexpr Eigen::Index kDepthChunk = 512;
       for (int r = 0; r < R; ++r) acc[r][c] = _mm512_fmadd_ps(av[r], bv, acc[r][c]);
     }
   }
-  add_lane_sums(acc, g, ldg);
+  // Rows 0–3, then rows 4–5 with two zero rows, through the 16-way tree.
+  const __m512 zero = _mm512_setzero_ps();
+  const __m512 first[4][4] = {{acc[0][0], acc[0][1], acc[0][2], acc[0][3]},
+                              {acc[1][0], acc[1][1], acc[1][2], acc[1][3]},
+                              {acc[2][0], acc[2][1], acc[2][2], acc[2][3]},
+                              {acc[3][0], acc[3][1], acc[3][2], acc[3][3]}};
+  const __m512 rest[4][4] = {{acc[4][0], acc[4][1], acc[4][2], acc[4][3]},
+                             {acc[5][0], acc[5][1], acc[5][2], acc[5][3]},
+                             {zero, zero, zero, zero},
+                             {zero, zero, zero, zero}};
+  add_lane_sums(first, g, ldg, 4);
+  add_lane_sums(rest, g + 4 * ldg, ldg, 2);
 }
 
 [[gnu::target("avx2,fma")]] float hsum256(__m256 v) {
@@ -162,7 +175,7 @@ void gram_tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index
   // Depth rounded up to the vector width: the padding is zero.
   const Eigen::Index padded = (depth + 15) / 16 * 16;
   switch (pick_kernel()) {
-    case Kernel::avx512: return tile<4, 4>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx512);
+    case Kernel::avx512: return tile<6, 4>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx512);
     case Kernel::avx2: return tile<4, 3>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx2);
     case Kernel::sse2: return tile<4, 3>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_sse2);
   }
