@@ -24,6 +24,10 @@ void check_name(const std::string& kind, const std::string& name) {
     throw std::invalid_argument(kind + " id '" + name + "' is not usable: expected a non-empty " +
                                 "name without '/' that is not '.' or '..'");
   }
+  // /vocab/_global is the vocabulary across all sessions.
+  if (kind == "session" && name == "_global") {
+    throw std::invalid_argument("session id '_global' is not usable: /vocab/_global holds the global vocabulary");
+  }
 }
 
 // A programmer error in the caller, caught before anything is written.

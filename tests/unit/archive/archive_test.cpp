@@ -483,6 +483,7 @@ TEST(Archive, RefusesClashesAndUnusableNames) {
   EXPECT_THROW(writer.replace_stream("s", "missing", designed_motion(), source_for("t")), ArchiveError);
   EXPECT_THROW(writer.create_session("a/b"), std::invalid_argument);
   EXPECT_THROW(writer.create_session(""), std::invalid_argument);
+  EXPECT_THROW(writer.create_session("_global"), std::invalid_argument);  // /vocab/_global is taken
   EXPECT_THROW(writer.add_stream("s", "..", designed_motion(), source_for("t")), std::invalid_argument);
   Motion wrong = designed_motion();
   wrong.frames.conservativeResize(wrong.frames.rows(), 5);
