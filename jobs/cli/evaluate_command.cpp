@@ -16,7 +16,7 @@ void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action)
     std::string labels;
     std::vector<std::string> sessions;
     bool json = false;
-    bool baselines = false;
+    jobs::EvaluateOptions evaluate;
     ConfigOptions config;
   };
   auto o = std::make_shared<Options>();
@@ -26,7 +26,10 @@ void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action)
       ->required();
   command->add_option("--session", o->sessions, "Only these sessions (default: every session the labels cover)");
   command->add_flag("--json", o->json, "Print JSON");
-  command->add_flag("--baselines", o->baselines, "Also score spatial Isomap and PCA with the same clustering");
+  command->add_flag("--baselines", o->evaluate.baselines, "Also score spatial Isomap and PCA with the same clustering");
+  command->add_flag("--sensitivity", o->evaluate.sensitivity,
+                    "Also derive again with each derive parameter one step either side of the value used "
+                    "(k +-1, c_ctn and c_atn x/÷ 2, separations x/÷ 1.5): scores and stability (ARI against the stored labels)");
   add_config_options(*command, o->config);
   add_threads_option(*command, globals);
   command->callback([o, &action] {
@@ -39,7 +42,7 @@ void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action)
       for (const std::string& session : jobs::select_sessions(archive, o->sessions)) {
         if (o->sessions.empty() && !io::has_vocabulary(archive, session)) continue;
         try {
-          const jobs::SessionEvaluation e = jobs::evaluate_session(archive, session, labels, config, o->baselines);
+          const jobs::SessionEvaluation e = jobs::evaluate_session(archive, session, labels, config, o->evaluate);
           all.push_back(jobs::to_json(e));
           if (o->json) continue;
           fmt::print("{}\n  {:<8} {:>10} {:>8} {:>7} {:>10} {:>8} {:>7} {:>7}\n", session, "method", "primitives", "purity",
@@ -49,6 +52,19 @@ void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action)
                        fmt::format("{} ({})", s.primitives.cluster_count, s.primitives.singleton_clusters), s.primitives.purity,
                        s.primitives.chance_purity, s.behaviors.cluster_count, s.behaviors.normalized_mutual_information,
                        s.behaviors.adjusted_rand_index, s.behaviors.purity);
+          }
+          if (!e.sensitivity.empty()) {
+            fmt::print("  sensitivity (one step either side of the parameters it was derived with)\n  {:<48} {:>8} {:>10} {:>8} "
+                       "{:>10} {:>7} {:>7} {:>10} {:>10}\n",
+                       "parameter", "value", "primitives", "purity", "behaviors", "NMI", "ARI", "stable P", "stable B");
+            for (const jobs::SensitivityScore& s : e.sensitivity) {
+              fmt::print("  {:<48} {:>8} {:>10} {:>8.3f} {:>10} {:>7.3f} {:>7.3f} {:>10.3f} {:>10.3f}\n", s.parameter,
+                         fmt::format("{:g}", s.value),
+                         fmt::format("{} ({})", s.score.primitives.cluster_count, s.score.primitives.singleton_clusters),
+                         s.score.primitives.purity, s.score.behaviors.cluster_count,
+                         s.score.behaviors.normalized_mutual_information, s.score.behaviors.adjusted_rand_index,
+                         s.primitive_stability, s.behavior_stability);
+            }
           }
         } catch (const std::invalid_argument& e) {
           if (!o->sessions.empty()) {

@@ -1,6 +1,7 @@
 #include "jobs/stages/evaluate_vocabulary.hpp"
 
 #include <map>
+#include <stdexcept>
 
 #include "engine/eval/frame_labels.hpp"
 #include "io/archive/vocabulary_store.hpp"
@@ -67,16 +68,84 @@ VocabularyScore score(const std::string& method, const Vocabulary& v, const io::
   return s;
 }
 
+/// One derive parameter, by key path, and how to reach it in the options.
+struct Knob {
+  const char* key;
+  double (*get)(const VocabularyOptions&);
+  void (*set)(VocabularyOptions&, double);
+  bool integer;  // steps of ±1, else × and ÷ `factor`
+  double factor;
+};
+
+const std::vector<Knob>& knobs() {
+  static const std::vector<Knob> all = {
+      {"derive.primitive_embedding.k", [](const VocabularyOptions& o) { return double(o.primitive_embedding.k); },
+       [](VocabularyOptions& o, double v) { o.primitive_embedding.k = static_cast<int>(v); }, true, 1.0},
+      {"derive.primitive_embedding.c_ctn", [](const VocabularyOptions& o) { return o.primitive_embedding.c_ctn; },
+       [](VocabularyOptions& o, double v) { o.primitive_embedding.c_ctn = v; }, false, 2.0},
+      {"derive.primitive_clustering.relative_separation",
+       [](const VocabularyOptions& o) { return o.primitive_clustering.relative_separation; },
+       [](VocabularyOptions& o, double v) { o.primitive_clustering.relative_separation = v; }, false, 1.5},
+      {"derive.behavior_embedding.k", [](const VocabularyOptions& o) { return double(o.behavior_embedding.k); },
+       [](VocabularyOptions& o, double v) { o.behavior_embedding.k = static_cast<int>(v); }, true, 1.0},
+      {"derive.behavior_embedding.c_ctn", [](const VocabularyOptions& o) { return o.behavior_embedding.c_ctn; },
+       [](VocabularyOptions& o, double v) { o.behavior_embedding.c_ctn = v; }, false, 2.0},
+      {"derive.behavior_embedding.c_atn", [](const VocabularyOptions& o) { return o.behavior_embedding.c_atn; },
+       [](VocabularyOptions& o, double v) { o.behavior_embedding.c_atn = v; }, false, 2.0},
+      {"derive.behavior_clustering.relative_separation",
+       [](const VocabularyOptions& o) { return o.behavior_clustering.relative_separation; },
+       [](VocabularyOptions& o, double v) { o.behavior_clustering.relative_separation = v; }, false, 1.5},
+  };
+  return all;
+}
+
+/// ARI of two labelings of the same segments.
+double stability(const std::vector<int>& a, const std::vector<int>& b) {
+  return compare_clusterings(a, b).adjusted_rand_index;
+}
+
+std::vector<SensitivityScore> sensitivity(const io::StoredVocabulary& stored, const DeriveInput& input, const Truth& truth,
+                                          const std::string& session) {
+  // The parameters the vocabulary was derived with, not the command's config.
+  const VocabularyOptions base = io::parse_config(stored.stamp.params, "/vocab/" + session + " parameters").derive;
+  std::vector<SensitivityScore> out;
+  for (const Knob& knob : knobs()) {
+    const double value = knob.get(base);
+    for (const double stepped : knob.integer ? std::vector<double>{value - 1, value + 1}
+                                             : std::vector<double>{value / knob.factor, value * knob.factor}) {
+      VocabularyOptions options = base;
+      knob.set(options, stepped);
+      options.sampling.samples = 1;  // samples do not enter the scores
+      if (!options.Validate().empty()) continue;  // e.g. k = 0
+      SensitivityScore s;
+      s.parameter = knob.key;
+      s.value = stepped;
+      s.base_value = value;
+      try {
+        const Vocabulary v = derive_vocabulary(input.segments, options);
+        s.score = score("st", v, input.origin, truth);
+        s.primitive_stability = stability(stored.vocabulary.primitive_of, v.primitive_of);
+        s.behavior_stability = stability(stored.vocabulary.behavior_of, v.behavior_of);
+      } catch (const std::runtime_error&) {
+        continue;  // an embedding that fails at this setting: no result to compare
+      }
+      out.push_back(std::move(s));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::string& session,
-                                   const io::LabelsFile& labels, const io::Config& config, bool baselines) {
+                                   const io::LabelsFile& labels, const io::Config& config, const EvaluateOptions& evaluate) {
   const io::StoredVocabulary stored = io::read_vocabulary(archive, session);
   const Truth truth = truth_for(archive, session, labels, stored.origin);
   SessionEvaluation out;
   out.session = session;
   out.scores.push_back(score("st", stored.vocabulary, stored.origin, truth));
-  if (baselines) {
+  if (evaluate.sensitivity) out.sensitivity = sensitivity(stored, derive_input(archive, session), truth, session);
+  if (evaluate.baselines) {
     const DeriveInput input = derive_input(archive, session);
     for (EmbeddingMode mode : {EmbeddingMode::spatial, EmbeddingMode::pca}) {
       VocabularyOptions options = config.derive;
@@ -103,6 +172,18 @@ nlohmann::json to_json(const SessionEvaluation& e) {
   nlohmann::json j{{"session", e.session}, {"scores", nlohmann::json::array()}};
   for (const VocabularyScore& s : e.scores) {
     j["scores"].push_back({{"method", s.method}, {"primitives", agreement(s.primitives)}, {"behaviors", agreement(s.behaviors)}});
+  }
+  if (!e.sensitivity.empty()) {
+    j["sensitivity"] = nlohmann::json::array();
+    for (const SensitivityScore& s : e.sensitivity) {
+      j["sensitivity"].push_back({{"parameter", s.parameter},
+                                  {"value", s.value},
+                                  {"derived_with", s.base_value},
+                                  {"primitives", agreement(s.score.primitives)},
+                                  {"behaviors", agreement(s.score.behaviors)},
+                                  {"primitive_stability_ari", s.primitive_stability},
+                                  {"behavior_stability_ari", s.behavior_stability}});
+    }
   }
   return j;
 }

@@ -23,16 +23,38 @@ struct VocabularyScore {
   ClusteringAgreement behaviors;   // frame level, vs behavior (or action) labels
 };
 
+/// The vocabulary derived again with one parameter a step away from the value it was
+/// derived with (read from its stamp): how far the result moves.
+struct SensitivityScore {
+  std::string parameter;  // config key path, e.g. "derive.primitive_embedding.k"
+  double value = 0.0;     // the stepped value (the derived-with value is in `base_value`)
+  double base_value = 0.0;
+  VocabularyScore score;
+  /// ARI of the segments' primitive and behavior labels against the stored vocabulary's:
+  /// stability, which needs no labels.
+  double primitive_stability = 0.0;
+  double behavior_stability = 0.0;
+};
+
 struct SessionEvaluation {
   std::string session;
   std::vector<VocabularyScore> scores;
+  std::vector<SensitivityScore> sensitivity;
 };
 
-/// Scores the stored vocabulary of `session`; with `baselines`, also the same derivation
-/// with spatial Isomap and with PCA in place of ST-Isomap (both passes), same clustering.
-/// Throws std::invalid_argument when no labels cover the session.
+struct EvaluateOptions {
+  /// Also the same derivation with spatial Isomap and with PCA in place of ST-Isomap (both
+  /// passes), same clustering.
+  bool baselines = false;
+  /// Also each derive parameter one step either side of its stored value (k ± 1; c_ctn,
+  /// c_atn × or ÷ 2; relative separations × or ÷ 1.5), both passes.
+  bool sensitivity = false;
+};
+
+/// Scores the stored vocabulary of `session` (and what `options` asks for). Throws
+/// std::invalid_argument when no labels cover the session.
 SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::string& session,
-                                   const io::LabelsFile& labels, const io::Config& config, bool baselines);
+                                   const io::LabelsFile& labels, const io::Config& config, const EvaluateOptions& options);
 
 nlohmann::json to_json(const SessionEvaluation& evaluation);
 

@@ -1,0 +1,74 @@
+// evaluate's sensitivity on real labelled capture (CMU 86_01): every derive parameter one
+// step either side of the value the vocabulary was derived with (read from its stamp), with
+// scores and stability. A behavior-pass parameter cannot move the primitives; a step that
+// leaves the labels as they are gives the stored vocabulary's scores.
+
+#include <gtest/gtest.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <set>
+
+#include "io/archive/archive.hpp"
+#include "jobs/ingest/ingest.hpp"
+#include "jobs/stages/derive_stage.hpp"
+#include "jobs/stages/evaluate_vocabulary.hpp"
+#include "jobs/stages/segment_stage.hpp"
+
+namespace mv {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(EvaluateSensitivity, EachDeriveParameterOneStepEitherSide) {
+  spdlog::set_level(spdlog::level::warn);
+  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "evaluate_sensitivity";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "a.h5").string();
+  io::Config config;
+  config.derive.sampling.samples = 5;
+  config.derive.primitive_embedding.k = 9;  // not the default: the stamp must be what is read
+  {
+    io::ArchiveWriter writer(path, "motionvocab test");
+    jobs::IngestOptions ingest;
+    ingest.inputs = {std::string(MV_SAMPLE_DATA_DIR) + "/86_01.amc"};
+    ingest.asf_path = std::string(MV_SAMPLE_DATA_DIR) + "/86.asf";
+    ingest.tool_version = "motionvocab test";
+    jobs::run_ingest(ingest, writer);
+    jobs::run_segment_stage(writer, config, {}, false);
+    jobs::run_derive_stage(writer, config, {}, false);
+  }
+  const io::ArchiveReader archive(path);
+  const io::LabelsFile labels = io::read_labels_csv(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv");
+  // The command's config says k = 8; the vocabulary was derived with 9.
+  const jobs::SessionEvaluation e = jobs::evaluate_session(archive, "86_01", labels, io::Config{}, {.sensitivity = true});
+  ASSERT_EQ(e.sensitivity.size(), 14u);
+  const jobs::VocabularyScore& stored = e.scores.front();
+  std::set<std::string> parameters;
+  for (const jobs::SensitivityScore& s : e.sensitivity) {
+    SCOPED_TRACE(s.parameter + " = " + std::to_string(s.value));
+    parameters.insert(s.parameter);
+    EXPECT_NE(s.value, s.base_value);
+    if (s.parameter == "derive.primitive_embedding.k") {
+      EXPECT_EQ(s.base_value, 9.0);
+      EXPECT_TRUE(s.value == 8.0 || s.value == 10.0);
+    }
+    if (s.parameter.rfind("derive.behavior_", 0) == 0) {
+      EXPECT_EQ(s.primitive_stability, 1.0);
+      EXPECT_EQ(s.score.primitives.cluster_count, stored.primitives.cluster_count);
+    }
+    if (s.primitive_stability == 1.0 && s.behavior_stability == 1.0) {
+      EXPECT_DOUBLE_EQ(s.score.behaviors.adjusted_rand_index, stored.behaviors.adjusted_rand_index);
+    }
+    EXPECT_GE(s.primitive_stability, -1.0);
+    EXPECT_LE(s.primitive_stability, 1.0);
+  }
+  EXPECT_EQ(parameters.size(), 7u);
+  const nlohmann::json j = jobs::to_json(e);
+  EXPECT_EQ(j["sensitivity"].size(), 14u);
+  EXPECT_EQ(j["sensitivity"][0]["derived_with"], 9.0);
+}
+
+}  // namespace
+}  // namespace mv
