@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "engine/vocab/auto_select.hpp"
+
 namespace mv {
 
 std::string VocabularyOptions::Validate() const {
@@ -12,6 +14,9 @@ std::string VocabularyOptions::Validate() const {
   if (std::string why = behavior_clustering.Validate(); !why.empty()) return "behavior_clustering." + why;
   if (std::string why = sampling.Validate(); !why.empty()) return "sampling." + why;
   if (std::string why = hop.Validate(); !why.empty()) return "hop." + why;
+  if (auto_select) {
+    if (std::string why = auto_options.Validate(); !why.empty()) return "auto_options." + why;
+  }
   return {};
 }
 
@@ -60,8 +65,20 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
                                 " values are not normalized_frames = " + std::to_string(normalized_frames) +
                                 " frames of whole DOFs");
   }
+  if (options.auto_select) {
+    const AutoSelection chosen = select_parameters(segments, options);
+    Vocabulary v = derive_vocabulary(segments, chosen.options);
+    v.selection = chosen.evidence;
+    return v;
+  }
   const std::vector<Eigen::Index> starts = sequence_starts(stream_of);
   Vocabulary v;
+  v.primitive_k = options.primitive_embedding.k;
+  v.primitive_dims = options.primitive_embedding.dims;
+  v.primitive_separation = options.primitive_clustering.relative_separation;
+  v.behavior_k = options.behavior_embedding.k;
+  v.behavior_dims = options.behavior_embedding.dims;
+  v.behavior_separation = options.behavior_clustering.relative_separation;
 
   // Pass 1: primitive feature groups.
   StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive");

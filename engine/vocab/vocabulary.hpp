@@ -6,6 +6,7 @@
 // which become meta-level behaviors with transition probabilities.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "engine/manifold/st_isomap.hpp"
 #include "engine/vocab/behavior.hpp"
 #include "engine/vocab/primitive_module.hpp"
+#include "engine/vocab/selection.hpp"
 
 namespace mv {
 
@@ -54,6 +56,11 @@ struct VocabularyOptions {
   }();
   PrimitiveSamplingOptions sampling;
   HopOptions hop;
+  /// Choose both passes' k, dimensions and relative separation from the data
+  /// (auto_select.hpp) instead of the values above; the choice is kept in
+  /// Vocabulary::selection.
+  bool auto_select = false;
+  AutoSelectOptions auto_options;
 
   std::string Validate() const;
 };
@@ -81,6 +88,12 @@ struct Vocabulary {
   Eigen::MatrixXi transition_counts;
   Eigen::MatrixXd transitions;
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid;
+  /// With auto_select: what was chosen and why.
+  std::optional<ParameterSelection> selection;
+  /// k, dimensions and relative separations the passes were given (with auto_select, the
+  /// chosen ones; k is further capped at N − 1 on tiny sessions).
+  int primitive_k = 0, primitive_dims = 0, behavior_k = 0, behavior_dims = 0;
+  double primitive_separation = 0.0, behavior_separation = 0.0;
 };
 
 /// A session's segments as derivation sees them.

@@ -65,6 +65,11 @@ void visit(V& v, VocabularyOptions& o) {
   v.section("hop", "joint-space continuity at seams", [&](V& s) {
     s.field("threshold_deg", o.hop.threshold_deg, "largest RMS-over-DOFs posture jump at a seam, degrees, >= 0");
   });
+  v.field("auto", o.auto_select,
+          "choose both passes' k (smallest connected), dims (residual-variance elbow) and relative separation (widest "
+          "plateau of cluster count) from the data instead of the values above; the choice and its evidence are in the "
+          "vocabulary's summary. Experimental: measured worse than the defaults on 86_01 and on generated sessions "
+          "(README)");
   v.validate(o.Validate());
 }
 

@@ -24,6 +24,7 @@ void add_stage_command(CLI::App& app, GlobalOptions& globals, Action& action, co
     std::vector<std::string> sessions;
     bool force = false;
     bool global = false;
+    bool auto_select = false;
     ConfigOptions config;
   };
   auto o = std::make_shared<Options>();
@@ -35,12 +36,16 @@ void add_stage_command(CLI::App& app, GlobalOptions& globals, Action& action, co
     command->add_flag("--global", o->global,
                       "One vocabulary across all sessions, under /vocab/_global (the config's global: section)")
         ->excludes("--session");
+    command->add_flag("--auto", o->auto_select,
+                      "Choose k, dimensions and separations from the data (derive.auto: true; evidence in the summary; "
+                      "experimental, see README)");
   }
   add_config_options(*command, o->config);
   add_threads_option(*command, globals);
   command->callback([o, &action, name, verb, run, global_run] {
     action = [o, name, verb, run, global_run]() -> int {
-      const io::Config config = load_command_config(o->config);
+      io::Config config = load_command_config(o->config);
+      if (o->auto_select) config.derive.auto_select = true;
       io::ArchiveWriter archive(o->archive, std::string("motionvocab ") + MV_VERSION);
       const jobs::StageSummary summary = o->global ? global_run(archive, config, {}, o->force)
                                                    : run(archive, config, o->sessions, o->force);

@@ -72,8 +72,11 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
   j["behavior_components"] = components;
   j["transitions_observed"] = (v.transition_counts.array() > 0).count();
   j["transitions_valid"] = (v.valid.array() > 0).count();
-  auto pass = [](const StIsomapSummary& s, const Clustering& c) {
+  auto pass = [](const StIsomapSummary& s, const Clustering& c, int k, int dims, double separation) {
     nlohmann::json p;
+    p["k"] = k;
+    p["dims"] = dims;
+    p["relative_separation"] = separation;
     p["status"] = std::string(to_string(s.status));
     p["message"] = s.message;
     p["ctn_pairs"] = s.ctn_pairs;
@@ -86,8 +89,26 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
     p["seconds"] = s.times.total_s;
     return p;
   };
-  j["primitive_pass"] = pass(v.primitive_summary, v.primitive_clustering);
-  j["behavior_pass"] = pass(v.behavior_summary, v.behavior_clustering);
+  j["primitive_pass"] = pass(v.primitive_summary, v.primitive_clustering, v.primitive_k, v.primitive_dims,
+                             v.primitive_separation);
+  j["behavior_pass"] = pass(v.behavior_summary, v.behavior_clustering, v.behavior_k, v.behavior_dims, v.behavior_separation);
+  if (v.selection) {
+    // The evidence of the label-free choice (derive.auto), for the report and for people.
+    auto evidence = [](const PassSelection& s) {
+      return nlohmann::json{{"k_tried", s.k},
+                            {"graph_components", s.components},
+                            {"geodesic_correlation_with_next_k", s.geodesic_correlation},
+                            {"chosen_k", s.chosen_k},
+                            {"residual_variance", std::vector<double>(s.residual_variance.data(),
+                                                                      s.residual_variance.data() + s.residual_variance.size())},
+                            {"chosen_dims", s.chosen_dims},
+                            {"separations", s.separations},
+                            {"clusters", s.clusters},
+                            {"plateau", {s.plateau_first, s.plateau_last}},
+                            {"chosen_separation", s.chosen_separation}};
+    };
+    j["selection"] = {{"primitives", evidence(v.selection->primitives)}, {"behaviors", evidence(v.selection->behaviors)}};
+  }
   j["parameters"] = io::stage_parameters_yaml(config, "derive");
   return j;
 }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/eval/frame_labels.hpp"
+#include "engine/vocab/auto_select.hpp"
 #include "io/archive/vocabulary_store.hpp"
 #include "jobs/stages/derive_stage.hpp"
 
@@ -107,7 +108,8 @@ double stability(const std::vector<int>& a, const std::vector<int>& b) {
 std::vector<SensitivityScore> sensitivity(const io::StoredVocabulary& stored, const DeriveInput& input, const Truth& truth,
                                           const std::string& session) {
   // The parameters the vocabulary was derived with, not the command's config.
-  const VocabularyOptions base = io::parse_config(stored.stamp.params, "/vocab/" + session + " parameters").derive;
+  VocabularyOptions base = io::parse_config(stored.stamp.params, "/vocab/" + session + " parameters").derive;
+  if (base.auto_select) base = select_parameters(input.segments, base).options;  // the values it chose
   std::vector<SensitivityScore> out;
   for (const Knob& knob : knobs()) {
     const double value = knob.get(base);
