@@ -170,6 +170,9 @@ std::string emit(Config& config, bool comments) {
 
 Config parse_config(const std::string& yaml_text, const std::string& source, const std::vector<std::string>& overrides) {
   YAML::Node root = parse_yaml(yaml_text, source);
+  // A top level that is not a map is the reader's ConfigError; give it before a --set
+  // indexes into it (yaml-cpp throws BadSubscript indexing a scalar).
+  if (!overrides.empty()) (void)FieldReader(root, "", source);
   for (const std::string& o : overrides) apply_override(root, o);
   Config config;
   FieldReader top(root, "", source);

@@ -98,6 +98,11 @@ TEST(Config, OverridesSetAnyKey) {
   EXPECT_NE(error_of("", {"novalue"}).find("expected key.path=value"), std::string::npos);
 }
 
+TEST(Config, OverridesOnATopLevelThatIsNotAMapGiveTheReadersError) {  // found by config_fuzz
+  EXPECT_NE(error_of("just text", {"synth.fps=60"}).find("key <top>: expected a map of keys"), std::string::npos);
+  EXPECT_NE(error_of("[1, 2]", {"synth.fps=60"}).find("key <top>: expected a map of keys"), std::string::npos);
+}
+
 TEST(Config, StageParametersChangeOnlyWithTheirStage) {
   Config a, b;
   b.synth.options.frames = 10;
