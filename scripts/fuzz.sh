@@ -14,9 +14,12 @@ targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(bvh_fuzz config_fuzz archive_fuzz)
 build_dir=${MV_FUZZ_BUILD_DIR:-$root/build-fuzz}
 
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DMV_FUZZ=ON \
-  -DMV_BUILD_TESTS=OFF -DMV_BUILD_PERF=OFF ${MV_CMAKE_ARGS:-} >/dev/null
+  -DMV_BUILD_TESTS=OFF -DMV_BUILD_PERF=OFF "${launcher[@]}" ${MV_CMAKE_ARGS:-} >/dev/null
 cmake --build "$build_dir" -j"$(nproc)" --target "${targets[@]}"
 
 # Seed corpus: the whole of the small fixtures; the real BVH takes cut to their hierarchy
@@ -45,6 +48,8 @@ for t in bvh_fuzz config_fuzz archive_fuzz; do
 done
 
 mkdir -p "$build_dir/crashes"
+# Leaks inside third-party libraries we cannot fix (each explained in the file).
+export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}
 status=0
 for t in "${targets[@]}"; do
   corpus=$build_dir/corpus/$t
@@ -53,7 +58,11 @@ for t in "${targets[@]}"; do
   echo "fuzz: $t for ${seconds}s (log $log)"
   # -rss_limit_mb: HDF5 and yaml-cpp allocate from what the bytes claim; 2 GB is the
   # ceiling a nightly job may use. -timeout: a single input taking 10 s is a hang.
-  if ! "$build_dir/tests/fuzz/$t" "$corpus" "$seeds/$t" -max_total_time="$seconds" \
+  # HDF5 is built without frame pointers: the fast unwinder stops inside it, and lsan.supp's
+  # HDF5 entries need the function names above the allocation (slower, so archive_fuzz only).
+  asan_options=${ASAN_OPTIONS:-}
+  [ "$t" = archive_fuzz ] && asan_options=fast_unwind_on_malloc=0${asan_options:+:$asan_options}
+  if ! ASAN_OPTIONS=$asan_options "$build_dir/tests/fuzz/$t" "$corpus" "$seeds/$t" -max_total_time="$seconds" \
       -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
       -artifact_prefix="$build_dir/crashes/$t-" >"$log" 2>&1; then
     echo "fuzz: $t FAILED; see $log and $build_dir/crashes/"
