@@ -4,11 +4,15 @@
 #   scripts/sanitize.sh tsan   the parallel stages' tests, ThreadSanitizer, build-tsan/
 #   scripts/sanitize.sh        both
 # Build dirs: MV_ASAN_BUILD_DIR, MV_TSAN_BUILD_DIR. Tests run by ctest (-j nproc).
+# Reports go to files in <build dir>/sanitizer-reports/ (log_path), printed at the end: the
+# integration tests run the binary with stderr in a file, and a test that only expects a
+# non-zero exit would otherwise pass over a report in the child.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 what=${1:-all}
 jobs=$(nproc)
 launcher=()
+status=0
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
 # ThreadSanitizer runs the suites of the rooms with TBB-parallel code (engine kernels) and
@@ -23,10 +27,28 @@ run_asan() {
     -DMV_BUILD_PERF=OFF "${launcher[@]}" >/dev/null
   cmake --build "$dir" -j"$jobs"
   # halt_on_error + -fno-sanitize-recover=all (CMakeLists): the first report fails the test.
-  export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1
-  export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+  local reports=$dir/sanitizer-reports rc=0
+  rm -rf "$reports" && mkdir -p "$reports"
+  # fast_unwind_on_malloc=0: HDF5 is built without frame pointers, so the fast unwinder stops
+  # inside it and lsan.supp's HDF5 entries could not see the function names they name.
+  export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:fast_unwind_on_malloc=0:log_path=$reports/asan
+  export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan
   export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp
-  (cd "$dir" && ctest --output-on-failure -j"$jobs" --timeout 1800)
+  (cd "$dir" && ctest --output-on-failure -j"$jobs" --timeout 1800) || rc=$?
+  check_reports asan "$reports" "$rc"
+}
+
+# Fails (status 1) on a failed ctest ($3) or any report file in $2, printing the reports.
+check_reports() {
+  local name=$1 reports=$2 rc=$3 files
+  files=$(find "$reports" -type f | sort)
+  if [ -n "$files" ]; then
+    echo "sanitize: $name: $(echo "$files" | wc -l) report file(s) in $reports:"
+    for f in $files; do echo "== $f"; head -60 "$f"; done
+    status=1
+  fi
+  [ "$rc" -eq 0 ] || { echo "sanitize: $name: ctest failed (exit $rc)"; status=1; }
+  [ -n "$files" ] || [ "$rc" -ne 0 ] || echo "sanitize: $name: clean, no reports"
 }
 
 run_tsan() {
@@ -35,9 +57,12 @@ run_tsan() {
     -DMV_BUILD_PERF=OFF "${launcher[@]}" >/dev/null
   cmake --build "$dir" -j"$jobs" --target test_manifold test_segment test_skeleton test_vocab test_generator \
     test_integration motionvocab
-  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp"
+  local reports=$dir/sanitizer-reports rc=0
+  rm -rf "$reports" && mkdir -p "$reports"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp:log_path=$reports/tsan"
   (cd "$dir" && ctest --output-on-failure -j"$jobs" --timeout 1800 -L "$tsan_rooms" &&
-    ctest --output-on-failure -j"$jobs" --timeout 1800 -L '^integration$' -R "$tsan_integration")
+    ctest --output-on-failure -j"$jobs" --timeout 1800 -L '^integration$' -R "$tsan_integration") || rc=$?
+  check_reports tsan "$reports" "$rc"
 }
 
 case $what in
@@ -46,3 +71,4 @@ case $what in
   all) run_asan; run_tsan ;;
   *) echo "usage: $0 [asan|tsan|all]" >&2; exit 1 ;;
 esac
+exit $status
