@@ -159,7 +159,10 @@ void FieldReader::finish() const {
   std::string known;
   for (const std::string& key : known_) known += (known.empty() ? "" : ", ") + key;
   for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
+    // A complex key (YAML's "? ", a list or a map) is not one of ours either;
+    // as<std::string>() would throw yaml-cpp's BadConversion on it.
+    const YAML::Node& k = entry.first;
+    const std::string key = k.IsScalar() || k.IsNull() ? k.as<std::string>() : describe(k);
     if (!known_.count(key)) {
       fail(key, "unknown key" + (known.empty() ? std::string() : " (known keys here: " + known + ")"));
     }

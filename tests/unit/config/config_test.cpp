@@ -98,6 +98,12 @@ TEST(Config, OverridesSetAnyKey) {
   EXPECT_NE(error_of("", {"novalue"}).find("expected key.path=value"), std::string::npos);
 }
 
+TEST(Config, KeysThatAreNotScalarsAreUnknownKeys) {  // found by config_fuzz
+  EXPECT_NE(error_of("? :\n").find("key a map: unknown key"), std::string::npos) << error_of("? :\n");
+  EXPECT_NE(error_of("synth:\n  ? [a]\n  : 1\n").find("key synth.a list: unknown key"), std::string::npos)
+      << error_of("synth:\n  ? [a]\n  : 1\n");
+}
+
 TEST(Config, OverridesOnATopLevelThatIsNotAMapGiveTheReadersError) {  // found by config_fuzz
   EXPECT_NE(error_of("just text", {"synth.fps=60"}).find("key <top>: expected a map of keys"), std::string::npos);
   EXPECT_NE(error_of("[1, 2]", {"synth.fps=60"}).find("key <top>: expected a map of keys"), std::string::npos);
