@@ -77,3 +77,16 @@ endif()
 if(MV_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# GCC 12 with sanitizers reports -Wmaybe-uninitialized inside libstdc++'s <regex>
+# (std::function in regex_automaton.h); GCC's manual warns that sanitizers raise false
+# positives of exactly this warning. Only the files that include <regex> lose it, and only
+# in sanitizer builds; the regular build keeps it as an error.
+if(MV_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/jobs/ingest/session_grouping.cpp
+    DIRECTORY jobs PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  if(MV_BUILD_TESTS)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/report/report_browser_test.cpp
+      DIRECTORY tests PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  endif()
+endif()
