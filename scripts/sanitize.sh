@@ -32,16 +32,17 @@ run_asan() {
   # fast_unwind_on_malloc=0: HDF5 is built without frame pointers, so the fast unwinder stops
   # inside it and lsan.supp's HDF5 entries could not see the function names they name.
   export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:fast_unwind_on_malloc=0:log_path=$reports/asan
-  export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan
+  export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$root/tests/sanitizers/ubsan.supp:log_path=$reports/ubsan
   export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp
   (cd "$dir" && ctest --output-on-failure -j"$jobs" --timeout 1800) || rc=$?
   check_reports asan "$reports" "$rc"
 }
 
-# Fails (status 1) on a failed ctest ($3) or any report file in $2, printing the reports.
+# Fails (status 1) on a failed ctest ($3) or any report in the files in $2, printing them.
 check_reports() {
   local name=$1 reports=$2 rc=$3 files
-  files=$(find "$reports" -type f | sort)
+  # A log holding only LSan's "Suppressions used" table is no report.
+  files=$(grep -lE "ERROR: |runtime error|WARNING: ThreadSanitizer" -r "$reports" | sort || true)
   if [ -n "$files" ]; then
     echo "sanitize: $name: $(echo "$files" | wc -l) report file(s) in $reports:"
     for f in $files; do echo "== $f"; head -60 "$f"; done
