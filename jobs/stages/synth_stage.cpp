@@ -41,13 +41,22 @@ nlohmann::json synthesis_record(const std::string& session, const Synthesis& s, 
   return j;
 }
 
-SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::string& session,
-                                   const SynthesisOptions& options, const std::string& bvh_path) {
-  const io::StoredVocabulary stored = io::read_vocabulary(archive, session);
-  SynthesizedFile out;
-  out.synthesis = synthesize(stored.vocabulary, stored.normalized_frames, options);
+namespace {
 
-  // The session's source skeleton and mean pose (reference poses left out).
+/// What every synthesis of a session reads from the archive: its vocabulary, the source
+/// skeleton with the vocabulary's DOF columns, and the mean pose (reference poses left
+/// out). Read once per session: reading it per behavior made `every_behavior` on a
+/// paper-scale stream take 46 s, almost all of it re-reading the exemplars.
+struct SynthesisSource {
+  io::StoredVocabulary stored;
+  Skeleton skeleton;
+  std::vector<int> columns;
+  Eigen::RowVectorXf mean;
+};
+
+SynthesisSource read_synthesis_source(const io::ArchiveReader& archive, const std::string& session) {
+  SynthesisSource source;
+  source.stored = io::read_vocabulary(archive, session);
   const io::SessionInfo info = archive.session(session);
   std::vector<Motion> streams;
   std::vector<int> first_frames;
@@ -59,16 +68,22 @@ SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::
   }
   std::vector<const Motion*> pointers;
   for (const Motion& m : streams) pointers.push_back(&m);
-  const Skeleton& skeleton = streams.front().skeleton;
-  const std::vector<std::string> names = skeleton.channel_names();
-  std::vector<int> columns;
-  for (const std::string& dof : stored.dof_names) {
+  source.skeleton = streams.front().skeleton;
+  const std::vector<std::string> names = source.skeleton.channel_names();
+  for (const std::string& dof : source.stored.dof_names) {
     const auto it = std::find(names.begin(), names.end(), dof);
     if (it == names.end()) throw io::ArchiveError(archive.path() + ": vocabulary DOF '" + dof + "' is not a channel of " + session);
-    columns.push_back(static_cast<int>(it - names.begin()));
+    source.columns.push_back(static_cast<int>(it - names.begin()));
   }
-  const Motion motion = synthesized_motion(skeleton, columns, mean_pose(pointers, first_frames), out.synthesis.frames, options.fps);
+  source.mean = mean_pose(pointers, first_frames);
+  return source;
+}
 
+SynthesizedFile write_synthesis(const SynthesisSource& source, const std::string& session, const SynthesisOptions& options,
+                                const std::string& bvh_path) {
+  SynthesizedFile out;
+  out.synthesis = synthesize(source.stored.vocabulary, source.stored.normalized_frames, options);
+  const Motion motion = synthesized_motion(source.skeleton, source.columns, source.mean, out.synthesis.frames, options.fps);
   out.bvh_path = bvh_path;
   out.json_path = (fs::path(bvh_path).replace_extension(".json")).string();
   if (!fs::path(bvh_path).parent_path().empty()) fs::create_directories(fs::path(bvh_path).parent_path());
@@ -77,15 +92,22 @@ SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::
   return out;
 }
 
+}  // namespace
+
+SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::string& session,
+                                   const SynthesisOptions& options, const std::string& bvh_path) {
+  return write_synthesis(read_synthesis_source(archive, session), session, options, bvh_path);
+}
+
 std::vector<SynthesizedFile> synthesize_every_behavior(const io::ArchiveReader& archive, const std::string& session,
                                                       const SynthesisOptions& options, const std::string& directory) {
-  const io::StoredVocabulary stored = io::read_vocabulary(archive, session);
+  const SynthesisSource source = read_synthesis_source(archive, session);
   std::vector<SynthesizedFile> files;
-  for (int b = 0; b < stored.vocabulary.behavior_count; ++b) {
+  for (int b = 0; b < source.stored.vocabulary.behavior_count; ++b) {
     SynthesisOptions o = options;
     o.behavior = b;
     const std::string path = (fs::path(directory) / session / ("behavior_" + std::to_string(b) + ".bvh")).string();
-    files.push_back(synthesize_to_file(archive, session, o, path));
+    files.push_back(write_synthesis(source, session, o, path));
     spdlog::info("{}: behavior {} -> {} ({} frames, {} pieces, {})", session, b, path, files.back().synthesis.frames.rows(),
                  files.back().synthesis.pieces.size(), to_string(files.back().synthesis.stop));
   }
