@@ -7,7 +7,7 @@
 # the same build: twice as it is (A, B) and once with the test-only MV_BENCH_SLOWDOWN=0.06
 # (perf/harness.hpp: every kernel's measured body runs round(0.06 × 17) = 1 extra time in
 # 17 iterations, i.e. 1.059× the work; engine/ is untouched). Passes when
-#   - A and B have identical instruction counts for every kernel (callgrind is exact),
+#   - A and B have the same instruction counts for every kernel (within 1e-5 relative),
 #   - bench-compare A B exits 0 (no regression, wall time included),
 #   - bench-compare A SLOW exits 1 with every kernel's instruction count flagged.
 # MV_BUILD_DIR selects the build as for scripts/bench.sh. Takes about 3 × 1 minute.
@@ -27,10 +27,13 @@ status=0
 /usr/bin/python3 - "$out/a.json" "$out/b.json" <<'PY' || status=1
 import json, sys
 a, b = (json.load(open(p))["metrics"] for p in sys.argv[1:3])
-diff = [(k, a[k]["instructions"], b[k]["instructions"]) for k in a if "instructions" in a[k] and a[k]["instructions"] != b[k]["instructions"]]
+# Within 1e-5: counts repeat to a few instructions in 1e8 (Shepard sampling differed by 30 of
+# 1.2e8 on 2026-12-17), five orders below the 5 % threshold.
+diff = [(k, a[k]["instructions"], b[k]["instructions"]) for k in a
+        if "instructions" in a[k] and abs(a[k]["instructions"] - b[k]["instructions"]) > 1e-5 * a[k]["instructions"]]
 for k, x, y in diff:
     print(f"FAIL: {k}: instructions differ between two runs of one build: {x} vs {y}")
-print("instruction counts identical in A and B" if not diff else f"{len(diff)} kernel(s) not repeatable")
+print("instruction counts repeat (within 1e-5) in A and B" if not diff else f"{len(diff)} kernel(s) not repeatable")
 sys.exit(1 if diff else 0)
 PY
 
