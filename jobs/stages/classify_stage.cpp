@@ -58,10 +58,14 @@ Reference read_reference(const io::ArchiveReader& archive, const std::string& vo
     r.input = derive_input(archive, vocabulary);
   }
   const Eigen::Index n = r.stored.embedding.rows();
-  if (r.input.segments.vectors.rows() != n || r.input.dof_names != r.stored.dof_names) {
+  // The same segments as at derivation, not only as many (a re-segmented stream can keep its count).
+  const bool same_segments = r.input.origin.stream_of == r.stored.origin.stream_of &&
+                             r.input.origin.start == r.stored.origin.start && r.input.origin.end == r.stored.origin.end;
+  if (r.input.segments.vectors.rows() != n || r.input.dof_names != r.stored.dof_names || !same_segments) {
     throw std::invalid_argument(root + " was derived from " + std::to_string(n) + " segments, the archive now holds " +
                                 std::to_string(r.input.segments.vectors.rows()) + " with " +
-                                std::to_string(r.input.dof_names.size()) + " DOFs: derive it again");
+                                std::to_string(r.input.dof_names.size()) + " DOFs" +
+                                (same_segments ? "" : ", not the same ones") + ": derive it again");
   }
   const io::Config derived_with = config_from_stamp(r.stored.stamp, root);
   r.options = derived_with.derive;
