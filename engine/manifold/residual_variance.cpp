@@ -31,6 +31,57 @@ struct Moments {
   }
 };
 
+/// Adds the pairs (i, j > i) to `mo`: x = input distances of row i, y = row-major embedding.
+/// The sums live in local arrays for the loop (the compiler keeps them in registers; through
+/// the vectors it had to store every update), then go to `mo` once.
+void accumulate_row(Eigen::Index i, Eigen::Index n, const double* x, const double* y, Eigen::Index dims, double shift_x,
+                    const double* shift_y, Moments& mo) {
+  constexpr Eigen::Index kMaxDims = 8;
+  if (dims > kMaxDims) {  // rare: more dimensions than anyone plots; the plain loop
+    for (Eigen::Index j = i + 1; j < n; ++j) {
+      const double dx = x[j] - shift_x;
+      mo.count += 1;
+      mo.sx += dx;
+      mo.sxx += dx * dx;
+      double squared = 0;
+      for (Eigen::Index m = 0; m < dims; ++m) {
+        const double d = y[j * dims + m] - y[i * dims + m];
+        squared += d * d;
+        const double dy = std::sqrt(squared) - shift_y[m];
+        mo.sy[static_cast<size_t>(m)] += dy;
+        mo.syy[static_cast<size_t>(m)] += dy * dy;
+        mo.sxy[static_cast<size_t>(m)] += dx * dy;
+      }
+    }
+    return;
+  }
+  double sx = 0, sxx = 0, sy[kMaxDims] = {}, syy[kMaxDims] = {}, sxy[kMaxDims] = {};
+  const double* yi = y + i * dims;
+  for (Eigen::Index j = i + 1; j < n; ++j) {
+    const double dx = x[j] - shift_x;
+    sx += dx;
+    sxx += dx * dx;
+    const double* yj = y + j * dims;
+    double squared = 0;
+    for (Eigen::Index m = 0; m < dims; ++m) {
+      const double d = yj[m] - yi[m];
+      squared += d * d;
+      const double dy = std::sqrt(squared) - shift_y[m];
+      sy[m] += dy;
+      syy[m] += dy * dy;
+      sxy[m] += dx * dy;
+    }
+  }
+  mo.count += static_cast<double>(n - i - 1);
+  mo.sx += sx;
+  mo.sxx += sxx;
+  for (Eigen::Index m = 0; m < dims; ++m) {
+    mo.sy[static_cast<size_t>(m)] += sy[m];
+    mo.syy[static_cast<size_t>(m)] += syy[m];
+    mo.sxy[static_cast<size_t>(m)] += sxy[m];
+  }
+}
+
 /// `row_distances(i, out)` fills out[j] (j > i) with the input distance of (i, j).
 template <class RowDistances>
 Eigen::VectorXd residual_variance_from_rows(Eigen::Index n,
@@ -61,29 +112,16 @@ Eigen::VectorXd residual_variance_from_rows(Eigen::Index n,
   }
   for (double& s : shift_y) s /= static_cast<double>(n - 1);
 
-  const Eigen::MatrixXd rows_y = embedding;  // column-major copy is fine: small
+  // Row-major copy: the dims coordinates of a point are adjacent.
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_y = embedding;
   std::vector<Moments> per_row(static_cast<size_t>(n), Moments(dims));
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 16),
                     [&](const tbb::blocked_range<Eigen::Index>& r) {
                       std::vector<double> x(static_cast<size_t>(n));
                       for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
                         row_distances(i, x.data());
-                        Moments& mo = per_row[static_cast<size_t>(i)];
-                        for (Eigen::Index j = i + 1; j < n; ++j) {
-                          const double dx = x[static_cast<size_t>(j)] - shift_x;
-                          mo.count += 1;
-                          mo.sx += dx;
-                          mo.sxx += dx * dx;
-                          double squared = 0;
-                          for (Eigen::Index m = 0; m < dims; ++m) {
-                            const double d = rows_y(j, m) - rows_y(i, m);
-                            squared += d * d;
-                            const double dy = std::sqrt(squared) - shift_y[static_cast<size_t>(m)];
-                            mo.sy[static_cast<size_t>(m)] += dy;
-                            mo.syy[static_cast<size_t>(m)] += dy * dy;
-                            mo.sxy[static_cast<size_t>(m)] += dx * dy;
-                          }
-                        }
+                        accumulate_row(i, n, x.data(), rows_y.data(), dims, shift_x, shift_y.data(),
+                                       per_row[static_cast<size_t>(i)]);
                       }
                     });
   Moments total(dims);
