@@ -87,16 +87,17 @@ PassSelection select_pass(const PointMatrix& points, const std::vector<Eigen::In
     }
     // The smallest connected and stable k; else the smallest connected; else the largest
     // tried, its components joined (as the base does).
-    s.chosen_k = s.k.empty() ? pass.k : s.k.back();
-    for (size_t i = s.k.size(); i-- > 0;) {
-      if (s.components[i] == 1) s.chosen_k = s.k[i];
-    }
-    for (size_t i = 0; i < s.k.size(); ++i) {
-      if (s.components[i] == 1 && s.geodesic_correlation[i] >= o.geodesic_stability) {
-        s.chosen_k = s.k[i];
-        break;
+    const auto connected = [&](size_t i) { return s.components[i] == 1; };
+    const auto stable = [&](size_t i) { return connected(i) && s.geodesic_correlation[i] >= o.geodesic_stability; };
+    const auto first = [&](auto rule) {
+      for (size_t i = 0; i < s.k.size(); ++i) {
+        if (rule(i)) return static_cast<int>(i);
       }
-    }
+      return -1;
+    };
+    int at = first(stable);
+    if (at < 0) at = first(connected);
+    s.chosen_k = at >= 0 ? s.k[static_cast<size_t>(at)] : (s.k.empty() ? pass.k : s.k.back());
     pass.k = s.chosen_k;
   }
   StIsomapOptions t = pass;
