@@ -146,9 +146,10 @@ SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::
   SessionEvaluation out;
   out.session = session;
   out.scores.push_back(score("st", stored.vocabulary, stored.origin, truth));
-  if (evaluate.sensitivity) out.sensitivity = sensitivity(stored, derive_input(archive, session), truth, session);
+  if (!evaluate.sensitivity && !evaluate.baselines) return out;
+  const DeriveInput input = derive_input(archive, session);  // read once for both
+  if (evaluate.sensitivity) out.sensitivity = sensitivity(stored, input, truth, session);
   if (evaluate.baselines) {
-    const DeriveInput input = derive_input(archive, session);
     for (EmbeddingMode mode : {EmbeddingMode::spatial, EmbeddingMode::pca}) {
       VocabularyOptions options = config.derive;
       options.primitive_embedding.mode = mode;
