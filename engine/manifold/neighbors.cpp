@@ -12,6 +12,8 @@
 #include <tuple>
 
 #include "engine/manifold/internal/approximate_distances.hpp"
+#include "engine/manifold/internal/neighbor_search.hpp"
+#include "engine/manifold/internal/projected_search.hpp"
 #include "engine/numeric/finite.hpp"
 #include "engine/manifold/internal/format.hpp"
 
@@ -21,12 +23,7 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-/// A point that may be a neighbour: bounds on its squared distance, from the float tiles.
-struct Candidate {
-  double lower;
-  double upper;
-  Eigen::Index index;
-};
+using internal::Candidate;
 
 /// Candidates of one point, gathered from many tiles in any order. `limit` only falls: for
 /// k-nearest it is the k-th smallest upper bound seen, an upper bound on the exact k-th
@@ -59,14 +56,79 @@ struct TrivialWindow {
     const Eigen::Index gap = i > j ? i - j : j - i;
     return gap <= window && layout.sequence_of(i) == layout.sequence_of(j);
   }
-  /// Points excluded for i, itself included.
-  Eigen::Index excluded_count(Eigen::Index i) const {
+  /// [begin, end) of the points excluded for i, itself included.
+  std::pair<Eigen::Index, Eigen::Index> excluded_range(Eigen::Index i) const {
     const Eigen::Index s = layout.sequence_of(i);
-    const Eigen::Index begin = std::max(layout.starts()[static_cast<size_t>(s)], i - window);
-    const Eigen::Index end = std::min(layout.sequence_end(s), i + window + 1);
+    return {std::max(layout.starts()[static_cast<size_t>(s)], i - window),
+            std::min(layout.sequence_end(s), i + window + 1)};
+  }
+  Eigen::Index excluded_count(Eigen::Index i) const {
+    const auto [begin, end] = excluded_range(i);
     return end - begin;
   }
 };
+
+/// Candidates of every point from float Gram tiles over all pairs.
+void collect_tile_candidates(const internal::ApproximateDistances& approximate,
+                             const TrivialWindow& trivial, bool knn, size_t k,
+                             std::vector<RowCandidates>& rows) {
+  // Offers the candidates of row i found in one tile; `gram_of(m)` is the Gram entry of
+  // (i, first + m).
+  auto offer = [&](Eigen::Index i, Eigen::Index first, Eigen::Index count, auto gram_of,
+                   std::vector<Candidate>& local, std::vector<double>& scratch) {
+    RowCandidates& row = rows[static_cast<size_t>(i)];
+    double limit = row.limit.load(std::memory_order_relaxed);
+    local.clear();
+    for (Eigen::Index m = 0; m < count; ++m) {
+      const Eigen::Index j = first + m;
+      if (trivial.excludes(i, j)) continue;
+      const double a = approximate.approximate(i, j, gram_of(m));
+      const double tau = approximate.bound(i, j);
+      if (a - tau <= limit) local.push_back({a - tau, a + tau, j});
+    }
+    if (knn && local.size() > k) {
+      const double local_limit = kth_upper(local, k, scratch);
+      if (local_limit < limit) {
+        limit = local_limit;
+        keep_below(local, limit);
+        // Publish at once, so that the next tiles of this point filter early.
+        double current = row.limit.load(std::memory_order_relaxed);
+        while (limit < current &&
+               !row.limit.compare_exchange_weak(current, limit, std::memory_order_relaxed)) {
+        }
+      }
+    }
+    if (local.empty()) return;
+    const tbb::spin_mutex::scoped_lock lock(row.mutex);
+    row.list.insert(row.list.end(), local.begin(), local.end());
+    if (knn && row.list.size() > 4 * k + 16) {
+      const double merged = kth_upper(row.list, k, scratch);
+      keep_below(row.list, merged);
+      double current = row.limit.load(std::memory_order_relaxed);
+      while (merged < current &&
+             !row.limit.compare_exchange_weak(current, merged, std::memory_order_relaxed)) {
+      }
+    }
+  };
+
+  approximate.for_each_tile([&](Eigen::Index row0, Eigen::Index row_count, Eigen::Index col0,
+                                Eigen::Index col_count,
+                                const internal::ApproximateDistances::FloatMatrix& gram) {
+    std::vector<Candidate> local;
+    std::vector<double> scratch;
+    local.reserve(static_cast<size_t>(col_count));
+    for (Eigen::Index a = 0; a < row_count; ++a) {
+      offer(row0 + a, col0, col_count, [&](Eigen::Index m) { return gram(a, m); }, local,
+            scratch);
+    }
+    if (col0 != row0) {
+      for (Eigen::Index b = 0; b < col_count; ++b) {
+        offer(col0 + b, row0, row_count, [&](Eigen::Index m) { return gram(m, b); }, local,
+              scratch);
+      }
+    }
+  });
+}
 
 std::string check_points(const Eigen::Ref<const PointMatrix>& points) {
   // Rows of a Ref may be padded: check row by row.
@@ -131,6 +193,21 @@ double point_distance(const Eigen::Ref<const PointMatrix>& points, Eigen::Index 
 Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
                                  const SequenceLayout& layout,
                                  const NeighborhoodOptions& options) {
+  return internal::find_neighborhoods(points, layout, options,
+                                      internal::CandidateSearch::automatic);
+}
+
+namespace internal {
+
+bool prefers_projection(Eigen::Index points, Eigen::Index dims) {
+  // Below these sizes the Gram product over all pairs is cheap and the projection prunes
+  // little.
+  return points >= 256 && dims >= 64;
+}
+
+Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
+                                 const SequenceLayout& layout, const NeighborhoodOptions& options,
+                                 CandidateSearch search, bool* projected) {
   if (const std::string why = options.Validate(); !why.empty()) {
     throw std::invalid_argument("NeighborhoodOptions: " + why);
   }
@@ -165,63 +242,28 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
   if (!knn) {
     for (RowCandidates& r : rows) r.limit.store(fixed_limit, std::memory_order_relaxed);
   }
-
-  // Offers the candidates of row i found in one tile; `gram_of(m)` is the Gram entry of
-  // (i, first + m).
-  auto offer = [&](Eigen::Index i, Eigen::Index first, Eigen::Index count, auto gram_of,
-                   std::vector<Candidate>& local, std::vector<double>& scratch) {
-    RowCandidates& row = rows[static_cast<size_t>(i)];
-    double limit = row.limit.load(std::memory_order_relaxed);
-    local.clear();
-    for (Eigen::Index m = 0; m < count; ++m) {
-      const Eigen::Index j = first + m;
-      if (trivial.excludes(i, j)) continue;
-      const double a = approximate.approximate(i, j, gram_of(m));
-      const double tau = approximate.bound(i, j);
-      if (a - tau <= limit) local.push_back({a - tau, a + tau, j});
-    }
-    if (knn && local.size() > k) {
-      const double local_limit = kth_upper(local, k, scratch);
-      if (local_limit < limit) {
-        limit = local_limit;
-        keep_below(local, limit);
-        // Publish at once, so that the next tiles of this point filter early.
-        double current = row.limit.load(std::memory_order_relaxed);
-        while (limit < current &&
-               !row.limit.compare_exchange_weak(current, limit, std::memory_order_relaxed)) {
+  const bool try_projection =
+      search == CandidateSearch::projected ||
+      (search == CandidateSearch::automatic && prefers_projection(n, points.cols()));
+  bool found = false;
+  if (try_projection) {
+    const internal::ProjectionBounds bounds(approximate);
+    if (bounds.usable()) {
+      internal::ProjectedSearchRequest request;
+      request.k = knn ? k : 0;
+      request.limit = fixed_limit;
+      request.excluded = [&](Eigen::Index i) { return trivial.excluded_range(i); };
+      std::vector<std::vector<Candidate>> lists;
+      found = internal::projected_candidates(points, bounds, request, lists);
+      if (found) {
+        for (Eigen::Index i = 0; i < n; ++i) {
+          rows[static_cast<size_t>(i)].list = std::move(lists[static_cast<size_t>(i)]);
         }
       }
     }
-    if (local.empty()) return;
-    const tbb::spin_mutex::scoped_lock lock(row.mutex);
-    row.list.insert(row.list.end(), local.begin(), local.end());
-    if (knn && row.list.size() > 4 * k + 16) {
-      const double merged = kth_upper(row.list, k, scratch);
-      keep_below(row.list, merged);
-      double current = row.limit.load(std::memory_order_relaxed);
-      while (merged < current &&
-             !row.limit.compare_exchange_weak(current, merged, std::memory_order_relaxed)) {
-      }
-    }
-  };
-
-  approximate.for_each_tile([&](Eigen::Index row0, Eigen::Index row_count, Eigen::Index col0,
-                                Eigen::Index col_count,
-                                const internal::ApproximateDistances::FloatMatrix& gram) {
-    std::vector<Candidate> local;
-    std::vector<double> scratch;
-    local.reserve(static_cast<size_t>(col_count));
-    for (Eigen::Index a = 0; a < row_count; ++a) {
-      offer(row0 + a, col0, col_count, [&](Eigen::Index m) { return gram(a, m); }, local,
-            scratch);
-    }
-    if (col0 != row0) {
-      for (Eigen::Index b = 0; b < col_count; ++b) {
-        offer(col0 + b, row0, row_count, [&](Eigen::Index m) { return gram(m, b); }, local,
-              scratch);
-      }
-    }
-  });
+  }
+  if (projected != nullptr) *projected = found;
+  if (!found) collect_tile_candidates(approximate, trivial, knn, k, rows);
 
   // Exact decision in double on the surviving candidates, per point.
   std::vector<std::vector<std::pair<double, Eigen::Index>>> chosen(static_cast<size_t>(n));
@@ -230,12 +272,20 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
         std::vector<double> scratch;
         for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
           std::vector<Candidate>& list = rows[static_cast<size_t>(i)].list;
-          const double limit = knn ? kth_upper(list, k, scratch) : fixed_limit;
-          keep_below(list, limit);
+          // Every search keeps at least the k true neighbours; fewer is a bug, not bad input.
+          if (knn && list.size() < k) {
+            throw std::logic_error("find_neighborhoods: point " + std::to_string(i) + " kept " +
+                                   std::to_string(list.size()) + " candidates for k = " +
+                                   std::to_string(k));
+          }
+          // (Epsilon candidates were kept against ε² already; the exact distance decides.)
+          if (knn) keep_below(list, kth_upper(list, k, scratch));
           auto& out = chosen[static_cast<size_t>(i)];
           out.reserve(list.size());
           for (const Candidate& c : list) {
-            out.emplace_back(internal::exact_distance(points, i, c.index), c.index);
+            out.emplace_back(std::isnan(c.exact) ? internal::exact_distance(points, i, c.index)
+                                                 : std::sqrt(c.exact),
+                             c.index);
           }
           std::sort(out.begin(), out.end());
           if (knn) {
@@ -264,6 +314,8 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
   }
   return result;
 }
+
+}  // namespace internal
 
 PointMatrix phase_space_points(const Eigen::Ref<const PointMatrix>& points,
                                const SequenceLayout& layout, double velocity_weight) {

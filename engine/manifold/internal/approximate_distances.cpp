@@ -3,6 +3,7 @@
 #include <limits>
 #include <new>
 
+#include "engine/manifold/internal/pair_kernels.hpp"
 #include "engine/numeric/huge_pages.hpp"
 
 namespace mv::internal {
@@ -49,6 +50,19 @@ ApproximateDistances::ApproximateDistances(const Eigen::Ref<const PointMatrix>& 
   // 1 % slack on top.
   coefficient_ = 1.01 * (0.5 * gamma + 3.0 * u + 1e-12);
   if (!(du < 0.5)) coefficient_ = std::numeric_limits<double>::infinity();
+}
+
+void ApproximateDistances::approximate_to(Eigen::Index i, std::span<const Eigen::Index> js,
+                                          double* out) const {
+  constexpr size_t kBatch = 64;
+  const float* rows[kBatch];
+  float dots[kBatch];
+  for (size_t first = 0; first < js.size(); first += kBatch) {
+    const size_t count = std::min(kBatch, js.size() - first);
+    for (size_t m = 0; m < count; ++m) rows[m] = centred_row(js[first + m]);
+    dot_rows(centred_row(i), rows, static_cast<Eigen::Index>(count), stride_, dots);
+    for (size_t m = 0; m < count; ++m) out[first + m] = approximate(i, js[first + m], dots[m]);
+  }
 }
 
 }  // namespace mv::internal

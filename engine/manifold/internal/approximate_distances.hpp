@@ -21,9 +21,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "engine/manifold/internal/gram_kernel.hpp"
+#include "engine/manifold/internal/pair_kernels.hpp"
 #include "engine/manifold/matrix_types.hpp"
 
 namespace mv::internal {
@@ -38,6 +40,13 @@ class ApproximateDistances {
   explicit ApproximateDistances(const Eigen::Ref<const PointMatrix>& points);
 
   Eigen::Index size() const { return rows_; }
+  Eigen::Index dims() const { return dims_; }
+  /// Floats per row: dims() rounded up to 16, zero padded.
+  Eigen::Index stride() const { return stride_; }
+  /// Row i of x̃ = fl(x − μ); rows up to kRowPadding − 1 past the last exist (zero).
+  const float* centred_row(Eigen::Index i) const { return centred_.get() + i * stride_; }
+  /// ‖x̃_i‖, summed in double.
+  double norm(Eigen::Index i) const { return norm_[static_cast<size_t>(i)]; }
 
   /// Approximate squared distance of (i, j) from their Gram entry.
   double approximate(Eigen::Index i, Eigen::Index j, float gram) const {
@@ -49,6 +58,10 @@ class ApproximateDistances {
     const double s = norm_[static_cast<size_t>(i)] + norm_[static_cast<size_t>(j)];
     return coefficient_ * s * s;
   }
+
+  /// approximate(i, js[m], ·) for every m from float dot products of the rows (any kernel
+  /// keeps bound()).
+  void approximate_to(Eigen::Index i, std::span<const Eigen::Index> js, double* out) const;
 
   /// Calls visit(row0, rows, col0, cols, tile) for every tile of the upper block triangle
   /// (col0 >= row0), in parallel; tile(a, b) is the float Gram entry of points (row0 + a,
@@ -72,15 +85,13 @@ class ApproximateDistances {
             const Eigen::Index col0 = tiles[t].second * kTile;
             const Eigen::Index rows = std::min(kTile, n - row0);
             const Eigen::Index cols = std::min(kTile, n - col0);
-            gram_tile(row(row0), rows, row(col0), cols, dims_, stride_, gram.data(), gram.cols());
+            gram_tile(centred_row(row0), rows, centred_row(col0), cols, dims_, stride_, gram.data(), gram.cols());
             visit(row0, rows, col0, cols, static_cast<const FloatMatrix&>(gram));
           }
         });
   }
 
  private:
-  const float* row(Eigen::Index i) const { return centred_.get() + i * stride_; }
-
   struct Free {
     void operator()(float* p) const { std::free(p); }
   };
@@ -93,10 +104,10 @@ class ApproximateDistances {
   double coefficient_ = 0;
 };
 
-/// Exact Euclidean distance in double, summed over the coordinates.
+/// Exact Euclidean distance in double (pair_kernels.hpp: squared_distance).
 inline double exact_distance(const Eigen::Ref<const PointMatrix>& points, Eigen::Index i,
                              Eigen::Index j) {
-  return std::sqrt((points.row(i) - points.row(j)).squaredNorm());
+  return std::sqrt(squared_distance(points.row(i).data(), points.row(j).data(), points.cols()));
 }
 
 }  // namespace mv::internal

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "engine/manifold/internal/vector_unit.hpp"
+
 namespace mv::internal {
 
 namespace {
@@ -134,15 +136,6 @@ void block_sse2(const float* a, const float* b, Eigen::Index stride, Eigen::Inde
     for (int c = 0; c < C; ++c) g[r * ldg + c] += hsum128(acc[r][c]);
 }
 
-enum class Kernel { avx512, avx2, sse2 };
-
-Kernel pick_kernel() {
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f")) return Kernel::avx512;
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return Kernel::avx2;
-  return Kernel::sse2;
-}
-
 template <int R, int C, class Block>
 void tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows_b,
           Eigen::Index depth, Eigen::Index stride, float* g, Eigen::Index ldg, Block block) {
@@ -161,23 +154,16 @@ void tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows
 
 }  // namespace
 
-const char* gram_kernel_name() {
-  switch (pick_kernel()) {
-    case Kernel::avx512: return "avx512";
-    case Kernel::avx2: return "avx2";
-    case Kernel::sse2: return "sse2";
-  }
-  return "sse2";
-}
+const char* gram_kernel_name() { return to_string(vector_unit()); }
 
 void gram_tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows_b,
                Eigen::Index depth, Eigen::Index stride, float* g, Eigen::Index ldg) {
   // Depth rounded up to the vector width: the padding is zero.
   const Eigen::Index padded = (depth + 15) / 16 * 16;
-  switch (pick_kernel()) {
-    case Kernel::avx512: return tile<6, 4>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx512);
-    case Kernel::avx2: return tile<4, 3>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx2);
-    case Kernel::sse2: return tile<4, 3>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_sse2);
+  switch (vector_unit()) {
+    case VectorUnit::avx512: return tile<6, 4>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx512);
+    case VectorUnit::avx2: return tile<4, 3>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx2);
+    case VectorUnit::sse2: return tile<4, 3>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_sse2);
   }
 }
 

@@ -14,28 +14,6 @@
 namespace mv {
 namespace {
 
-double brute_distance(const PointMatrix& p, Eigen::Index i, Eigen::Index j) {
-  long double sum = 0;
-  for (Eigen::Index c = 0; c < p.cols(); ++c) {
-    const long double d = static_cast<long double>(p(i, c)) - p(j, c);
-    sum += d * d;
-  }
-  return static_cast<double>(std::sqrt(sum));
-}
-
-/// (distance, index) of every admissible neighbour of i, sorted.
-std::vector<std::pair<double, Eigen::Index>> brute_sorted(const PointMatrix& p,
-                                                          const SequenceLayout& layout,
-                                                          Eigen::Index i, int window) {
-  std::vector<std::pair<double, Eigen::Index>> all;
-  for (Eigen::Index j = 0; j < p.rows(); ++j) {
-    if (std::abs(i - j) <= window && layout.sequence_of(i) == layout.sequence_of(j)) continue;
-    all.emplace_back(brute_distance(p, i, j), j);
-  }
-  std::sort(all.begin(), all.end());
-  return all;
-}
-
 void expect_knn_matches_brute_force(const PointMatrix& p, const SequenceLayout& layout, int k,
                                     int window) {
   NeighborhoodOptions options;
@@ -44,7 +22,7 @@ void expect_knn_matches_brute_force(const PointMatrix& p, const SequenceLayout& 
   const Neighborhoods nb = find_neighborhoods(p, layout, options);
   ASSERT_EQ(nb.point_count(), p.rows());
   for (Eigen::Index i = 0; i < p.rows(); ++i) {
-    const auto expected = brute_sorted(p, layout, i, window);
+    const auto expected = test::brute_sorted(p, layout, i, window);
     const auto got = nb.neighbors_of(i);
     const auto dist = nb.distances_of(i);
     ASSERT_EQ(got.size(), static_cast<size_t>(k));
@@ -139,7 +117,7 @@ TEST(EpsilonBall, MatchesBruteForce) {
   const Neighborhoods nb = find_neighborhoods(p, layout, options);
   Eigen::Index total = 0;
   for (Eigen::Index i = 0; i < p.rows(); ++i) {
-    auto expected = brute_sorted(p, layout, i, 2);
+    auto expected = test::brute_sorted(p, layout, i, 2);
     std::erase_if(expected, [](const auto& e) { return e.first > 1.0; });
     const auto got = nb.neighbors_of(i);
     ASSERT_EQ(got.size(), expected.size()) << "point " << i;
@@ -204,7 +182,7 @@ TEST(ComponentLinks, FindTheShortestLinkOfEveryPairOfComponents) {
           const Eigen::Index ci = component[static_cast<size_t>(i)];
           const Eigen::Index cj = component[static_cast<size_t>(j)];
           if (std::min(ci, cj) != a || std::max(ci, cj) != b) continue;
-          best = std::min(best, std::tuple{brute_distance(p, i, j), i, j});
+          best = std::min(best, std::tuple{test::brute_distance(p, i, j), i, j});
         }
       }
       EXPECT_EQ(links[at].a, std::get<1>(best));

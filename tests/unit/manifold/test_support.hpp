@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/manifold/matrix_types.hpp"
+#include "engine/manifold/sequences.hpp"
 
 namespace mv::test {
 
@@ -98,6 +99,29 @@ inline double pearson(const std::vector<double>& x, const std::vector<double>& y
 /// Spearman's rank correlation (ties get mean ranks).
 inline double spearman(const std::vector<double>& x, const std::vector<double>& y) {
   return pearson(ranks(x), ranks(y));
+}
+
+/// Euclidean distance in long double, coordinate by coordinate: the neighbour oracle.
+inline double brute_distance(const PointMatrix& p, Eigen::Index i, Eigen::Index j) {
+  long double sum = 0;
+  for (Eigen::Index c = 0; c < p.cols(); ++c) {
+    const long double d = static_cast<long double>(p(i, c)) - p(j, c);
+    sum += d * d;
+  }
+  return static_cast<double>(std::sqrt(sum));
+}
+
+/// (distance, index) of every admissible neighbour of i, sorted.
+inline std::vector<std::pair<double, Eigen::Index>> brute_sorted(const PointMatrix& p,
+                                                                 const SequenceLayout& layout,
+                                                                 Eigen::Index i, int window) {
+  std::vector<std::pair<double, Eigen::Index>> all;
+  for (Eigen::Index j = 0; j < p.rows(); ++j) {
+    if (std::abs(i - j) <= window && layout.sequence_of(i) == layout.sequence_of(j)) continue;
+    all.emplace_back(brute_distance(p, i, j), j);
+  }
+  std::sort(all.begin(), all.end());
+  return all;
 }
 
 }  // namespace mv::test
