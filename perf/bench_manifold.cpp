@@ -1,5 +1,5 @@
 // Kernels of engine/manifold at the paper's segment size (100 frames × 27 DOFs = 2700-D):
-// exact kNN (float tiles + exact check), all-sources Dijkstra, Lanczos MDS, at N = 1000,
+// exact kNN (projected candidates, and float tiles over all pairs), all-sources Dijkstra, Lanczos MDS, at N = 1000,
 // 2000, 4000. Inputs are smooth functions of three latent parameters, like
 // perf/peers/sklearn_isomap.py generates (a connected k = 8 graph).
 //   build/perf/bench_manifold --benchmark_filter=Knn
@@ -14,6 +14,7 @@
 
 #include "engine/manifold/geodesics.hpp"
 #include "engine/manifold/internal/gram_kernel.hpp"
+#include "engine/manifold/internal/neighbor_search.hpp"
 #include "engine/manifold/mds.hpp"
 #include "engine/manifold/neighborhood_graph.hpp"
 #include "engine/manifold/neighbors.hpp"
@@ -81,7 +82,19 @@ void BM_Knn(benchmark::State& state) {
         mv::find_neighborhoods(f.points, mv::SequenceLayout(f.points.rows()), {});
     benchmark::DoNotOptimize(nb.indices.data());
   }
-  // Gram work actually done: the upper block triangle, N²/2 pairs × 2·D flops.
+}
+
+/// The same neighbourhoods from float Gram tiles over all pairs (the projected search's
+/// fallback, and the method before it), measured beside BM_Knn.
+void BM_KnnAllPairs(benchmark::State& state) {
+  const Fixture& f = fixture(state.range(0));
+  for (auto _ : state) {
+    const mv::Neighborhoods nb = mv::internal::find_neighborhoods(
+        f.points, mv::SequenceLayout(f.points.rows()), {},
+        mv::internal::CandidateSearch::all_pairs);
+    benchmark::DoNotOptimize(nb.indices.data());
+  }
+  // Gram work done: the upper block triangle, N²/2 pairs × 2·D flops.
   const double n = double(state.range(0));
   state.counters["gram_flops"] = benchmark::Counter(n * n * 2700.0 * double(state.iterations()),
                                                     benchmark::Counter::kIsRate);
@@ -132,6 +145,7 @@ void BM_LanczosMds(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Knn)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_KnnAllPairs)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GramTile)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Dijkstra)->Args({1000, 0})->Args({2000, 0})->Args({4000, 0})->Args({2000, 1 << 30})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LanczosMds)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -236,7 +236,6 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
     }
   }
 
-  const internal::ApproximateDistances approximate(points);
   const double fixed_limit = knn ? kInfinity : options.epsilon * options.epsilon;
   std::vector<RowCandidates> rows(static_cast<size_t>(n));
   if (!knn) {
@@ -247,7 +246,7 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
       (search == CandidateSearch::automatic && prefers_projection(n, points.cols()));
   bool found = false;
   if (try_projection) {
-    const internal::ProjectionBounds bounds(approximate);
+    const internal::ProjectionBounds bounds(points);
     if (bounds.usable()) {
       internal::ProjectedSearchRequest request;
       request.k = knn ? k : 0;
@@ -263,7 +262,7 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
     }
   }
   if (projected != nullptr) *projected = found;
-  if (!found) collect_tile_candidates(approximate, trivial, knn, k, rows);
+  if (!found) collect_tile_candidates(internal::ApproximateDistances(points), trivial, knn, k, rows);
 
   // Exact decision in double on the surviving candidates, per point.
   std::vector<std::vector<std::pair<double, Eigen::Index>>> chosen(static_cast<size_t>(n));

@@ -3,7 +3,6 @@
 #include <limits>
 #include <new>
 
-#include "engine/manifold/internal/pair_kernels.hpp"
 #include "engine/numeric/huge_pages.hpp"
 
 namespace mv::internal {
@@ -11,10 +10,7 @@ namespace mv::internal {
 ApproximateDistances::ApproximateDistances(const Eigen::Ref<const PointMatrix>& points) {
   const Eigen::Index n = points.rows();
   const Eigen::Index dims = points.cols();
-  // Mean in a fixed order: deterministic.
-  Eigen::RowVectorXd mean = Eigen::RowVectorXd::Zero(dims);
-  for (Eigen::Index i = 0; i < n; ++i) mean += points.row(i);
-  if (n > 0) mean /= static_cast<double>(n);
+  const Eigen::RowVectorXd mean = mean_point(points);
   rows_ = n;
   dims_ = dims;
   stride_ = (dims + 15) / 16 * 16;
@@ -50,19 +46,6 @@ ApproximateDistances::ApproximateDistances(const Eigen::Ref<const PointMatrix>& 
   // 1 % slack on top.
   coefficient_ = 1.01 * (0.5 * gamma + 3.0 * u + 1e-12);
   if (!(du < 0.5)) coefficient_ = std::numeric_limits<double>::infinity();
-}
-
-void ApproximateDistances::approximate_to(Eigen::Index i, std::span<const Eigen::Index> js,
-                                          double* out) const {
-  constexpr size_t kBatch = 64;
-  const float* rows[kBatch];
-  float dots[kBatch];
-  for (size_t first = 0; first < js.size(); first += kBatch) {
-    const size_t count = std::min(kBatch, js.size() - first);
-    for (size_t m = 0; m < count; ++m) rows[m] = centred_row(js[first + m]);
-    dot_rows(centred_row(i), rows, static_cast<Eigen::Index>(count), stride_, dots);
-    for (size_t m = 0; m < count; ++m) out[first + m] = approximate(i, js[first + m], dots[m]);
-  }
 }
 
 }  // namespace mv::internal

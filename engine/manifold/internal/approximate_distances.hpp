@@ -21,7 +21,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
-#include <span>
 #include <vector>
 
 #include "engine/manifold/internal/gram_kernel.hpp"
@@ -40,13 +39,6 @@ class ApproximateDistances {
   explicit ApproximateDistances(const Eigen::Ref<const PointMatrix>& points);
 
   Eigen::Index size() const { return rows_; }
-  Eigen::Index dims() const { return dims_; }
-  /// Floats per row: dims() rounded up to 16, zero padded.
-  Eigen::Index stride() const { return stride_; }
-  /// Row i of x̃ = fl(x − μ); rows up to kRowPadding − 1 past the last exist (zero).
-  const float* centred_row(Eigen::Index i) const { return centred_.get() + i * stride_; }
-  /// ‖x̃_i‖, summed in double.
-  double norm(Eigen::Index i) const { return norm_[static_cast<size_t>(i)]; }
 
   /// Approximate squared distance of (i, j) from their Gram entry.
   double approximate(Eigen::Index i, Eigen::Index j, float gram) const {
@@ -58,10 +50,6 @@ class ApproximateDistances {
     const double s = norm_[static_cast<size_t>(i)] + norm_[static_cast<size_t>(j)];
     return coefficient_ * s * s;
   }
-
-  /// approximate(i, js[m], ·) for every m from float dot products of the rows (any kernel
-  /// keeps bound()).
-  void approximate_to(Eigen::Index i, std::span<const Eigen::Index> js, double* out) const;
 
   /// Calls visit(row0, rows, col0, cols, tile) for every tile of the upper block triangle
   /// (col0 >= row0), in parallel; tile(a, b) is the float Gram entry of points (row0 + a,
@@ -85,13 +73,15 @@ class ApproximateDistances {
             const Eigen::Index col0 = tiles[t].second * kTile;
             const Eigen::Index rows = std::min(kTile, n - row0);
             const Eigen::Index cols = std::min(kTile, n - col0);
-            gram_tile(centred_row(row0), rows, centred_row(col0), cols, dims_, stride_, gram.data(), gram.cols());
+            gram_tile(row(row0), rows, row(col0), cols, dims_, stride_, gram.data(), gram.cols());
             visit(row0, rows, col0, cols, static_cast<const FloatMatrix&>(gram));
           }
         });
   }
 
  private:
+  const float* row(Eigen::Index i) const { return centred_.get() + i * stride_; }
+
   struct Free {
     void operator()(float* p) const { std::free(p); }
   };
@@ -108,6 +98,14 @@ class ApproximateDistances {
 inline double exact_distance(const Eigen::Ref<const PointMatrix>& points, Eigen::Index i,
                              Eigen::Index j) {
   return std::sqrt(squared_distance(points.row(i).data(), points.row(j).data(), points.cols()));
+}
+
+/// Mean of the rows, summed in row order (deterministic).
+inline Eigen::RowVectorXd mean_point(const Eigen::Ref<const PointMatrix>& points) {
+  Eigen::RowVectorXd mean = Eigen::RowVectorXd::Zero(points.cols());
+  for (Eigen::Index i = 0; i < points.rows(); ++i) mean += points.row(i);
+  if (points.rows() > 0) mean /= static_cast<double>(points.rows());
+  return mean;
 }
 
 }  // namespace mv::internal

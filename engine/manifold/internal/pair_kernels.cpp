@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/manifold/internal/vector_unit.hpp"
@@ -10,75 +11,48 @@ namespace mv::internal {
 
 namespace {
 
-/// Sum of the 16 lanes, halves first. The masked extracts have a defined source:
-/// _mm512_reduce_add_ps and the unmasked ones trip GCC 12's -Wmaybe-uninitialized.
-[[gnu::target("avx512f")]] float sum512(__m512 v) {
-  const __m512d d = _mm512_castps_pd(v);
-  const __m256 lo = _mm256_castpd_ps(_mm512_mask_extractf64x4_pd(_mm256_setzero_pd(), 0xF, d, 0));
-  const __m256 hi = _mm256_castpd_ps(_mm512_mask_extractf64x4_pd(_mm256_setzero_pd(), 0xF, d, 1));
-  const __m256 h = _mm256_add_ps(lo, hi);
-  const __m128 s = _mm_add_ps(_mm256_castps256_ps128(h), _mm256_extractf128_ps(h, 1));
-  const __m128 t = _mm_add_ps(s, _mm_movehl_ps(s, s));
-  return _mm_cvtss_f32(_mm_add_ss(t, _mm_shuffle_ps(t, t, 1)));
+[[gnu::target("avx512f")]] double dot_tail(__m512d acc, const double* x, const double* y,
+                                             Eigen::Index k, Eigen::Index n) {
+  alignas(64) double lane[8];
+  _mm512_store_pd(lane, acc);
+  double sum = ((lane[0] + lane[4]) + (lane[2] + lane[6])) + ((lane[1] + lane[5]) + (lane[3] + lane[7]));
+  for (; k < n; ++k) sum += x[k] * y[k];
+  return sum;
 }
 
-[[gnu::target("avx512f")]] void dot_rows_avx512(const float* x, const float* const* rows,
-                                                 Eigen::Index count, Eigen::Index stride,
-                                                 float* out) {
+/// Four rows at a time: four independent FMA chains share each load of x.
+[[gnu::target("avx512f")]] void dot_rows_avx512(const double* x, const double* rows,
+                                                 Eigen::Index count, Eigen::Index n, double* out) {
   Eigen::Index m = 0;
   for (; m + 4 <= count; m += 4) {
-    __m512 acc[4] = {_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(),
-                     _mm512_setzero_ps()};
-    for (Eigen::Index k = 0; k < stride; k += 16) {
-      const __m512 xv = _mm512_loadu_ps(x + k);
-      for (int r = 0; r < 4; ++r) acc[r] = _mm512_fmadd_ps(xv, _mm512_loadu_ps(rows[m + r] + k), acc[r]);
+    __m512d acc[4] = {_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
+    Eigen::Index k = 0;
+    for (; k + 8 <= n; k += 8) {
+      const __m512d xv = _mm512_loadu_pd(x + k);
+      for (int r = 0; r < 4; ++r) acc[r] = _mm512_fmadd_pd(xv, _mm512_loadu_pd(rows + (m + r) * n + k), acc[r]);
     }
-    for (int r = 0; r < 4; ++r) out[m + r] = sum512(acc[r]);
+    for (int r = 0; r < 4; ++r) out[m + r] = dot_tail(acc[r], x, rows + (m + r) * n, k, n);
   }
   for (; m < count; ++m) {
-    __m512 acc = _mm512_setzero_ps();
-    for (Eigen::Index k = 0; k < stride; k += 16) {
-      acc = _mm512_fmadd_ps(_mm512_loadu_ps(x + k), _mm512_loadu_ps(rows[m] + k), acc);
-    }
-    out[m] = sum512(acc);
+    __m512d acc = _mm512_setzero_pd();
+    Eigen::Index k = 0;
+    for (; k + 8 <= n; k += 8) acc = _mm512_fmadd_pd(_mm512_loadu_pd(x + k), _mm512_loadu_pd(rows + m * n + k), acc);
+    out[m] = dot_tail(acc, x, rows + m * n, k, n);
   }
 }
 
-[[gnu::target("avx2,fma")]] float sum256(__m256 v) {
-  const __m128 s = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
-  const __m128 t = _mm_add_ps(s, _mm_movehl_ps(s, s));
-  return _mm_cvtss_f32(_mm_add_ss(t, _mm_shuffle_ps(t, t, 1)));
-}
-
-[[gnu::target("avx2,fma")]] void dot_rows_avx2(const float* x, const float* const* rows,
-                                                Eigen::Index count, Eigen::Index stride,
-                                                float* out) {
+void dot_rows_portable(const double* x, const double* rows, Eigen::Index count, Eigen::Index n,
+                       double* out) {
   for (Eigen::Index m = 0; m < count; ++m) {
-    __m256 acc0 = _mm256_setzero_ps(), acc1 = _mm256_setzero_ps();
-    for (Eigen::Index k = 0; k < stride; k += 16) {
-      acc0 = _mm256_fmadd_ps(_mm256_loadu_ps(x + k), _mm256_loadu_ps(rows[m] + k), acc0);
-      acc1 = _mm256_fmadd_ps(_mm256_loadu_ps(x + k + 8), _mm256_loadu_ps(rows[m] + k + 8), acc1);
+    const double* y = rows + m * n;
+    double lane[4] = {0, 0, 0, 0};
+    Eigen::Index k = 0;
+    for (; k + 4 <= n; k += 4) {
+      for (int l = 0; l < 4; ++l) lane[l] += x[k + l] * y[k + l];
     }
-    out[m] = sum256(_mm256_add_ps(acc0, acc1));
-  }
-}
-
-float sum128(__m128 v) {
-  const __m128 t = _mm_add_ps(v, _mm_movehl_ps(v, v));
-  return _mm_cvtss_f32(_mm_add_ss(t, _mm_shuffle_ps(t, t, 1)));
-}
-
-void dot_rows_sse2(const float* x, const float* const* rows, Eigen::Index count,
-                   Eigen::Index stride, float* out) {
-  for (Eigen::Index m = 0; m < count; ++m) {
-    __m128 acc[4] = {_mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps()};
-    for (Eigen::Index k = 0; k < stride; k += 16) {
-      for (int v = 0; v < 4; ++v) {
-        acc[v] = _mm_add_ps(acc[v], _mm_mul_ps(_mm_loadu_ps(x + k + 4 * v),
-                                               _mm_loadu_ps(rows[m] + k + 4 * v)));
-      }
-    }
-    out[m] = sum128(_mm_add_ps(_mm_add_ps(acc[0], acc[1]), _mm_add_ps(acc[2], acc[3])));
+    double sum = (lane[0] + lane[2]) + (lane[1] + lane[3]);
+    for (; k < n; ++k) sum += x[k] * y[k];
+    out[m] = sum;
   }
 }
 
@@ -144,41 +118,51 @@ void spread_sse2(const float* p, Eigen::Index directions, const float* columns,
   }
 }
 
-/// The fixed tree over the eight lane sums.
-double add_lanes(const double (&lane)[8]) {
-  return ((lane[0] + lane[4]) + (lane[2] + lane[6])) + ((lane[1] + lane[5]) + (lane[3] + lane[7]));
+// The exact distance keeps 32 partial sums (lane l sums the k ≡ l (mod 32) terms in order,
+// four independent chains of 8 for the FMA latency), added in a fixed tree at the end.
+constexpr int kLanes = 32;
+
+double add_lanes(double (&lane)[kLanes]) {
+  for (int width = kLanes / 2; width >= 1; width /= 2) {
+    for (int l = 0; l < width; ++l) lane[l] += lane[l + width];
+  }
+  return lane[0];
 }
 
 [[gnu::target("avx512f")]] double distance_avx512(const double* x, const double* y, Eigen::Index n) {
-  __m512d acc = _mm512_setzero_pd();
+  __m512d acc[4] = {_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
   Eigen::Index k = 0;
-  for (; k + 8 <= n; k += 8) {
-    const __m512d d = _mm512_sub_pd(_mm512_loadu_pd(x + k), _mm512_loadu_pd(y + k));
-    acc = _mm512_fmadd_pd(d, d, acc);
+  for (; k + kLanes <= n; k += kLanes) {
+    for (int v = 0; v < 4; ++v) {
+      const __m512d d = _mm512_sub_pd(_mm512_loadu_pd(x + k + 8 * v), _mm512_loadu_pd(y + k + 8 * v));
+      acc[v] = _mm512_fmadd_pd(d, d, acc[v]);
+    }
   }
-  if (k < n) {
+  for (int v = 0; k + 8 * v < n && v < 4; ++v) {
     // Masked-off lanes load 0 from both: they add fma(0, 0, s) = s.
-    const __mmask8 mask = static_cast<__mmask8>((1u << (n - k)) - 1);
-    const __m512d d = _mm512_sub_pd(_mm512_maskz_loadu_pd(mask, x + k), _mm512_maskz_loadu_pd(mask, y + k));
-    acc = _mm512_fmadd_pd(d, d, acc);
+    const Eigen::Index left = std::min<Eigen::Index>(8, n - k - 8 * v);
+    const __mmask8 mask = static_cast<__mmask8>((1u << left) - 1);
+    const __m512d d = _mm512_sub_pd(_mm512_maskz_loadu_pd(mask, x + k + 8 * v),
+                                    _mm512_maskz_loadu_pd(mask, y + k + 8 * v));
+    acc[v] = _mm512_fmadd_pd(d, d, acc[v]);
   }
-  alignas(64) double lane[8];
-  _mm512_store_pd(lane, acc);
+  alignas(64) double lane[kLanes];
+  for (int v = 0; v < 4; ++v) _mm512_store_pd(lane + 8 * v, acc[v]);
   return add_lanes(lane);
 }
 
 [[gnu::target("avx2,fma")]] double distance_avx2(const double* x, const double* y, Eigen::Index n) {
-  __m256d low = _mm256_setzero_pd(), high = _mm256_setzero_pd();
+  __m256d acc[8];
+  for (__m256d& a : acc) a = _mm256_setzero_pd();
   Eigen::Index k = 0;
-  for (; k + 8 <= n; k += 8) {
-    const __m256d a = _mm256_sub_pd(_mm256_loadu_pd(x + k), _mm256_loadu_pd(y + k));
-    const __m256d b = _mm256_sub_pd(_mm256_loadu_pd(x + k + 4), _mm256_loadu_pd(y + k + 4));
-    low = _mm256_fmadd_pd(a, a, low);
-    high = _mm256_fmadd_pd(b, b, high);
+  for (; k + kLanes <= n; k += kLanes) {
+    for (int v = 0; v < 8; ++v) {
+      const __m256d d = _mm256_sub_pd(_mm256_loadu_pd(x + k + 4 * v), _mm256_loadu_pd(y + k + 4 * v));
+      acc[v] = _mm256_fmadd_pd(d, d, acc[v]);
+    }
   }
-  alignas(32) double lane[8];
-  _mm256_store_pd(lane, low);
-  _mm256_store_pd(lane + 4, high);
+  alignas(32) double lane[kLanes];
+  for (int v = 0; v < 8; ++v) _mm256_store_pd(lane + 4 * v, acc[v]);
   for (Eigen::Index l = 0; k + l < n; ++l) {
     const double d = x[k + l] - y[k + l];
     lane[l] = std::fma(d, d, lane[l]);
@@ -187,16 +171,17 @@ double add_lanes(const double (&lane)[8]) {
 }
 
 double distance_sse2(const double* x, const double* y, Eigen::Index n) {
-  __m128d acc[4] = {_mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd()};
+  __m128d acc[16];
+  for (__m128d& a : acc) a = _mm_setzero_pd();
   Eigen::Index k = 0;
-  for (; k + 8 <= n; k += 8) {
-    for (int v = 0; v < 4; ++v) {
+  for (; k + kLanes <= n; k += kLanes) {
+    for (int v = 0; v < 16; ++v) {
       const __m128d d = _mm_sub_pd(_mm_loadu_pd(x + k + 2 * v), _mm_loadu_pd(y + k + 2 * v));
       acc[v] = _mm_add_pd(acc[v], _mm_mul_pd(d, d));
     }
   }
-  alignas(16) double lane[8];
-  for (int v = 0; v < 4; ++v) _mm_store_pd(lane + 2 * v, acc[v]);
+  alignas(16) double lane[kLanes];
+  for (int v = 0; v < 16; ++v) _mm_store_pd(lane + 2 * v, acc[v]);
   for (Eigen::Index l = 0; k + l < n; ++l) {
     const double d = x[k + l] - y[k + l];
     lane[l] += d * d;
@@ -240,13 +225,10 @@ void at_most_sse2(const float* values, Eigen::Index count, float threshold,
 
 }  // namespace
 
-void dot_rows(const float* x, const float* const* rows, Eigen::Index count, Eigen::Index stride,
-              float* out) {
-  switch (vector_unit()) {
-    case VectorUnit::avx512: return dot_rows_avx512(x, rows, count, stride, out);
-    case VectorUnit::avx2: return dot_rows_avx2(x, rows, count, stride, out);
-    case VectorUnit::sse2: return dot_rows_sse2(x, rows, count, stride, out);
-  }
+void dot_rows(const double* x, const double* rows, Eigen::Index count, Eigen::Index n,
+              double* out) {
+  if (vector_unit() == VectorUnit::avx512) return dot_rows_avx512(x, rows, count, n, out);
+  return dot_rows_portable(x, rows, count, n, out);
 }
 
 double squared_distance(const double* x, const double* y, Eigen::Index n) {

@@ -1,7 +1,7 @@
 #pragma once
-// Float kernels for the projected neighbour search (projection_bounds.hpp): dot products
-// of one row with a gathered list of rows, squared distances of one short vector to many
-// stored column-wise, and the indices of the values below a threshold. AVX-512, AVX2 or
+// Kernels for the projected neighbour search (projection_bounds.hpp): dot products of one
+// row with a few others, exact squared distances, float squared distances of one short
+// vector to many stored column-wise, and the indices of the values below a threshold. AVX-512, AVX2 or
 // SSE2, chosen at run time (vector_unit.hpp); each sums in a fixed order, so results do not
 // depend on the thread count.
 
@@ -10,12 +10,11 @@
 
 namespace mv::internal {
 
-/// out[m] = x · rows[m] for m < count. x and every row hold `stride` floats, stride a
-/// multiple of 16 (zero padding past the used values contributes nothing).
-void dot_rows(const float* x, const float* const* rows, Eigen::Index count, Eigen::Index stride,
-              float* out);
+/// out[m] = x · rows[m·n .. m·n + n) in double for m < count (a fixed summation order).
+void dot_rows(const double* x, const double* rows, Eigen::Index count, Eigen::Index n,
+              double* out);
 
-/// ‖x − y‖² in double over n values: lane l (of 8) sums the k ≡ l (mod 8) terms in order
+/// ‖x − y‖² in double over n values: lane l (of 32) sums the k ≡ l (mod 32) terms in order
 /// with fused multiply-adds, then the lanes are added in a fixed tree. AVX-512 and AVX2 give
 /// the same bits; the SSE2 variant (no FMA) may differ in the last ones.
 double squared_distance(const double* x, const double* y, Eigen::Index n);

@@ -32,7 +32,7 @@ double squared(const Eigen::Ref<const PointMatrix>& points, Eigen::Index i, Eige
 void nearest_projections(Eigen::Index n, size_t wanted, RowSearch& s) {
   // A threshold at least `wanted` points pass, from a strided sample of the row: the scan
   // below then keeps a few dozen points instead of sorting the row.
-  const Eigen::Index step = std::max<Eigen::Index>(1, n / 512);
+  const Eigen::Index step = std::max<Eigen::Index>(1, n / 256);
   s.sample.clear();
   for (Eigen::Index j = 0; j < n; j += step) {
     const float value = s.spread[static_cast<size_t>(j)];
@@ -62,7 +62,7 @@ void nearest_projections(Eigen::Index n, size_t wanted, RowSearch& s) {
 /// bound on the k-th neighbour's.
 double kth_neighbor_limit(const Eigen::Ref<const PointMatrix>& points, Eigen::Index i, size_t k,
                           RowSearch& s) {
-  nearest_projections(points.rows(), k + 2, s);
+  nearest_projections(points.rows(), k, s);
   s.nearest_squared.clear();
   for (const Eigen::Index j : s.nearest) s.nearest_squared.push_back(squared(points, i, j));
   // The caller checked that every point has at least k admissible points.
@@ -82,11 +82,13 @@ bool projected_candidates(const Eigen::Ref<const PointMatrix>& points,
   const double budget = static_cast<double>(n) * static_cast<double>(n) / 16.0;
   std::atomic<double> admitted_total{0};
   std::atomic<bool> gave_up{false};
+  const std::vector<Eigen::Index> order = bounds.locality_order();
   tbb::parallel_for(
-      tbb::blocked_range<Eigen::Index>(0, n, 16), [&](const tbb::blocked_range<Eigen::Index>& r) {
+      tbb::blocked_range<size_t>(0, order.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
         RowSearch s;
         s.spread.resize(static_cast<size_t>(bounds.width()));
-        for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
+        for (size_t at = r.begin(); at != r.end(); ++at) {
+          const Eigen::Index i = order[at];
           if (gave_up.load(std::memory_order_relaxed)) return;
           bounds.projected_row(i, s.spread.data());
           const auto [begin, end] = request.excluded(i);

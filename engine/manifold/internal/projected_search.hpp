@@ -2,7 +2,7 @@
 // Neighbour candidates from projection bounds (projection_bounds.hpp) instead of Gram tiles
 // over all pairs. For every point i:
 //   1. the projected squared distance s̃(i, j) to every j (16 multiply-adds per pair);
-//   2. k-nearest: the k + 2 points of smallest s̃ get their exact distance, and the k-th
+//   2. k-nearest: the k points of smallest s̃ get their exact distance, and the k-th
 //      smallest of those bounds the k-th neighbour's squared distance (L); epsilon-ball:
 //      L = ε²;
 //   3. every j whose s̃ admits a squared distance ≤ L (admit_threshold) gets its exact
@@ -17,7 +17,6 @@
 #include <utility>
 #include <vector>
 
-#include "engine/manifold/internal/approximate_distances.hpp"
 #include "engine/manifold/internal/projection_bounds.hpp"
 #include "engine/manifold/matrix_types.hpp"
 

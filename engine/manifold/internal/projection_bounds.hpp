@@ -10,23 +10,25 @@
 // only the speed does.
 //
 // Directions: kDirections rows of the centred data taken at evenly spaced indices,
-// orthonormalised in double (modified Gram–Schmidt, twice), rounded to float; a row
-// (nearly) in the span of the earlier ones is skipped. Deterministic.
+// orthonormalised in double (modified Gram–Schmidt, twice); a row (nearly) in the span of
+// the earlier ones is skipped. Deterministic. Projections are computed in double from the
+// points as given (no float copy of the data) and stored as float.
 //
-// Bound. With Q the float directions (rows q_c), x̃ the centred float points
-// (approximate_distances.hpp) and p̃ = fl(Q x̃) their float projections:
-//   ‖p̃_i − Q x̃_i‖ ≤ e_i = γ_D·‖Q‖_F·‖x̃_i‖            (each coordinate a float dot of length D)
-//   ‖Q v‖ ≤ √(1 + δ)·‖v‖,  δ = ‖Q Qᵀ − I‖_F            (Q is orthonormal up to rounding)
-//   ‖x_i − x_j‖ ≥ ‖x̃_i − x̃_j‖ − u·(‖x̃_i‖ + ‖x̃_j‖)      (rounding the points to float)
+// Bound. With Q the directions (rows q_c), μ the mean, p̂_i = Q x_i − Q μ in double and
+// p̃_i = fl32(p̂_i):
+//   ‖p̃_i − Q (x_i − μ)‖ ≤ e_i = u·‖p̂_i‖ + γ_D·‖Q‖_F·(‖x_i‖ + ‖μ‖)   (float rounding; the
+//                                                                     double dot products)
+//   ‖Q v‖ ≤ √(1 + δ)·‖v‖,  δ = ‖Q Qᵀ − I‖_F                          (Q orthonormal up to
+//                                                                     rounding)
 // and the float sum s̃ of r non-negative squares is within γ_{r+2} of ‖p̃_i − p̃_j‖². So
-// ‖x_i − x_j‖² ≤ L implies s̃ ≤ (1 + γ_{r+2})·((√L + u(‖x̃_i‖ + max‖x̃‖))·√(1 + δ) + e_i + max e)²:
-// admit_threshold(i, L). The maxima over j make it one threshold per row; they are small
-// next to neighbour distances for any data float can represent well.
+// ‖x_i − x_j‖² ≤ L implies s̃ ≤ (1 + γ_{r+2})·(√L·√(1 + δ) + e_i + max e)²: admit_threshold.
+// The maximum over j makes it one threshold per row; it is small next to neighbour
+// distances (a relative 6e-8 of the projections' size).
 
 #include <Eigen/Core>
 #include <vector>
 
-#include "engine/manifold/internal/approximate_distances.hpp"
+#include "engine/manifold/matrix_types.hpp"
 
 namespace mv::internal {
 
@@ -37,10 +39,11 @@ class ProjectionBounds {
   /// per pair instead of 2700.
   static constexpr Eigen::Index kDirections = 16;
 
-  explicit ProjectionBounds(const ApproximateDistances& points);
+  /// The points must stay alive and unchanged while the bounds are used.
+  explicit ProjectionBounds(const Eigen::Ref<const PointMatrix>& points);
 
   /// False when the data gives no direction (all points equal) or is too large in magnitude
-  /// for the float projections: then the bounds must not be used.
+  /// for float projections: then the bounds must not be used.
   bool usable() const { return directions_ > 0 && usable_; }
   Eigen::Index directions() const { return directions_; }
   /// Values written by projected_row(): the point count rounded up to 16.
@@ -49,6 +52,10 @@ class ProjectionBounds {
   /// out[j] = s̃(i, j), the float squared distance between the projections of i and j, for
   /// j < width() (entries past the point count are meaningless).
   void projected_row(Eigen::Index i, float* out) const;
+
+  /// Every point, ordered along a Z-order curve of its first three projected coordinates:
+  /// consecutive points are near each other, so their neighbours' rows stay in cache.
+  std::vector<Eigen::Index> locality_order() const;
 
   /// The largest s̃(i, j) of any j with exact ‖x_i − x_j‖² ≤ limit (rounded up to a float;
   /// FLT_MAX when larger).
@@ -62,9 +69,7 @@ class ProjectionBounds {
   std::vector<float> columns_;     // directions × width: projections, column j = point j
   std::vector<float> projection_;  // points × directions: the same, one point contiguous
   std::vector<double> error_;      // e_i
-  std::vector<double> norm_;       // ‖x̃_i‖
   double max_error_ = 0;
-  double max_norm_ = 0;
   double orthonormality_ = 1;      // √(1 + δ)
   double spread_gamma_ = 0;        // γ_{r+2}
 };
