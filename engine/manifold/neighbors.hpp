@@ -5,9 +5,12 @@
 // spatial neighbours ("nontrivial neighbours": a frame of a continuous stream is always
 // near its predecessor, which is not evidence of a common structure).
 //
-// Method: float32 Gram tiles with an error bound select candidates, exact double distances
-// decide (internal/approximate_distances.hpp), so the result equals brute force in double.
-// Parallel over tiles (TBB); the result is identical for any thread count.
+// Method: candidates first, then exact double distances decide, so the result equals brute
+// force in double. Candidates come from lower bounds on the distances by projection onto 16
+// directions spanned by the data (internal/projected_search.hpp; for ≥ 256 points of ≥ 64
+// dimensions), or, when those prune too little and for small inputs, from float32 Gram
+// tiles over all pairs with an error bound (internal/approximate_distances.hpp). Parallel
+// (TBB); the result is identical for any thread count and either search.
 
 #include <Eigen/Core>
 #include <optional>
