@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   add_derive_command(app, globals, action);
   add_synth_command(app, globals, action);
   add_evaluate_command(app, globals, action);
+  add_tune_command(app, globals, action);
   add_isomap_command(app, globals, action);
   add_generate_command(app, globals, action);
   add_evaluate_segments_command(app, globals, action);

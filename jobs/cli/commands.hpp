@@ -13,6 +13,7 @@ void add_segment_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_derive_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_synth_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action);
+void add_tune_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_isomap_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_generate_command(CLI::App& app, GlobalOptions& globals, Action& action);
 void add_evaluate_segments_command(CLI::App& app, GlobalOptions& globals, Action& action);

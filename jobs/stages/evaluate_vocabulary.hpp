@@ -1,27 +1,15 @@
 #pragma once
-// Evaluation of derived vocabularies against labelled segments (method-notes, Metrics):
-// primitives by purity beside chance purity and singleton count (segment level: each
-// segment takes the label covering most of its frames), behaviors by frame-level NMI and
-// ARI (each frame takes its segment's cluster). Labels are actions (`label`) or the
-// generator's `primitive,behavior` ground truth.
+// Evaluation of derived vocabularies against labelled segments (vocabulary_scoring.hpp):
+// the stored vocabulary, and on request the baselines and each parameter's sensitivity.
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "engine/eval/clustering_metrics.hpp"
-#include "engine/vocab/vocabulary.hpp"
-#include "io/archive/archive.hpp"
 #include "io/config/config.hpp"
-#include "io/labels/labels_csv.hpp"
+#include "jobs/stages/vocabulary_scoring.hpp"
 
 namespace mv::jobs {
-
-struct VocabularyScore {
-  std::string method;  // "st" (the vocabulary), or a baseline "spatial" / "pca"
-  ClusteringAgreement primitives;  // segment level, vs primitive (or action) labels
-  ClusteringAgreement behaviors;   // frame level, vs behavior (or action) labels
-};
 
 /// The vocabulary derived again with one parameter a step away from the value it was
 /// derived with (read from its stamp): how far the result moves.

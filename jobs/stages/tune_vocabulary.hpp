@@ -1,0 +1,87 @@
+#pragma once
+// `motionvocab tune`: a search over derive parameters on labelled sessions, judged by
+// leave-one-session-out cross-validation. Every setting is derived on every labelled
+// session once (score[setting][session]); for each held-out session the setting with the
+// best mean score on the other sessions is chosen, and its score on the held-out one is
+// the honest estimate. The reported setting is the best on all sessions; its in-sample
+// score is shown as such, never as the estimate.
+//
+// Score of a setting on a session: the mean of behavior frame NMI, behavior frame ARI and
+// primitive purity minus chance purity (the three numbers method-notes reports).
+// Settings: the config's own first, then `budget − 1` others drawn (seeded) from a grid
+// around it — each knob of derive_knobs() at its value, one or two steps either side.
+
+#include <nlohmann/json.hpp>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/config/config.hpp"
+#include "jobs/stages/vocabulary_scoring.hpp"
+
+namespace mv::jobs {
+
+struct TuneOptions {
+  /// Settings tried, the config's own included; ≥ 1.
+  int budget = 24;
+  std::uint64_t seed = 1;
+};
+
+struct TuneScore {
+  double behavior_nmi = 0;
+  double behavior_ari = 0;
+  double primitive_purity_over_chance = 0;
+  /// The mean of the three; NaN when the setting failed on the session (e.g. a graph that
+  /// stays disconnected).
+  double objective() const;
+  bool failed = false;
+};
+
+struct TuneSetting {
+  /// Knob key paths and values, in derive_knobs() order.
+  std::vector<std::pair<std::string, double>> values;
+  VocabularyOptions options;
+};
+
+struct TuneFold {
+  std::string held_out;
+  /// Index of the setting chosen on the other sessions, and its score on the held-out one.
+  int chosen = 0;
+  TuneScore held_out_score;
+};
+
+struct TuneResult {
+  std::vector<std::string> sessions;
+  std::vector<TuneSetting> settings;
+  /// scores[setting][session]
+  std::vector<std::vector<TuneScore>> scores;
+  /// One per session; empty with a single labelled session (no held-out estimate). A
+  /// setting that fails on its held-out session scores 0 there.
+  std::vector<TuneFold> folds;
+  /// The best mean objective over all sessions (ties: the earlier setting, so the
+  /// config's own wins a tie).
+  int chosen = 0;
+
+  /// Mean and sample standard deviation of the held-out scores (NaN without folds).
+  struct Summary {
+    double mean = 0;
+    double spread = 0;
+  };
+  Summary held_out(double (*of)(const TuneScore&)) const;
+  /// Mean of the chosen setting's scores over all sessions: in-sample, optimistic.
+  double in_sample(double (*of)(const TuneScore&)) const;
+};
+
+/// Sessions of the archive (all, or those requested) that some label row covers.
+std::vector<std::string> labelled_sessions(const io::ArchiveReader& archive, const io::LabelsFile& labels,
+                                           const std::vector<std::string>& requested);
+
+/// Tunes over `sessions` (each must have segments and labels). Throws std::invalid_argument
+/// when a session has no labels or no segments.
+TuneResult tune_vocabulary(const io::ArchiveReader& archive, const std::vector<std::string>& sessions,
+                           const io::LabelsFile& labels, const io::Config& config, const TuneOptions& options);
+
+nlohmann::json to_json(const TuneResult& result);
+
+}  // namespace mv::jobs

@@ -1,0 +1,113 @@
+// `motionvocab tune` on generated sessions (ground-truth primitive,behavior labels), as a
+// user runs it: generate, ingest, segment, tune. Checks the cross-validation is honest
+// (each fold's setting is the best on the other sessions, and no held-out score beats the
+// best any setting reaches on that session), the config's own setting is among those
+// tried, the chosen config is written and loads, and one labelled session says no
+// held-out estimate is possible.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "io/config/config.hpp"
+#include "tests/support/run_binary.hpp"
+
+namespace mv {
+namespace {
+
+namespace fs = std::filesystem;
+
+double objective(const nlohmann::json& score) {
+  return score.contains("failed") ? -1.0 : score["objective"].get<double>();
+}
+
+class Tune : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::path(MV_TEST_TMP_DIR) / "tune";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    archive_ = (dir_ / "a.h5").string();
+    ASSERT_EQ(test::run({"--quiet", "generate", "--out", (dir_ / "gen").string(), "--sessions", "3", "--minutes", "0.75",
+                         "--seed", "11"})
+                  .code,
+              0);
+    for (const char* session : {"session_01", "session_02", "session_03"}) {
+      ASSERT_EQ(test::run({"--quiet", "ingest", "--archive", archive_, "--session", session, (dir_ / "gen" / session).string()})
+                    .code,
+                0);
+    }
+    ASSERT_EQ(test::run({"--quiet", "segment", "--archive", archive_}).code, 0);
+  }
+  static fs::path dir_;
+  static std::string archive_;
+};
+fs::path Tune::dir_;
+std::string Tune::archive_;
+
+TEST_F(Tune, LeaveOneSessionOutIsHonestAndWritesTheChosenConfig) {
+  const fs::path best = dir_ / "best.yaml";
+  const test::RunResult r = test::run({"--quiet", "tune", "--archive", archive_, "--labels",
+                                       (dir_ / "gen" / "labels.csv").string(), "--budget", "6", "--json", "-o",
+                                       best.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["sessions"].size(), 3u);
+  const nlohmann::json& settings = j["settings"];
+  ASSERT_EQ(settings.size(), 6u);
+  // Setting #0 is the config's own (the defaults here).
+  const io::Config defaults;
+  EXPECT_EQ(settings[0]["parameters"]["derive.primitive_embedding.k"], defaults.derive.primitive_embedding.k);
+  EXPECT_EQ(settings[0]["parameters"]["derive.behavior_embedding.c_atn"], defaults.derive.behavior_embedding.c_atn);
+  ASSERT_EQ(j["folds"].size(), 3u);
+  for (size_t t = 0; t < 3; ++t) {
+    const nlohmann::json& fold = j["folds"][t];
+    const int chosen = fold["chosen_setting"];
+    // Chosen without the held-out session: the best mean over the other two.
+    auto mean_without = [&](size_t s) {
+      double sum = 0;
+      for (size_t u = 0; u < 3; ++u) {
+        if (u != t) sum += objective(settings[s]["scores"][u]);
+      }
+      return sum / 2;
+    };
+    for (size_t s = 0; s < settings.size(); ++s) EXPECT_LE(mean_without(s), mean_without(static_cast<size_t>(chosen)) + 1e-12);
+    // Its held-out score is that setting's score there, at most the best on that session.
+    EXPECT_EQ(fold["held_out_score"], settings[static_cast<size_t>(chosen)]["scores"][t]);
+    double best_there = -1;
+    for (size_t s = 0; s < settings.size(); ++s) best_there = std::max(best_there, objective(settings[s]["scores"][t]));
+    EXPECT_LE(objective(fold["held_out_score"]), best_there);
+  }
+  // The generated sessions are learnable: the held-out behavior NMI is well above chance.
+  EXPECT_GT(j["behavior_nmi"]["held_out_mean"].get<double>(), 0.3);
+  EXPECT_TRUE(j["behavior_nmi"].contains("held_out_spread"));
+  EXPECT_GE(j["behavior_nmi"]["in_sample_mean"].get<double>() + 1e-12,
+            j["behavior_nmi"]["held_out_mean"].get<double>() - 0.5);
+  // The written config loads and holds the chosen parameters.
+  const io::Config written = io::load_config(best.string());
+  const nlohmann::json& chosen = j["chosen_parameters"];
+  EXPECT_EQ(written.derive.primitive_embedding.k, chosen["derive.primitive_embedding.k"].get<int>());
+  EXPECT_DOUBLE_EQ(written.derive.behavior_clustering.relative_separation,
+                   chosen["derive.behavior_clustering.relative_separation"].get<double>());
+  EXPECT_EQ(written.derive.sampling.samples, defaults.derive.sampling.samples);
+}
+
+TEST_F(Tune, OneLabelledSessionSaysNoHeldOutEstimateIsPossible) {
+  const test::RunResult r = test::run({"--quiet", "tune", "--archive", archive_, "--labels",
+                                       (dir_ / "gen" / "labels.csv").string(), "--session", "session_02", "--budget", "3"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("no held-out estimate is possible"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("held-out behavior NMI"), std::string::npos) << r.out;
+}
+
+TEST_F(Tune, LabelsThatCoverNoSessionAreAUsageError) {
+  const fs::path labels = dir_ / "other.csv";
+  std::ofstream(labels) << "session,start_frame,end_frame,label\nnot_here,0,10,walk\n";
+  const test::RunResult r = test::run({"--quiet", "tune", "--archive", archive_, "--labels", labels.string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("is covered by"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace mv
