@@ -130,6 +130,12 @@ void collect_tile_candidates(const internal::ApproximateDistances& approximate,
   });
 }
 
+bool prefers_projection(Eigen::Index points, Eigen::Index dims) {
+  // Below these sizes the Gram product over all pairs is cheap and the projection prunes
+  // little.
+  return points >= 256 && dims >= 64;
+}
+
 std::string check_points(const Eigen::Ref<const PointMatrix>& points) {
   // Rows of a Ref may be padded: check row by row.
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
@@ -198,12 +204,6 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
 }
 
 namespace internal {
-
-bool prefers_projection(Eigen::Index points, Eigen::Index dims) {
-  // Below these sizes the Gram product over all pairs is cheap and the projection prunes
-  // little.
-  return points >= 256 && dims >= 64;
-}
 
 Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
                                  const SequenceLayout& layout, const NeighborhoodOptions& options,
