@@ -130,10 +130,11 @@ void collect_tile_candidates(const internal::ApproximateDistances& approximate,
   });
 }
 
-bool prefers_projection(Eigen::Index points, Eigen::Index dims) {
-  // Below these sizes the Gram product over all pairs is cheap and the projection prunes
-  // little.
-  return points >= 256 && dims >= 64;
+bool prefers_projection(Eigen::Index points) {
+  // Below this the Gram tiles over all pairs cost little. Above it the projection wins in
+  // any dimension: in 3-D its three directions are exact, and the tiles' per-pair work
+  // dominates (N = 20 000 swiss roll: 0.7 s against 4.6 s).
+  return points >= 256;
 }
 
 std::string check_points(const Eigen::Ref<const PointMatrix>& points) {
@@ -243,7 +244,7 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
   }
   const bool try_projection =
       search == CandidateSearch::projected ||
-      (search == CandidateSearch::automatic && prefers_projection(n, points.cols()));
+      (search == CandidateSearch::automatic && prefers_projection(n));
   bool found = false;
   if (try_projection) {
     const internal::ProjectionBounds bounds(points);

@@ -6,11 +6,11 @@
 // near its predecessor, which is not evidence of a common structure).
 //
 // Method: candidates first, then exact double distances decide, so the result equals brute
-// force in double. Candidates come from lower bounds on the distances by projection onto 16
-// directions spanned by the data (internal/projected_search.hpp; for ≥ 256 points of ≥ 64
-// dimensions), or, when those prune too little and for small inputs, from float32 Gram
-// tiles over all pairs with an error bound (internal/approximate_distances.hpp). Parallel
-// (TBB); the result is identical for any thread count and either search.
+// force in double. Candidates come from lower bounds on the distances by projection onto up
+// to 16 directions spanned by the data (internal/projected_search.hpp; for ≥ 256 points),
+// or, for fewer points and when the projection prunes too little, from float32 Gram tiles
+// over all pairs with an error bound (internal/approximate_distances.hpp). Parallel (TBB);
+// the result is identical for any thread count and either search.
 
 #include <Eigen/Core>
 #include <optional>

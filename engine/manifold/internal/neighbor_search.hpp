@@ -9,7 +9,7 @@
 namespace mv::internal {
 
 enum class CandidateSearch {
-  /// Projection for at least 256 points of at least 64 dimensions, otherwise all pairs.
+  /// Projection for at least 256 points, otherwise all pairs.
   automatic,
   all_pairs,
   projected,

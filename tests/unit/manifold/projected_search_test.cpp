@@ -95,6 +95,14 @@ TEST(ProjectedSearch, MatchesBruteForceOnMotionLikeData) {
   }
 }
 
+TEST(ProjectedSearch, LowDimensionalPointsSpanEveryDirection) {
+  // Three directions span 3-D data: the bound is the distance up to rounding.
+  const PointMatrix p = test::random_points(800, 3, 8);
+  NeighborhoodOptions o;
+  o.k = 10;
+  expect_exact(p, SequenceLayout(p.rows()), o, true);
+}
+
 TEST(ProjectedSearch, AutomaticChoiceUsesItForManyHighDimensionalPoints) {
   const PointMatrix p = motion_like(300, 30, 6, 2);
   bool projected = false;
