@@ -72,7 +72,8 @@ if [ "${ARCHIVE_RUN:-0}" = "1" ]; then
     info="$(/usr/bin/python3 -c '
 import h5py, json, sys
 g = h5py.File(sys.argv[1], "r")["/vocab/_global"]
-print(json.loads(g.attrs["summary"])["segments"], g.attrs["primitive_method"])' "$work/a.h5")"
+m = g.attrs["primitive_method"]  # fixed-length strings read as bytes
+print(json.loads(g.attrs["summary"])["segments"], m.decode() if isinstance(m, bytes) else m)' "$work/a.h5")"
     echo "| $method | ${info% *} | $(wall_s "$work/g-$method.time") | $(rss_mb "$work/g-$method.time") | ${info#* } |"
   done
 fi

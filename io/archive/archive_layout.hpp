@@ -8,9 +8,11 @@
 
 namespace mv::io::layout {
 
-/// Root attribute `format`, and the version this code writes and reads.
+/// Root attribute `format`, and the version this code writes and reads. Version 2 stores
+/// every string fixed-length (internal/fixed_strings.hpp); version 1 (variable-length) is
+/// refused with a request to re-ingest.
 inline constexpr std::string_view kFormatName = "motionvocab-archive";
-inline constexpr long kFormatVersion = 1;
+inline constexpr long kFormatVersion = 2;
 
 inline constexpr std::string_view kSessionsGroup = "/sessions";
 inline constexpr std::string_view kVocabGroup = "/vocab";

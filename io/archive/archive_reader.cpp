@@ -11,19 +11,28 @@ namespace mv::io {
 
 namespace internal {
 
-// Refuses files this code cannot read correctly: not ours, or written by a newer version.
+// Refuses files this code cannot read correctly: not ours, or written by another version.
+// The version (a number) is read before `format`: a version-1 archive's strings are
+// variable-length, which are not read at all (internal/fixed_strings.hpp).
 void check_archive_format(const Hdf5File& file) {
-  if (!file.has_attribute("/", "format") ||
-      file.read_attribute<std::string>("/", "format") != layout::kFormatName) {
+  const std::string not_ours = "not a motionvocab archive (root attribute format is not \"" +
+                               std::string(layout::kFormatName) + "\")";
+  if (!file.has_attribute("/", "format")) throw ArchiveError(file.name(), "", not_ours);
+  const std::int64_t version = file.has_attribute("/", "format_version")
+                                   ? file.read_attribute<std::int64_t>("/", "format_version")
+                                   : 0;
+  if (version == 1) {
     throw ArchiveError(file.name(), "",
-                       "not a motionvocab archive (root attribute format is not \"" +
-                           std::string(layout::kFormatName) + "\")");
+                       "archive format_version 1 stores variable-length strings, which this motionvocab "
+                       "no longer reads (HDF5 1.10 global-heap bugs); re-ingest the sources into a new "
+                       "archive (format_version " + std::to_string(layout::kFormatVersion) + ")");
   }
-  const std::int64_t version = file.read_attribute<std::int64_t>("/", "format_version");
-  if (version < 1 || version > layout::kFormatVersion) {
+  if (file.read_attribute<std::string>("/", "format") != layout::kFormatName) {
+    throw ArchiveError(file.name(), "", not_ours);
+  }
+  if (version != layout::kFormatVersion) {
     throw ArchiveError(file.name(), "",
-                       "archive format_version " + std::to_string(version) +
-                           "; this motionvocab reads versions 1.." +
+                       "archive format_version " + std::to_string(version) + "; this motionvocab reads version " +
                            std::to_string(layout::kFormatVersion));
   }
 }

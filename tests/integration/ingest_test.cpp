@@ -105,7 +105,7 @@ TEST(Ingest, AllSampleFilesGoInAndInspectListsThem) {
 
   const json model = inspect_json(archive);
   EXPECT_EQ(model["format"], "motionvocab-archive");
-  EXPECT_EQ(model["format_version"], 1);
+  EXPECT_EQ(model["format_version"], 2);
   EXPECT_EQ(model["created_by"], std::string("motionvocab ") + MV_VERSION);
   // Directory contents sorted by path, each file its own session named by its stem.
   EXPECT_EQ(session_names(model), (std::vector<std::string>{"05_01", "14_07", "86_01", "cmu-13_26"}));

@@ -4,7 +4,8 @@
 #include <cstdint>
 #include <functional>
 #include <numeric>
-#include <optional>
+
+#include "io/archive/internal/fixed_strings.hpp"
 
 namespace mv::io::internal {
 
@@ -36,15 +37,6 @@ hid_t storage_type() {
   if constexpr (std::is_same_v<T, std::int64_t>) return H5T_STD_I64LE;
 }
 
-Handle utf8_string_type() {
-  Handle type = datatype_handle(H5Tcopy(H5T_C_S1));
-  if (!type.valid() || H5Tset_size(type.get(), H5T_VARIABLE) < 0 ||
-      H5Tset_cset(type.get(), H5T_CSET_UTF8) < 0) {
-    return {};
-  }
-  return type;
-}
-
 // "/a/b/c" -> {"a", "b", "c"}.
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
@@ -63,32 +55,19 @@ herr_t collect_link_name(hid_t /*group*/, const char* name, const H5L_info_t* /*
   return 0;
 }
 
-// Reads `count` strings of type `file_type` (fixed or variable length) through `read`,
-// which is H5Dread or H5Aread bound to its object with the given memory type.
+// Reads `count` fixed-length strings of the stored type `file_type` through `read`
+// (H5Dread or H5Aread bound to its object), after checking the type: a refused type is
+// never read. Returns the refusal, or "" with `values` filled.
 template <class Read>
-std::optional<std::vector<std::string>> read_string_values(hid_t file_type, hid_t space,
-                                                           std::size_t count, Read read) {
-  std::vector<std::string> values;
-  values.reserve(count);
-  if (H5Tis_variable_str(file_type) > 0) {
-    Handle memory = utf8_string_type();
-    if (!memory.valid()) return std::nullopt;
-    std::vector<char*> pointers(count, nullptr);
-    if (count > 0 && read(memory.get(), pointers.data()) < 0) return std::nullopt;
-    for (char* text : pointers) values.emplace_back(text != nullptr ? text : "");
-    if (count > 0) H5Dvlen_reclaim(memory.get(), space, H5P_DEFAULT, pointers.data());
-    return values;
-  }
+std::string read_fixed_strings(hid_t file_type, std::size_t count, std::vector<std::string>& values,
+                               Read read) {
+  if (std::string refusal = unreadable_string_type(file_type, count); !refusal.empty()) return refusal;
   const std::size_t width = H5Tget_size(file_type);
-  Handle memory = datatype_handle(H5Tcopy(file_type));
-  if (!memory.valid() || width == 0) return std::nullopt;
-  std::vector<char> buffer(count * width);
-  if (count > 0 && read(memory.get(), buffer.data()) < 0) return std::nullopt;
-  for (std::size_t i = 0; i < count; ++i) {
-    const char* text = buffer.data() + i * width;
-    values.emplace_back(text, std::find(text, text + width, '\0'));
-  }
-  return values;
+  Handle memory = fixed_string_type(width);
+  std::vector<char> bytes(count * width);
+  if (!memory.valid() || (count > 0 && read(memory.get(), bytes.data()) < 0)) return "cannot read strings";
+  values = unpack_strings(bytes, width);
+  return "";
 }
 
 std::size_t element_count(const std::vector<hsize_t>& dims) {
@@ -110,6 +89,11 @@ Hdf5File::Hdf5File(const std::string& path, std::string display_name, Mode mode)
   Handle access = property_handle(H5Pcreate(H5P_FILE_ACCESS));
   if (!access.valid() || H5Pset_fclose_degree(access.get(), H5F_CLOSE_SEMI) < 0) {
     fail("", "cannot create file access properties");
+  }
+  // HDF5 1.8 object headers when writing: a fixed-length string attribute over 64 KiB (a
+  // long config or summary) then moves to dense storage instead of failing to fit.
+  if (mode != Mode::kRead && H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18) < 0) {
+    fail("", "cannot set the file format version");
   }
   if (mode == Mode::kCreate) {
     Handle creation = property_handle(H5Pcreate(H5P_FILE_CREATE));
@@ -222,12 +206,13 @@ std::vector<std::string> Hdf5File::read_strings(const std::string& dataset_path)
   Handle space = dataspace_handle(H5Dget_space(dataset.get()));
   const hssize_t count = space.valid() ? H5Sget_simple_extent_npoints(space.get()) : -1;
   if (count < 0) fail(dataset_path, "cannot read the dataset's shape");
-  auto values = read_string_values(
-      type.get(), space.get(), static_cast<std::size_t>(count), [&](hid_t memory, void* buffer) {
+  std::vector<std::string> values;
+  const std::string refusal = read_fixed_strings(
+      type.get(), static_cast<std::size_t>(count), values, [&](hid_t memory, void* buffer) {
         return H5Dread(dataset.get(), memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
       });
-  if (!values) fail(dataset_path, "cannot read strings");
-  return *std::move(values);
+  if (!refusal.empty()) fail(dataset_path, refusal);
+  return values;
 }
 
 bool Hdf5File::has_attribute(const std::string& object_path, const std::string& name) const {
@@ -251,11 +236,12 @@ T Hdf5File::read_attribute(const std::string& object_path, const std::string& na
   const H5T_class_t type_class = H5Tget_class(type.get());
   if constexpr (std::is_same_v<T, std::string>) {
     if (type_class != H5T_STRING) fail(object_path, "attribute '" + name + "' is not a string");
-    auto values = read_string_values(type.get(), space.get(), 1, [&](hid_t memory, void* buffer) {
+    std::vector<std::string> values;
+    const std::string refusal = read_fixed_strings(type.get(), 1, values, [&](hid_t memory, void* buffer) {
       return H5Aread(attribute.get(), memory, buffer);
     });
-    if (!values) fail(object_path, "cannot read attribute '" + name + "'");
-    return std::move(values->front());
+    if (!refusal.empty()) fail(object_path, "attribute '" + name + "': " + refusal);
+    return std::move(values.front());
   } else {
     if (type_class != H5T_INTEGER && type_class != H5T_FLOAT) {
       fail(object_path, "attribute '" + name + "' is not a number");
@@ -339,22 +325,31 @@ void Hdf5File::write_array(const std::string& dataset_path, const std::vector<st
 void Hdf5File::write_strings(const std::string& dataset_path, const std::vector<std::string>& values,
                              const std::string& axes) {
   if (exists(dataset_path)) fail(dataset_path, "cannot write: the dataset exists already");
+  const std::size_t width = string_width(values);
+  check_string_size(dataset_path, "strings", values.size(), width);
   const hsize_t count = values.size();
   Handle space = dataspace_handle(H5Screate_simple(1, &count, nullptr));
-  Handle type = utf8_string_type();
+  Handle type = fixed_string_type(width);
   if (!space.valid() || !type.valid()) fail(dataset_path, "cannot create string type");
   Handle dataset = dataset_handle(H5Dcreate2(file_.get(), dataset_path.c_str(), type.get(), space.get(),
                                              H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!dataset.valid()) fail(dataset_path, "cannot create dataset");
-  std::vector<const char*> pointers;
-  pointers.reserve(values.size());
-  for (const std::string& value : values) pointers.push_back(value.c_str());
+  const std::vector<char> bytes = pack_strings(values, width);
   if (!values.empty() &&
-      H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()) < 0) {
+      H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0) {
     fail(dataset_path, "cannot write strings");
   }
   dataset.reset();
   write_attribute<std::string>(dataset_path, "axes", axes);
+}
+
+// What could not be read back is not written.
+void Hdf5File::check_string_size(const std::string& object_path, const std::string& what, std::size_t count,
+                                 std::size_t width) const {
+  if (count > kMaxStringBytes / width) {
+    fail(object_path, "cannot write " + what + ": " + std::to_string(count) + " x " + std::to_string(width) +
+                          " bytes is more than the " + std::to_string(kMaxStringBytes >> 20) + " MiB a reader accepts");
+  }
 }
 
 template <ArchiveAttribute T>
@@ -365,10 +360,14 @@ void Hdf5File::write_attribute(const std::string& object_path, const std::string
   }
   Handle space = dataspace_handle(H5Screate(H5S_SCALAR));
   Handle string_type;
+  std::vector<char> text;  // a string value, null-padded to its type's size
   hid_t file_type;
   hid_t memory;
   if constexpr (std::is_same_v<T, std::string>) {
-    string_type = utf8_string_type();
+    const std::size_t width = std::max<std::size_t>(value.size(), 1);
+    check_string_size(object_path, "attribute '" + name + "'", 1, width);
+    string_type = fixed_string_type(width);
+    text = pack_strings({value}, width);
     file_type = memory = string_type.get();
   } else if constexpr (std::is_same_v<T, double>) {
     file_type = H5T_IEEE_F64LE;
@@ -384,8 +383,7 @@ void Hdf5File::write_attribute(const std::string& object_path, const std::string
   if (!attribute.valid()) fail(object_path, "cannot create attribute '" + name + "'");
   herr_t status;
   if constexpr (std::is_same_v<T, std::string>) {
-    const char* text = value.c_str();
-    status = H5Awrite(attribute.get(), memory, &text);
+    status = H5Awrite(attribute.get(), memory, text.data());
   } else {
     status = H5Awrite(attribute.get(), memory, &value);
   }

@@ -54,6 +54,8 @@ class Hdf5File {
  private:
   Handle open_object(const std::string& object_path) const;
   Handle open_dataset(const std::string& dataset_path) const;
+  void check_string_size(const std::string& object_path, const std::string& what, std::size_t count,
+                         std::size_t width) const;
 
   std::string display_name_;
   Handle file_;

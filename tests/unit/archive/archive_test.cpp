@@ -115,18 +115,18 @@ struct RawFile {
   ~RawFile() { H5Fclose(id); }
 };
 
+// Strings are stored fixed-length, UTF-8, null-padded (io/archive/internal/fixed_strings.hpp).
 std::string raw_string_attribute(hid_t file, const std::string& object, const std::string& name) {
   const hid_t attribute = H5Aopen_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
   EXPECT_GE(attribute, 0) << object << " @" << name;
   const hid_t type = H5Aget_type(attribute);
-  std::string value;
   EXPECT_EQ(H5Tget_class(type), H5T_STRING);
-  EXPECT_GT(H5Tis_variable_str(type), 0);
+  EXPECT_EQ(H5Tis_variable_str(type), 0) << object << " @" << name;
   EXPECT_EQ(H5Tget_cset(type), H5T_CSET_UTF8);
-  char* text = nullptr;
-  EXPECT_GE(H5Aread(attribute, type, &text), 0);
-  if (text != nullptr) value = text;
-  H5free_memory(text);
+  EXPECT_EQ(H5Tget_strpad(type), H5T_STR_NULLPAD);
+  std::string value(H5Tget_size(type), '\0');
+  EXPECT_GE(H5Aread(attribute, type, value.data()), 0);
+  value.resize(std::strlen(value.c_str()));
   H5Tclose(type);
   H5Aclose(attribute);
   return value;
@@ -162,7 +162,7 @@ TEST(Archive, MotionRoundTripsExactly) {
     writer.commit();
   }
   const ArchiveReader reader(path.string());
-  EXPECT_EQ(reader.format_version(), 1);
+  EXPECT_EQ(reader.format_version(), 2);
   EXPECT_EQ(reader.created_by(), kTool);
   ASSERT_EQ(reader.session_names(), std::vector<std::string>{"86"});
   const SessionInfo session = reader.session("86");
@@ -237,7 +237,7 @@ TEST(Archive, LayoutAttributesAndAxesAsDocumented) {
   RawFile raw(path);
   ASSERT_GE(raw.id, 0);
   EXPECT_EQ(raw_string_attribute(raw.id, "/", "format"), "motionvocab-archive");
-  EXPECT_EQ(raw_int_attribute(raw.id, "/", "format_version"), 1);
+  EXPECT_EQ(raw_int_attribute(raw.id, "/", "format_version"), 2);
   EXPECT_EQ(raw_string_attribute(raw.id, "/", "created_by"), kTool);
   EXPECT_EQ(raw_int_attribute(raw.id, "/sessions/86", "n_streams"), 1);
   EXPECT_EQ(raw_string_attribute(raw.id, "/sessions/86", "notes"), "subject 86");
@@ -284,20 +284,23 @@ TEST(Archive, LayoutAttributesAndAxesAsDocumented) {
 
   // channels: "Joint.Xrotation" in column order.
   const hid_t channels = H5Dopen2(raw.id, (stream + "/channels").c_str(), H5P_DEFAULT);
-  const hid_t memory = H5Tcopy(H5T_C_S1);
-  H5Tset_size(memory, H5T_VARIABLE);
-  std::vector<char*> names(13);
-  ASSERT_GE(H5Dread(channels, memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, names.data()), 0);
-  EXPECT_STREQ(names[0], "root.Xposition");
-  EXPECT_STREQ(names[3], "root.Zrotation");
-  EXPECT_STREQ(names[6], "lowerback.Xrotation");
-  EXPECT_STREQ(names[9], "lhumerus.Yposition");
-  EXPECT_STREQ(names[11], "rfemur.Zrotation");
-  EXPECT_STREQ(names[12], "rfemur.Xrotation");
-  const hid_t space = H5Dget_space(channels);
-  H5Dvlen_reclaim(memory, space, H5P_DEFAULT, names.data());
-  H5Sclose(space);
-  H5Tclose(memory);
+  const hid_t stored = H5Dget_type(channels);
+  EXPECT_EQ(H5Tis_variable_str(stored), 0);
+  const std::size_t width = H5Tget_size(stored);
+  EXPECT_EQ(width, std::string("lowerback.Xrotation").size());  // the longest name
+  std::vector<char> bytes(13 * width);
+  ASSERT_GE(H5Dread(channels, stored, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), 0);
+  auto name = [&](std::size_t i) {
+    const std::string text(bytes.data() + i * width, width);
+    return text.substr(0, text.find('\0'));
+  };
+  EXPECT_EQ(name(0), "root.Xposition");
+  EXPECT_EQ(name(3), "root.Zrotation");
+  EXPECT_EQ(name(6), "lowerback.Xrotation");
+  EXPECT_EQ(name(9), "lhumerus.Yposition");
+  EXPECT_EQ(name(11), "rfemur.Zrotation");
+  EXPECT_EQ(name(12), "rfemur.Xrotation");
+  H5Tclose(stored);
   H5Dclose(channels);
 
   // Frames: chunked, shuffle + deflate(4) + fletcher32.
@@ -653,14 +656,14 @@ TEST(Archive, RefusesANewerFormatVersion) {
   write_archive(path, 1);
   {
     ArchiveWriter writer(path.string(), kTool);
-    writer.write_attribute<std::int64_t>("/", "format_version", 2);
+    writer.write_attribute<std::int64_t>("/", "format_version", 3);
     writer.commit();
   }
   try {
     ArchiveReader reader(path.string());
     FAIL();
   } catch (const ArchiveError& e) {
-    EXPECT_NE(std::string(e.what()).find("format_version 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("format_version 3"), std::string::npos) << e.what();
   }
 }
 
