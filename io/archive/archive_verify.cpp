@@ -18,6 +18,9 @@ using internal::Handle;
 // Reads are made in blocks of whole rows of about this many bytes, so verifying a large
 // archive needs little memory.
 constexpr std::size_t kBlockBytes = std::size_t{32} << 20;
+// No dataset of ours has rows this big; a damaged header that claims one must not make
+// verify allocate it.
+constexpr std::size_t kMaxRowBytes = std::size_t{64} << 20;
 
 herr_t collect_link(hid_t /*group*/, const char* name, const H5L_info_t* info, void* data) {
   if (info->type == H5L_TYPE_HARD) static_cast<std::vector<std::string>*>(data)->push_back(std::string("/") + name);
@@ -33,27 +36,37 @@ std::string read_dataset(hid_t file, const std::string& path, std::size_t& bytes
   const Handle stored_type(H5Dget_type(dataset.get()), H5Tclose);
   const Handle space(H5Dget_space(dataset.get()), H5Sclose);
   if (!stored_type.valid() || !space.valid()) return failed("cannot read the dataset's type or shape");
+  // Judged by the stored type, before any read: variable-length data lives in HDF5 1.10's
+  // global heap, whose reads crash or hang on a damaged file.
+  if (H5Tis_variable_str(stored_type.get()) > 0 || H5Tdetect_class(stored_type.get(), H5T_VLEN) > 0) {
+    return "unsupported: variable-length data is not read (HDF5 1.10 global-heap bugs); expected fixed-length "
+           "strings or numbers (an archive older than format_version 2?)";
+  }
   const Handle type(H5Tget_native_type(stored_type.get(), H5T_DIR_ASCEND), H5Tclose);
   if (!type.valid()) return failed("unsupported element type");
   const int rank = H5Sget_simple_extent_ndims(space.get());
   if (rank < 0) return failed("cannot read the dataset's shape");
   if (rank == 0) {  // scalar
-    std::vector<unsigned char> one(H5Tget_size(type.get()));
+    const std::size_t size = H5Tget_size(type.get());
+    if (size > kMaxRowBytes) return "an element of " + std::to_string(size) + " bytes (damaged type?)";
+    std::vector<unsigned char> one(size);
     if (H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, one.data()) < 0) return failed("cannot read");
-    if (H5Tdetect_class(type.get(), H5T_VLEN) > 0 || H5Tis_variable_str(type.get()) > 0) {
-      H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, one.data());
-    }
     bytes_read += one.size();
     return "";
   }
   std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   const std::size_t element = H5Tget_size(type.get());
-  std::size_t row_elements = 1;
-  for (int d = 1; d < rank; ++d) row_elements *= dims[static_cast<std::size_t>(d)];
+  std::size_t row_elements = 1;  // saturates at kMaxRowBytes + 1: a damaged shape may overflow
+  for (int d = 1; d < rank; ++d) {
+    const hsize_t n = dims[static_cast<std::size_t>(d)];
+    row_elements = n == 0 ? 0 : row_elements > kMaxRowBytes / n ? kMaxRowBytes + 1 : row_elements * n;
+  }
+  if (element > kMaxRowBytes || row_elements > kMaxRowBytes / std::max<std::size_t>(1, element)) {
+    return "a row of " + std::to_string(row_elements) + " x " + std::to_string(element) + " bytes (damaged shape?)";
+  }
   const std::size_t row_bytes = std::max<std::size_t>(1, row_elements * element);
   const hsize_t block_rows = std::max<hsize_t>(1, kBlockBytes / row_bytes);
-  const bool variable = H5Tdetect_class(type.get(), H5T_VLEN) > 0 || H5Tis_variable_str(type.get()) > 0;
   std::vector<unsigned char> buffer;
   for (hsize_t first = 0; first < dims[0]; first += block_rows) {
     std::vector<hsize_t> start(dims.size(), 0), count = dims;
@@ -67,7 +80,6 @@ std::string read_dataset(hid_t file, const std::string& path, std::size_t& bytes
     if (H5Dread(dataset.get(), type.get(), memory.get(), space.get(), H5P_DEFAULT, buffer.data()) < 0) {
       return failed("cannot read rows " + std::to_string(first) + ".." + std::to_string(first + count[0] - 1));
     }
-    if (variable) H5Dvlen_reclaim(type.get(), memory.get(), H5P_DEFAULT, buffer.data());
     bytes_read += buffer.size();
   }
   return "";

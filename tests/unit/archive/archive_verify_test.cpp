@@ -149,6 +149,31 @@ TEST(ArchiveVerify, EveryDamagedDatasetIsNamed) {
   EXPECT_NE(result.damaged[0].error.find("HDF5"), std::string::npos) << result.damaged[0].error;
 }
 
+TEST(ArchiveVerify, VariableLengthDatasetIsReportedNotRead) {
+  const fs::path path = fresh_dir("vlen") / "a.h5";
+  write_two_sessions(path);
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    const hsize_t one = 1;
+    const hid_t space = H5Screate_simple(1, &one, nullptr);
+    const hid_t d = H5Dcreate2(file, "/extra/names", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const char* text[] = {"old style"};
+    EXPECT_GE(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text), 0);
+    H5Dclose(d);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Fclose(file);
+  }
+  const ArchiveVerification result = verify_archive(path.string());
+  ASSERT_EQ(result.damaged.size(), 1u);
+  EXPECT_EQ(result.damaged[0].path, "/extra/names");
+  EXPECT_NE(result.damaged[0].error.find("variable-length data is not read"), std::string::npos)
+      << result.damaged[0].error;
+  EXPECT_EQ(result.datasets_ok + 1, count_datasets(path));
+}
+
 TEST(ArchiveVerify, NotHdf5IsAnArchiveError) {
   const fs::path path = fresh_dir("garbage") / "a.h5";
   std::ofstream(path) << "not an archive\n";
