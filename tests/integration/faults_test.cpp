@@ -165,6 +165,29 @@ TEST(Faults, InspectVerifyNamesTheDamagedDatasetAndExits2) {
   EXPECT_NE(bad.err.find(damaged), std::string::npos) << bad.err;
 }
 
+// The fuzz inputs that crashed or hung HDF5 1.10's global heap (format_version 1,
+// variable-length strings): inspect refuses the version, --verify names the string
+// dataset it does not read; both exit 2, neither reads the heap.
+TEST(Faults, InspectOfVariableLengthFuzzInputsExits2NamingWhatIsNotRead) {
+  const fs::path dir = fs::path(MV_TEST_DATA_DIR) / "fuzz-regressions";
+  const std::vector<std::pair<std::string, std::string>> inputs = {
+      {"archive-vlen-length-3gb.h5", "/sessions/tiny/streams/tiny/channels"},
+      {"archive-hang-global-heap.h5", "/sessions/tiny/streams/tiny/channels"},
+      {"archive-heap-overflow-H5HG_read.h5", "/sessions/two_joints_crlf_bom/streams/two_joints_crlf_bom/channels"}};
+  for (const auto& [name, dataset] : inputs) {
+    const std::string archive = (dir / name).string();
+    const RunResult inspect = run({"inspect", archive});
+    EXPECT_EQ(inspect.code, 2) << name << inspect.err;
+    EXPECT_NE(inspect.err.find(archive + ": archive format_version 1"), std::string::npos) << inspect.err;
+    EXPECT_NE(inspect.err.find("re-ingest"), std::string::npos) << inspect.err;
+    const RunResult verify = run({"inspect", archive, "--verify"});
+    EXPECT_EQ(verify.code, 2) << name << verify.out << verify.err;
+    EXPECT_NE(verify.out.find("damaged: " + archive + ":" + dataset + ": unsupported: variable-length"),
+              std::string::npos)
+        << verify.out;
+  }
+}
+
 TEST(Faults, SecondStageWriterIsRefusedWithTheHolderPid) {
   const fs::path dir = fresh_dir("busy_stage");
   const fs::path archive = dir / "a.h5";
