@@ -27,6 +27,13 @@ herr_t collect_link(hid_t /*group*/, const char* name, const H5L_info_t* info, v
   return 0;
 }
 
+// Link-name order as an ordered H5Lvisit gives it: a group's members right after it.
+bool path_before(const std::string& a, const std::string& b) {
+  const auto rank = [](char c) { return c == '/' ? 0 : static_cast<unsigned char>(c) + 1; };
+  return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
+                                      [&](char x, char y) { return rank(x) < rank(y); });
+}
+
 // "" when every value of the dataset reads back, else what failed.
 std::string read_dataset(hid_t file, const std::string& path, std::size_t& bytes_read) {
   // Taken at once: the next HDF5 call (even a close) clears the error stack.
@@ -93,10 +100,13 @@ ArchiveVerification verify_archive(const std::string& path) {
   if (!file.valid()) throw ArchiveError(path, "", "cannot open as HDF5 (" + internal::take_hdf5_error_stack() + ")");
   ArchiveVerification result;
   std::vector<std::string> links;
-  if (H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_INC, collect_link, &links) < 0) {
+  // Native order, sorted here: for an ordered walk HDF5 1.10 builds a table of a dense
+  // group's links, and frees uninitialised entries when a damaged link stops it.
+  if (H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_NATIVE, collect_link, &links) < 0) {
     // A damaged group stops the walk; what was collected before it is still checked.
     result.damaged.push_back({"/", "cannot walk every group (HDF5: " + internal::take_hdf5_error_stack() + ")"});
   }
+  std::sort(links.begin(), links.end(), path_before);
   for (const std::string& link : links) {
     H5O_info_t info;
     if (H5Oget_info_by_name2(file.get(), link.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) {

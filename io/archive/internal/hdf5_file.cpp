@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <numeric>
+#include <utility>
 
 #include "io/archive/internal/fixed_strings.hpp"
 
@@ -49,9 +50,10 @@ std::vector<std::string> split_path(const std::string& path) {
   return parts;
 }
 
-herr_t collect_link_name(hid_t /*group*/, const char* name, const H5L_info_t* /*info*/,
-                         void* client_data) {
-  static_cast<std::vector<std::string>*>(client_data)->emplace_back(name);
+// A member's name and creation order (-1 when not tracked).
+using Member = std::pair<std::int64_t, std::string>;
+herr_t collect_member(hid_t /*group*/, const char* name, const H5L_info_t* info, void* client_data) {
+  static_cast<std::vector<Member>*>(client_data)->emplace_back(info->corder_valid ? info->corder : -1, name);
   return 0;
 }
 
@@ -163,12 +165,21 @@ std::vector<std::string> Hdf5File::children(const std::string& group_path) const
   if (!creation.valid() || H5Pget_link_creation_order(creation.get(), &order_flags) < 0) {
     fail(group_path, "cannot read group properties");
   }
-  const H5_index_t index =
-      (order_flags & H5P_CRT_ORDER_INDEXED) != 0 ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
-  std::vector<std::string> names;
-  if (H5Literate(group.get(), index, H5_ITER_INC, nullptr, collect_link_name, &names) < 0) {
+  const bool by_creation = (order_flags & H5P_CRT_ORDER_INDEXED) != 0;
+  // Native order, sorted here: for an ordered walk HDF5 1.10 builds a table of a dense
+  // group's links, and frees uninitialised entries when a damaged link stops it.
+  std::vector<Member> members;
+  if (H5Literate(group.get(), by_creation ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME, H5_ITER_NATIVE, nullptr,
+                 collect_member, &members) < 0) {
     fail(group_path, "cannot list members");
   }
+  if (!by_creation) {
+    for (Member& member : members) member.first = 0;
+  }
+  std::sort(members.begin(), members.end());
+  std::vector<std::string> names;
+  names.reserve(members.size());
+  for (Member& member : members) names.push_back(std::move(member.second));
   return names;
 }
 

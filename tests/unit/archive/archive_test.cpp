@@ -430,6 +430,29 @@ TEST(Archive, GenericArraysAttributesAndGroups) {
   EXPECT_THROW(reader.read_attribute<double>("/vocab/s", "missing"), ArchiveError);
 }
 
+// Over 8 members a group stores its links densely (fractal heap, B-trees), listed in
+// native order and sorted by the reader; a group without creation order sorts by name.
+TEST(Archive, ChildrenOfLargeGroupsKeepCreationOrder) {
+  const fs::path path = fresh_dir("large_group") / "a.h5";
+  std::vector<std::string> names;
+  for (int i = 20; i > 0; --i) names.push_back(std::string("g").append(std::to_string(i)));  // not "g" + : GCC 12 -Wrestrict
+  {
+    ArchiveWriter writer(path.string(), kTool);
+    for (const std::string& name : names) writer.create_group("/many/" + name);
+    writer.commit();
+  }
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t plain = H5Gcreate2(file, "/plain", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    for (const char* name : {"b", "c", "a"}) H5Gclose(H5Gcreate2(plain, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    H5Gclose(plain);
+    H5Fclose(file);
+  }
+  const ArchiveReader reader(path.string());
+  EXPECT_EQ(reader.children("/many"), names);
+  EXPECT_EQ(reader.children("/plain"), (std::vector<std::string>{"a", "b", "c"}));
+}
+
 TEST(Archive, SessionsAndStreamsKeepTheirOrder) {
   const fs::path path = fresh_dir("order") / "a.h5";
   {

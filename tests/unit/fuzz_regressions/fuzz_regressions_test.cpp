@@ -1,7 +1,8 @@
 // Replays every input in tests/data/fuzz-regressions/ through the same contract the
 // libFuzzer targets (tests/fuzz/) check: a malformed input gives the reader's documented
 // error type, never a crash, another exception, or (under scripts/sanitize.sh) a
-// sanitizer report. File name prefixes pick the reader: bvh-*, config-*, archive-*.
+// sanitizer report. File name prefixes pick the reader: bvh-*, config-*, archive-* (the
+// archive reader and verify_archive).
 // A crash scripts/fuzz.sh finds is copied here under that prefix once fixed.
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "io/archive/archive.hpp"
+#include "io/archive/archive_verify.hpp"
 #include "io/config/config.hpp"
 #include "io/config/field_reader.hpp"
 #include "io/motion/bvh.hpp"
@@ -77,6 +79,19 @@ TEST(FuzzRegressions, ArchiveInputsOpenOrGiveAnArchiveError) {
       const ArchiveReader archive(path.string());
       for (const SessionInfo& session : archive.sessions()) {
         for (const StreamInfo& stream : session.streams) (void)archive.read_motion(session.name, stream.name);
+      }
+    } catch (const ArchiveError& e) {
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+  }
+}
+
+// What `inspect --verify` does with them: each object it cannot read is named, nothing crashes.
+TEST(FuzzRegressions, ArchiveInputsVerifyOrGiveAnArchiveError) {
+  for (const fs::path& path : inputs("archive-")) {
+    try {
+      for (const DamagedObject& damaged : verify_archive(path.string()).damaged) {
+        EXPECT_FALSE(damaged.path.empty() || damaged.error.empty()) << path;
       }
     } catch (const ArchiveError& e) {
       EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
