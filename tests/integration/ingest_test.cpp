@@ -350,7 +350,9 @@ TEST(Ingest, SurvivesSigkillAtAnyMomentAndReingestCompletes) {
   ASSERT_EQ(check_after_kill(reference, by_sha, 1), by_sha.size());
 
   std::mt19937 random(20240501);
-  std::uniform_real_distribution<double> moment(0.02, 0.95);
+  // Up to 0.7 of the reference run: on a loaded machine a later run may be a third faster
+  // than the reference and finish before a kill at 0.95 (seen once: "killed 1 vs 2").
+  std::uniform_real_distribution<double> moment(0.02, 0.7);
   auto kill_during = [&](const std::vector<std::string>& args) {
     const pid_t pid = spawn(args, dir / "kill.out", dir / "kill.err");
     const double delay_s = moment(random) * duration_s;

@@ -8,7 +8,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 
 #include "io/config/config.hpp"
 #include "tests/support/run_binary.hpp"
@@ -22,34 +25,41 @@ double objective(const nlohmann::json& score) {
   return score.contains("failed") ? -1.0 : score["objective"].get<double>();
 }
 
-class Tune : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = fs::path(MV_TEST_TMP_DIR) / "tune";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    archive_ = (dir_ / "a.h5").string();
-    ASSERT_EQ(test::run({"--quiet", "generate", "--out", (dir_ / "gen").string(), "--sessions", "3", "--minutes", "0.75",
-                         "--seed", "11"})
-                  .code,
-              0);
-    for (const char* session : {"session_01", "session_02", "session_03"}) {
-      ASSERT_EQ(test::run({"--quiet", "ingest", "--archive", archive_, "--session", session, (dir_ / "gen" / session).string()})
-                    .code,
-                0);
-    }
-    ASSERT_EQ(test::run({"--quiet", "segment", "--archive", archive_}).code, 0);
-  }
-  static fs::path dir_;
-  static std::string archive_;
+/// Generated, ingested and segmented once per process; its own directory per process, as
+/// ctest runs each test in a process of its own, in parallel.
+struct Prepared {
+  fs::path dir;
+  std::string archive;
+  bool ok = false;
 };
-fs::path Tune::dir_;
-std::string Tune::archive_;
 
-TEST_F(Tune, LeaveOneSessionOutIsHonestAndWritesTheChosenConfig) {
-  const fs::path best = dir_ / "best.yaml";
-  const test::RunResult r = test::run({"--quiet", "tune", "--archive", archive_, "--labels",
-                                       (dir_ / "gen" / "labels.csv").string(), "--budget", "6", "--json", "-o",
+const Prepared& prepared() {
+  static const Prepared p = [] {
+    Prepared r;
+    r.dir = fs::path(MV_TEST_TMP_DIR) / ("tune-" + std::to_string(getpid()));
+    fs::remove_all(r.dir);
+    fs::create_directories(r.dir);
+    r.archive = (r.dir / "a.h5").string();
+    r.ok = test::run({"--quiet", "generate", "--out", (r.dir / "gen").string(), "--sessions", "3", "--minutes", "0.75",
+                      "--seed", "11"})
+               .code == 0;
+    for (const char* session : {"session_01", "session_02", "session_03"}) {
+      r.ok = r.ok && test::run({"--quiet", "ingest", "--archive", r.archive, "--session", session,
+                                (r.dir / "gen" / session).string()})
+                             .code == 0;
+    }
+    r.ok = r.ok && test::run({"--quiet", "segment", "--archive", r.archive}).code == 0;
+    return r;
+  }();
+  return p;
+}
+
+TEST(Tune, LeaveOneSessionOutIsHonestAndWritesTheChosenConfig) {
+  const Prepared& p = prepared();
+  ASSERT_TRUE(p.ok) << "generate, ingest or segment failed";
+  const fs::path best = p.dir / "best.yaml";
+  const test::RunResult r = test::run({"--quiet", "tune", "--archive", p.archive, "--labels",
+                                       (p.dir / "gen" / "labels.csv").string(), "--budget", "6", "--json", "-o",
                                        best.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -93,18 +103,22 @@ TEST_F(Tune, LeaveOneSessionOutIsHonestAndWritesTheChosenConfig) {
   EXPECT_EQ(written.derive.sampling.samples, defaults.derive.sampling.samples);
 }
 
-TEST_F(Tune, OneLabelledSessionSaysNoHeldOutEstimateIsPossible) {
-  const test::RunResult r = test::run({"--quiet", "tune", "--archive", archive_, "--labels",
-                                       (dir_ / "gen" / "labels.csv").string(), "--session", "session_02", "--budget", "3"});
+TEST(Tune, OneLabelledSessionSaysNoHeldOutEstimateIsPossible) {
+  const Prepared& p = prepared();
+  ASSERT_TRUE(p.ok) << "generate, ingest or segment failed";
+  const test::RunResult r = test::run({"--quiet", "tune", "--archive", p.archive, "--labels",
+                                       (p.dir / "gen" / "labels.csv").string(), "--session", "session_02", "--budget", "3"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("no held-out estimate is possible"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("held-out behavior NMI"), std::string::npos) << r.out;
 }
 
-TEST_F(Tune, LabelsThatCoverNoSessionAreAUsageError) {
-  const fs::path labels = dir_ / "other.csv";
+TEST(Tune, LabelsThatCoverNoSessionAreAUsageError) {
+  const Prepared& p = prepared();
+  ASSERT_TRUE(p.ok) << "generate, ingest or segment failed";
+  const fs::path labels = p.dir / "other.csv";
   std::ofstream(labels) << "session,start_frame,end_frame,label\nnot_here,0,10,walk\n";
-  const test::RunResult r = test::run({"--quiet", "tune", "--archive", archive_, "--labels", labels.string()});
+  const test::RunResult r = test::run({"--quiet", "tune", "--archive", p.archive, "--labels", labels.string()});
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("is covered by"), std::string::npos) << r.err;
 }
