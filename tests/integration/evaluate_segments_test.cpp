@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_binary.hpp"
+#include "tests/support/fresh_dir.hpp"
 
 namespace mv {
 namespace {
@@ -23,12 +24,7 @@ using test::RunResult;
 
 const fs::path kSample = MV_SAMPLE_DATA_DIR;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "evaluate_segments" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("evaluate_segments", name); }
 
 // An archive holding 86_01, segmented with the given --set overrides.
 fs::path segmented_archive(const std::string& name, const std::vector<std::string>& sets) {

@@ -22,6 +22,7 @@
 
 #include "io/archive/archive.hpp"
 #include "run_binary.hpp"
+#include "tests/support/fresh_dir.hpp"
 
 namespace mv {
 namespace {
@@ -33,12 +34,7 @@ using test::RunResult;
 
 const fs::path kSample = MV_SAMPLE_DATA_DIR;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "faults" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("faults", name); }
 
 // Runs the binary with every file it writes limited to `max_bytes` (a full disk from the
 // process's point of view: writes past the limit fail with EFBIG). Output goes to pipes'

@@ -27,6 +27,7 @@
 #include "io/archive/sha256.hpp"
 #include "io/motion/motion_file.hpp"
 #include "run_binary.hpp"
+#include "tests/support/fresh_dir.hpp"
 
 namespace mv {
 namespace {
@@ -46,12 +47,7 @@ struct SampleFile {
 const std::vector<SampleFile> kSampleFiles = {
     {"05_01.bvh", 599, 132}, {"14_07.bvh", 2219, 132}, {"86_01.amc", 4579, 62}, {"cmu-13_26.bvh", 3029, 96}};
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "ingest" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("ingest", name); }
 
 using test::file_bytes;
 using test::run;

@@ -22,6 +22,7 @@
 #include "io/archive/run_store.hpp"
 #include "io/archive/sha256.hpp"
 #include "run_binary.hpp"
+#include "tests/support/fresh_dir.hpp"
 
 namespace mv {
 namespace {
@@ -31,12 +32,7 @@ namespace fs = std::filesystem;
 const fs::path kSample = MV_SAMPLE_DATA_DIR;
 const fs::path kConfigs = MV_CONFIGS_DIR;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "run" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("run", name); }
 
 /// A small, quick job: two BVH files (two skeleton conventions), few samples.
 std::vector<std::string> small_job(const fs::path& out, std::vector<std::string> extra = {}) {

@@ -24,6 +24,7 @@
 #include "jobs/ingest/ingest.hpp"
 #include "jobs/stages/derive_stage.hpp"
 #include "jobs/stages/segment_stage.hpp"
+#include "tests/support/fresh_dir.hpp"
 
 namespace mv::jobs {
 namespace {
@@ -31,12 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kSample = MV_SAMPLE_DATA_DIR;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "stop_request" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("stop_request", name); }
 
 // Requests a stop (as SIGTERM would) when a log line contains `trigger`.
 class StopOnMessage : public spdlog::sinks::base_sink<std::mutex> {

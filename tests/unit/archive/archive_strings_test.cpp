@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/archive/archive.hpp"
+#include "tests/support/fresh_dir.hpp"
 
 namespace mv::io {
 namespace {
@@ -20,12 +21,7 @@ namespace fs = std::filesystem;
 
 constexpr char kTool[] = "motionvocab test";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "archive_strings" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("archive_strings", name); }
 
 // Opens `path` read-write for the raw API, runs `edit`, closes.
 void edit_raw(const fs::path& path, const std::function<void(hid_t)>& edit) {

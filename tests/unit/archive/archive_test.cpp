@@ -18,6 +18,7 @@
 
 #include "io/archive/archive_layout.hpp"
 #include "io/archive/internal/hdf5_file.hpp"
+#include "tests/support/fresh_dir.hpp"
 
 namespace mv::io {
 namespace {
@@ -26,12 +27,7 @@ namespace fs = std::filesystem;
 
 constexpr char kTool[] = "motionvocab test";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "archive" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("archive", name); }
 
 std::string file_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -14,18 +14,14 @@
 
 #include "io/archive/archive.hpp"
 #include "io/motion/bvh.hpp"
+#include "tests/support/fresh_dir.hpp"
 
 namespace mv::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "archive_verify" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("archive_verify", name); }
 
 StreamSource source_for(const std::string& name) {
   return {.source_path = name, .source_sha256 = std::string(64, 'b'), .ingested_at = "2024-05-01T12:00:00Z",
