@@ -9,7 +9,6 @@
 
 #include "engine/segment/segmentation.hpp"
 #include "engine/segment/skeleton_profile.hpp"
-#include "engine/vocab/auto_select.hpp"
 #include "io/archive/archive_layout.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "io/archive/vocabulary_store.hpp"
@@ -70,8 +69,7 @@ Reference read_reference(const io::ArchiveReader& archive, const std::string& vo
   const io::Config derived_with = config_from_stamp(r.stored.stamp, root);
   r.options = derived_with.derive;
   if (global) derived_with.global.apply(r.options);
-  // Chosen from the data: the same segments give the same choice again.
-  if (r.options.auto_select) r.options = select_parameters(r.input.segments, r.options).options;
+  r.options = options_chosen(archive, root, r.options);
   const io::SessionInfo first = archive.session(sessions.front());
   const std::string stream_path = sessions.front() + "/" + first.streams.front().name;
   r.segment =

@@ -113,6 +113,21 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
   return j;
 }
 
+VocabularyOptions options_chosen(const io::ArchiveReader& archive, const std::string& vocab_root,
+                                 VocabularyOptions derived_with) {
+  if (!derived_with.auto_select) return derived_with;
+  const nlohmann::json summary = nlohmann::json::parse(archive.read_attribute<std::string>(vocab_root, "summary"));
+  auto apply = [](const nlohmann::json& pass, StIsomapOptions& embedding, double& separation) {
+    embedding.k = pass.at("k").get<int>();
+    embedding.dims = pass.at("dims").get<int>();
+    separation = pass.at("relative_separation").get<double>();
+  };
+  apply(summary.at("primitive_pass"), derived_with.primitive_embedding, derived_with.primitive_clustering.relative_separation);
+  apply(summary.at("behavior_pass"), derived_with.behavior_embedding, derived_with.behavior_clustering.relative_separation);
+  derived_with.auto_select = false;
+  return derived_with;
+}
+
 StageSummary run_derive_stage(io::ArchiveWriter& archive, const io::Config& config, const std::vector<std::string>& sessions,
                               bool force) {
   StageSummary summary;

@@ -26,6 +26,12 @@ DeriveInput derive_input(const io::ArchiveReader& archive, const std::string& se
 /// The stamp /vocab/<session> would carry: derive parameters over the streams' segment stamps.
 io::StageStamp derive_stamp(const io::ArchiveReader& archive, const std::string& session, const io::Config& config);
 
+/// `derived_with` (the options in a vocabulary's stamp) with what derive.auto chose applied:
+/// each pass's k, dims and relative separation, read from the summary stored at
+/// `vocab_root` (vocabulary_summary()) rather than chosen again. Unchanged when auto is off.
+VocabularyOptions options_chosen(const io::ArchiveReader& archive, const std::string& vocab_root,
+                                 VocabularyOptions derived_with);
+
 /// Counts, group sizes, per-pass summaries and parameters of a vocabulary, for people and scripts.
 nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& vocabulary, const DeriveInput& input,
                                   const io::Config& config);

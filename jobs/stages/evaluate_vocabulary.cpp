@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "engine/vocab/auto_select.hpp"
+#include "io/archive/archive_layout.hpp"
 #include "io/archive/vocabulary_store.hpp"
 #include "jobs/stages/derive_stage.hpp"
 
@@ -15,11 +15,13 @@ double stability(const std::vector<int>& a, const std::vector<int>& b) {
   return compare_clusterings(a, b).adjusted_rand_index;
 }
 
-std::vector<SensitivityScore> sensitivity(const io::StoredVocabulary& stored, const DeriveInput& input, const SessionTruth& truth,
-                                          const std::string& session) {
-  // The parameters the vocabulary was derived with, not the command's config.
-  VocabularyOptions base = io::parse_config(stored.stamp.params, "/vocab/" + session + " parameters").derive;
-  if (base.auto_select) base = select_parameters(input.segments, base).options;  // the values it chose
+std::vector<SensitivityScore> sensitivity(const io::ArchiveReader& archive, const io::StoredVocabulary& stored,
+                                          const DeriveInput& input, const SessionTruth& truth, const std::string& session) {
+  // The parameters the vocabulary was derived with (and the values auto chose), not the
+  // command's config.
+  const std::string root = io::layout::vocab_path(session);
+  const VocabularyOptions base =
+      options_chosen(archive, root, io::parse_config(stored.stamp.params, root + " parameters").derive);
   std::vector<SensitivityScore> out;
   for (const DeriveKnob& knob : derive_knobs()) {
     const double value = knob.get(base);
@@ -58,7 +60,7 @@ SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::
   out.scores.push_back(score_vocabulary("st", stored.vocabulary, stored.origin, truth));
   if (!evaluate.sensitivity && !evaluate.baselines) return out;
   const DeriveInput input = derive_input(archive, session);  // read once for both
-  if (evaluate.sensitivity) out.sensitivity = sensitivity(stored, input, truth, session);
+  if (evaluate.sensitivity) out.sensitivity = sensitivity(archive, stored, input, truth, session);
   if (evaluate.baselines) {
     for (EmbeddingMode mode : {EmbeddingMode::spatial, EmbeddingMode::pca}) {
       VocabularyOptions options = config.derive;

@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <set>
 
+#include "engine/vocab/auto_select.hpp"
 #include "io/archive/archive.hpp"
+#include "io/archive/vocabulary_store.hpp"
 #include "jobs/ingest/ingest.hpp"
 #include "jobs/stages/derive_stage.hpp"
 #include "jobs/stages/evaluate_vocabulary.hpp"
@@ -20,26 +22,29 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(EvaluateSensitivity, EachDeriveParameterOneStepEitherSide) {
+/// An archive of 86_01, segmented and derived with `config`.
+std::string derived_86_01(const std::string& name, const io::Config& config) {
   spdlog::set_level(spdlog::level::warn);
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "evaluate_sensitivity";
+  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = (dir / "a.h5").string();
+  io::ArchiveWriter writer(path, "motionvocab test");
+  jobs::IngestOptions ingest;
+  ingest.inputs = {std::string(MV_SAMPLE_DATA_DIR) + "/86_01.amc"};
+  ingest.asf_path = std::string(MV_SAMPLE_DATA_DIR) + "/86.asf";
+  ingest.tool_version = "motionvocab test";
+  jobs::run_ingest(ingest, writer);
+  jobs::run_segment_stage(writer, config, {}, false);
+  jobs::run_derive_stage(writer, config, {}, false);
+  return path;
+}
+
+TEST(EvaluateSensitivity, EachDeriveParameterOneStepEitherSide) {
   io::Config config;
   config.derive.sampling.samples = 5;
   config.derive.primitive_embedding.k = 9;  // not the default: the stamp must be what is read
-  {
-    io::ArchiveWriter writer(path, "motionvocab test");
-    jobs::IngestOptions ingest;
-    ingest.inputs = {std::string(MV_SAMPLE_DATA_DIR) + "/86_01.amc"};
-    ingest.asf_path = std::string(MV_SAMPLE_DATA_DIR) + "/86.asf";
-    ingest.tool_version = "motionvocab test";
-    jobs::run_ingest(ingest, writer);
-    jobs::run_segment_stage(writer, config, {}, false);
-    jobs::run_derive_stage(writer, config, {}, false);
-  }
-  const io::ArchiveReader archive(path);
+  const io::ArchiveReader archive(derived_86_01("evaluate_sensitivity", config));
   const io::LabelsFile labels = io::read_labels_csv(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv");
   // The command's config says k = 8; the vocabulary was derived with 9.
   const jobs::SessionEvaluation e = jobs::evaluate_session(archive, "86_01", labels, io::Config{}, {.sensitivity = true});
@@ -68,6 +73,27 @@ TEST(EvaluateSensitivity, EachDeriveParameterOneStepEitherSide) {
   const nlohmann::json j = jobs::to_json(e);
   EXPECT_EQ(j["sensitivity"].size(), 14u);
   EXPECT_EQ(j["sensitivity"][0]["derived_with"], 9.0);
+}
+
+// evaluate --sensitivity and classify read what derive.auto chose from the stored summary:
+// the same values as choosing again from the same segments.
+TEST(OptionsChosen, AutoChoicesReadFromTheSummaryEqualChoosingAgain) {
+  io::Config config;
+  config.derive.sampling.samples = 5;
+  config.derive.auto_select = true;
+  const io::ArchiveReader archive(derived_86_01("options_chosen", config));
+  const io::StoredVocabulary stored = io::read_vocabulary(archive, "86_01");
+  const VocabularyOptions base = io::parse_config(stored.stamp.params, "stamp").derive;
+  ASSERT_TRUE(base.auto_select);
+  const VocabularyOptions read = jobs::options_chosen(archive, "/vocab/86_01", base);
+  const VocabularyOptions again = select_parameters(jobs::derive_input(archive, "86_01").segments, base).options;
+  EXPECT_FALSE(read.auto_select);
+  EXPECT_EQ(read.primitive_embedding.k, again.primitive_embedding.k);
+  EXPECT_EQ(read.primitive_embedding.dims, again.primitive_embedding.dims);
+  EXPECT_EQ(read.primitive_clustering.relative_separation, again.primitive_clustering.relative_separation);
+  EXPECT_EQ(read.behavior_embedding.k, again.behavior_embedding.k);
+  EXPECT_EQ(read.behavior_embedding.dims, again.behavior_embedding.dims);
+  EXPECT_EQ(read.behavior_clustering.relative_separation, again.behavior_clustering.relative_separation);
 }
 
 }  // namespace
