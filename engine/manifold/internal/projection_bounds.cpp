@@ -70,7 +70,6 @@ ProjectionBounds::ProjectionBounds(const Eigen::Ref<const PointMatrix>& points) 
   dot_rows(mean.data(), q.data(), directions_, dims, mean_projection.data());
 
   columns_.assign(static_cast<size_t>(directions_ * width_), 0.0f);
-  projection_.assign(static_cast<size_t>(points_ * directions_), 0.0f);
   error_.assign(static_cast<size_t>(points_), 0.0);
   std::vector<double> sizes(static_cast<size_t>(points_));  // ‖p̂_i‖
   tbb::parallel_for(
@@ -85,7 +84,6 @@ ProjectionBounds::ProjectionBounds(const Eigen::Ref<const PointMatrix>& points) 
             size += value * value;
             const float rounded = static_cast<float>(value);
             columns_[static_cast<size_t>(c * width_ + i)] = rounded;
-            projection_[static_cast<size_t>(i * directions_ + c)] = rounded;
           }
           sizes[static_cast<size_t>(i)] = std::sqrt(size);
           error_[static_cast<size_t>(i)] =
@@ -99,7 +97,9 @@ ProjectionBounds::ProjectionBounds(const Eigen::Ref<const PointMatrix>& points) 
 }
 
 void ProjectionBounds::projected_row(Eigen::Index i, float* out) const {
-  squared_spread(projection_.data() + i * directions_, directions_, columns_.data(), width_, out);
+  float p[kDirections];
+  for (Eigen::Index c = 0; c < directions_; ++c) p[c] = columns_[static_cast<size_t>(c * width_ + i)];
+  squared_spread(p, directions_, columns_.data(), width_, out);
 }
 
 std::vector<Eigen::Index> ProjectionBounds::locality_order() const {

@@ -67,7 +67,6 @@ class ProjectionBounds {
   Eigen::Index width_ = 0;
   bool usable_ = true;
   std::vector<float> columns_;     // directions × width: projections, column j = point j
-  std::vector<float> projection_;  // points × directions: the same, one point contiguous
   std::vector<double> error_;      // e_i
   double max_error_ = 0;
   double orthonormality_ = 1;      // √(1 + δ)
