@@ -40,12 +40,8 @@ void print_report(const jobs::TuneResult& r) {
     line("behavior ARI", ari);
     line("purity-chance", purity);
   }
-  double own_nmi = 0, own_ari = 0;
-  for (const jobs::TuneScore& s : r.scores.front()) {
-    own_nmi += s.behavior_nmi / static_cast<double>(r.sessions.size());
-    own_ari += s.behavior_ari / static_cast<double>(r.sessions.size());
-  }
-  fmt::print("  the config's own (#0), in-sample: behavior NMI {:.3f}, ARI {:.3f}\n", own_nmi, own_ari);
+  fmt::print("  the config's own (#0), in-sample: behavior NMI {:.3f}, ARI {:.3f}\n", r.in_sample(nmi, 0),
+             r.in_sample(ari, 0));
   fmt::print("  chosen: setting #{} (best mean over all sessions; in-sample behavior NMI {:.3f}, ARI {:.3f})\n", r.chosen,
              r.in_sample(nmi), r.in_sample(ari));
   for (const auto& [key, value] : r.settings[static_cast<size_t>(r.chosen)].values) fmt::print("    {} = {:g}\n", key, value);

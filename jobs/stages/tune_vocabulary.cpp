@@ -130,9 +130,9 @@ TuneResult::Summary TuneResult::held_out(double (*of)(const TuneScore&)) const {
   return {mean, spread};
 }
 
-double TuneResult::in_sample(double (*of)(const TuneScore&)) const {
+double TuneResult::in_sample(double (*of)(const TuneScore&), int setting) const {
   double sum = 0;
-  for (const TuneScore& s : scores[static_cast<size_t>(chosen)]) sum += of(s);
+  for (const TuneScore& s : scores[static_cast<size_t>(setting < 0 ? chosen : setting)]) sum += of(s);
   return sum / static_cast<double>(sessions.size());
 }
 

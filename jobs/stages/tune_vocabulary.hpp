@@ -69,8 +69,9 @@ struct TuneResult {
     double spread = 0;
   };
   Summary held_out(double (*of)(const TuneScore&)) const;
-  /// Mean of the chosen setting's scores over all sessions: in-sample, optimistic.
-  double in_sample(double (*of)(const TuneScore&)) const;
+  /// Mean of a setting's scores over all sessions (default: the chosen one): in-sample,
+  /// optimistic.
+  double in_sample(double (*of)(const TuneScore&), int setting = -1) const;
 };
 
 /// Sessions of the archive (all, or those requested) that some label row covers.
