@@ -1,6 +1,6 @@
 #include "engine/generator/generator.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -226,7 +226,7 @@ GeneratedStream generate_stream(const GeneratorOptions& options, int session, in
     if (options.noise_deg > 0) noise.add(f, q);
     out.motion.frames.row(f) = q.transpose().cast<float>();
   };
-  tbb::parallel_for(std::size_t{0}, performed.size(), [&](std::size_t i) {
+  mv::parallel_for(std::size_t{0}, performed.size(), [&](std::size_t i) {
     const Performed& p = performed[i];
     Eigen::VectorXd q(kCmuChannelCount);
     for (int k = 0; k < p.frames; ++k) write(p.instance, double(k) / p.frames, first_frame[i] + k, q);
@@ -239,7 +239,7 @@ GeneratedStream generate_stream(const GeneratorOptions& options, int session, in
 std::vector<GeneratedStream> generate_session(const GeneratorOptions& options, int session) {
   if (std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
   std::vector<GeneratedStream> streams(static_cast<std::size_t>(options.streams_per_session));
-  tbb::parallel_for(0, options.streams_per_session,
+  mv::parallel_for(0, options.streams_per_session,
                     [&](int t) { streams[static_cast<std::size_t>(t)] = generate_stream(options, session, t); });
   return streams;
 }

@@ -1,7 +1,7 @@
 #include "engine/manifold/blockwise_geodesics.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -71,7 +71,7 @@ BlockwiseGeodesicResult blockwise_geodesic_distances(const NeighborhoodGraph& gr
         if (v >= begin) boundary.push_back({u, v, graph.weights[static_cast<size_t>(e)]});
       }
     }
-    tbb::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index s) {
+    mv::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index s) {
       internal::PathSearch& search = searches.local();
       std::vector<double>& d = search.distance();
       std::fill(d.begin() + begin, d.end(), std::numeric_limits<double>::infinity());

@@ -1,7 +1,7 @@
 #include "engine/manifold/geodesics.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -253,7 +253,7 @@ GeodesicMatrix geodesic_rows(const NeighborhoodGraph& graph, const std::vector<E
   }
   GeodesicMatrix rows(static_cast<Eigen::Index>(sources.size()), n);
   tbb::enumerable_thread_specific<Dijkstra> workspaces([&] { return Dijkstra(compact.size()); });
-  tbb::parallel_for(size_t{0}, sources.size(), [&](size_t r) {
+  mv::parallel_for(size_t{0}, sources.size(), [&](size_t r) {
     workspaces.local().run(compact, static_cast<std::uint32_t>(sources[r]), rows.row(static_cast<Eigen::Index>(r)).data());
   });
   return rows;
@@ -272,7 +272,7 @@ Eigen::VectorXd mean_squared_geodesics(const NeighborhoodGraph& graph) {
   };
   tbb::enumerable_thread_specific<Workspace> workspaces(
       [&] { return Workspace{Dijkstra(compact.size()), std::vector<float>(static_cast<size_t>(n))}; });
-  tbb::parallel_for(Eigen::Index{0}, n, [&](Eigen::Index s) {
+  mv::parallel_for(Eigen::Index{0}, n, [&](Eigen::Index s) {
     Workspace& w = workspaces.local();
     w.dijkstra.run(compact, static_cast<std::uint32_t>(s), w.row.data());
     double sum = 0;
@@ -311,7 +311,7 @@ GeodesicResult geodesic_distances(const NeighborhoodGraph& graph, const Geodesic
     const std::uint32_t known = static_cast<std::uint32_t>(begin);
     // Copy D(u, s) into row s for every known u (blocks of known rows in parallel).
     constexpr Eigen::Index kChunk = 256;
-    tbb::parallel_for(Eigen::Index{0}, (begin + kChunk - 1) / kChunk, [&](Eigen::Index c) {
+    mv::parallel_for(Eigen::Index{0}, (begin + kChunk - 1) / kChunk, [&](Eigen::Index c) {
       const Eigen::Index u_end = std::min(begin, (c + 1) * kChunk);
       for (Eigen::Index s = begin; s < end; ++s) {
         for (Eigen::Index u = c * kChunk; u < u_end; ++u) d(s, u) = d(u, s);
@@ -325,7 +325,7 @@ GeodesicResult geodesic_distances(const NeighborhoodGraph& graph, const Geodesic
         boundary.push_back({u, compact.columns[e], compact.weights[e]});
       }
     }
-    tbb::parallel_for(begin, end, [&](Eigen::Index s) {
+    mv::parallel_for(begin, end, [&](Eigen::Index s) {
       workspaces.local().run_from_known(compact, static_cast<std::uint32_t>(s), known, boundary,
                                         d.row(s).data());
     });

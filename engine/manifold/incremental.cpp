@@ -1,7 +1,7 @@
 #include "engine/manifold/incremental.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -86,7 +86,7 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
   const Eigen::Index n_new = n - n_old;
   GeodesicMatrix new_rows(n_new, n);
   tbb::enumerable_thread_specific<internal::PathSearch> searches([&] { return internal::PathSearch(n); });
-  tbb::parallel_for(Eigen::Index{0}, n_new, [&](Eigen::Index x) {
+  mv::parallel_for(Eigen::Index{0}, n_new, [&](Eigen::Index x) {
     internal::PathSearch& search = searches.local();
     search.from_source(new_graph, n_old + x);
     for (Eigen::Index v = 0; v < n; ++v) new_rows(x, v) = static_cast<float>(search.distance()[static_cast<size_t>(v)]);
@@ -110,7 +110,7 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
     old_rows.resize(count, n_old);
     old_distances.read_block(begin, 0, old_rows);
     rows.resize(count, n);
-    tbb::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index r) {
+    mv::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index r) {
       const Eigen::Index s = begin + r;
       internal::PathSearch& search = searches.local();
       std::vector<double>& d = search.distance();

@@ -1,6 +1,6 @@
 #include "engine/manifold/landmark_isomap.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -99,7 +99,7 @@ LandmarkResult landmark_isomap(const NeighborhoodGraph& graph, const LandmarkOpt
     if (result.eigenvalues[c] > 0) pinv.row(c) = v.col(c).transpose() / std::sqrt(result.eigenvalues[c]);
   }
   result.embedding.resize(n, d);
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 256), [&](const tbb::blocked_range<Eigen::Index>& r) {
+  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 256), [&](const tbb::blocked_range<Eigen::Index>& r) {
     Eigen::VectorXd gap(m);
     for (Eigen::Index a = r.begin(); a != r.end(); ++a) {
       for (Eigen::Index l = 0; l < m; ++l) gap[l] = mean_delta[l] - dl(l, a) * dl(l, a);

@@ -1,6 +1,6 @@
 #include "engine/manifold/mds.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <Spectra/SymEigsSolver.h>
 #include <algorithm>
@@ -85,7 +85,7 @@ void DoubleCentredSquaredDistances::perform_op(const double* x_in, double* y_out
   if (n < 512) {
     for (Eigen::Index p = 0; p < parts; ++p) part(p);
   } else {
-    tbb::parallel_for(Eigen::Index{0}, parts, part);
+    mv::parallel_for(Eigen::Index{0}, parts, part);
   }
   auto gather = [&](Eigen::Index begin, Eigen::Index end) {
     for (Eigen::Index i = begin; i < end; ++i) {
@@ -96,7 +96,7 @@ void DoubleCentredSquaredDistances::perform_op(const double* x_in, double* y_out
       y_out[i] = sum;
     }
   };
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1024),
+  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1024),
                     [&](const tbb::blocked_range<Eigen::Index>& r) { gather(r.begin(), r.end()); });
   const double mean_y = ordered_mean(y_out, n);
   for (Eigen::Index i = 0; i < n; ++i) y_out[i] = -0.5 * (y_out[i] - mean_y);

@@ -1,6 +1,6 @@
 #include "engine/manifold/neighbors.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 #include <tbb/spin_mutex.h>
 
 #include <algorithm>
@@ -267,7 +267,7 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
 
   // Exact decision in double on the surviving candidates, per point.
   std::vector<std::vector<std::pair<double, Eigen::Index>>> chosen(static_cast<size_t>(n));
-  tbb::parallel_for(
+  mv::parallel_for(
       tbb::blocked_range<Eigen::Index>(0, n, 16), [&](const tbb::blocked_range<Eigen::Index>& r) {
         std::vector<double> scratch;
         for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
@@ -410,7 +410,7 @@ std::vector<PointLink> shortest_component_links(const Eigen::Ref<const PointMatr
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   // (component pair, distance, a, b): the first entry per component pair wins.
   std::vector<std::tuple<size_t, double, Eigen::Index, Eigen::Index>> exact(candidates.size());
-  tbb::parallel_for(size_t{0}, candidates.size(), [&](size_t m) {
+  mv::parallel_for(size_t{0}, candidates.size(), [&](size_t m) {
     const auto [i, j] = candidates[m];
     exact[m] = {pair_slot(i, j), internal::exact_distance(points, i, j), i, j};
   });

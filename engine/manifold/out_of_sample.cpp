@@ -1,6 +1,6 @@
 #include "engine/manifold/out_of_sample.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -74,7 +74,7 @@ std::vector<PlacedPoint> EmbeddingExtension::place(const PointMatrix& sequence, 
   const Eigen::Index m = sequence.rows();
   const Eigen::Index n = points_.rows();
   std::vector<std::vector<std::pair<double, Eigen::Index>>> neighbors(static_cast<size_t>(m));
-  tbb::parallel_for(Eigen::Index{0}, m, [&](Eigen::Index t) {
+  mv::parallel_for(Eigen::Index{0}, m, [&](Eigen::Index t) {
     neighbors[static_cast<size_t>(t)] = nearest_points(points_, sequence.row(t), options.k);
   });
   const auto is_neighbor = [&](Eigen::Index t, Eigen::Index j) {
@@ -97,7 +97,7 @@ std::vector<PlacedPoint> EmbeddingExtension::place(const PointMatrix& sequence, 
     const auto row_of = [&](Eigen::Index j) {
       return std::lower_bound(sources.begin(), sources.end(), j) - sources.begin();
     };
-    tbb::parallel_for(begin, end, [&](Eigen::Index t) {
+    mv::parallel_for(begin, end, [&](Eigen::Index t) {
       PlacedPoint& p = placed[static_cast<size_t>(t)];
       const auto& own = neighbors[static_cast<size_t>(t)];
       p.nearest = own.front().second;

@@ -1,6 +1,6 @@
 #include "engine/manifold/residual_variance.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -115,7 +115,7 @@ Eigen::VectorXd residual_variance_from_rows(Eigen::Index n,
   // Row-major copy: the dims coordinates of a point are adjacent.
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_y = embedding;
   std::vector<Moments> per_row(static_cast<size_t>(n), Moments(dims));
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 16),
+  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 16),
                     [&](const tbb::blocked_range<Eigen::Index>& r) {
                       std::vector<double> x(static_cast<size_t>(n));
                       for (Eigen::Index i = r.begin(); i != r.end(); ++i) {

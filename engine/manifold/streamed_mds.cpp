@@ -1,6 +1,6 @@
 #include "engine/manifold/streamed_mds.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -60,7 +60,7 @@ void StreamedDoubleCentredSquaredDistances::perform_op(const double* x_in, doubl
     const Eigen::Index count = std::min(rows_per_read_, n - begin);
     buffer_.resize(count, n);
     store_.read_block(begin, 0, buffer_);
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, count, 8), [&](const tbb::blocked_range<Eigen::Index>& r) {
+    mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, count, 8), [&](const tbb::blocked_range<Eigen::Index>& r) {
       for (Eigen::Index i = r.begin(); i != r.end(); ++i) y_out[begin + i] = squared_row_dot(buffer_.row(i).data(), x.data(), n);
     });
   }
@@ -125,7 +125,7 @@ Eigen::VectorXd streamed_residual_variance(const GeodesicStore& store, const Eig
     const Eigen::Index count = std::min(rows_per_read, n - begin);
     buffer.resize(count, n);
     store.read_block(begin, 0, buffer);
-    tbb::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index r) {
+    mv::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index r) {
       const Eigen::Index i = begin + r;
       double* mo = moments.col(i).data();
       for (Eigen::Index j = i + 1; j < n; ++j) {

@@ -1,7 +1,7 @@
 #include "engine/segment/kcs.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -103,7 +103,7 @@ std::vector<Eigen::MatrixX3d> substructure_centroids(const Motion& motion, const
   // once (kinematic_chain.hpp); the root's own transform is the identity, which puts every
   // position in the root frame directly.
   const KinematicChain prototype(motion.skeleton, targets, end_site_targets, /*in_root_frame=*/true);
-  tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
+  mv::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& range) {
     KinematicChain chain = prototype;
     for (int f = range.begin(); f != range.end(); ++f) {
       chain.pose(motion.frames.row(first_frame + f).data());

@@ -1,6 +1,6 @@
 #include "engine/segment/segmentation.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,7 +81,7 @@ Eigen::MatrixXf normalize_segments(const Eigen::MatrixXd& angles, const std::vec
                                    int normalized_frames) {
   const Eigen::Index dofs = angles.cols();
   Eigen::MatrixXf out(static_cast<Eigen::Index>(segments.size()), normalized_frames * dofs);
-  tbb::parallel_for(std::size_t{0}, segments.size(), [&](std::size_t i) {
+  mv::parallel_for(std::size_t{0}, segments.size(), [&](std::size_t i) {
     const Segment& s = segments[i];
     const int last = std::min<int>(s.end, static_cast<int>(angles.rows()) - 1);
     const Eigen::MatrixXd resampled = resample_rows(angles, s.start, last, normalized_frames);
@@ -126,7 +126,7 @@ std::vector<Segment> kcs_segments(const Motion& motion, const ResolvedProfile& p
   const int min_length = std::max(1, static_cast<int>(std::lround(options.min_segment_s * fps)));
   const std::vector<Eigen::MatrixX3d> centroids = substructure_centroids(motion, profile, first);
   std::vector<std::vector<int>> boundaries(centroids.size());
-  tbb::parallel_for(std::size_t{0}, centroids.size(),
+  mv::parallel_for(std::size_t{0}, centroids.size(),
                     [&](std::size_t s) { boundaries[s] = kcs_boundaries(centroids[s], threshold_used, window); });
   const int n = motion.frame_count() - first;
   return segments_from_boundaries(first, motion.frame_count(), merge_boundaries(boundaries, gap, n), min_length);
@@ -184,7 +184,7 @@ SessionSegmentation segment_session(std::span<const Motion> streams, const Resol
   }
   if (session.dof_names.empty()) throw std::invalid_argument("no segment DOF moves in this session");
 
-  tbb::parallel_for(std::size_t{0}, streams.size(), [&](std::size_t i) {
+  mv::parallel_for(std::size_t{0}, streams.size(), [&](std::size_t i) {
     const Motion& motion = streams[i];
     StreamSegmentation& out = session.streams[i];
     const int first = out.first_motion_frame;

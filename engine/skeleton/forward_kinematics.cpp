@@ -1,7 +1,7 @@
 #include "engine/skeleton/forward_kinematics.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -115,7 +115,7 @@ Eigen::MatrixXd joint_positions(const Motion& motion, std::span<const int> joint
     }
   }
   Eigen::MatrixXd out(n_frames, 3 * static_cast<Eigen::Index>(joints.size()));
-  tbb::parallel_for(tbb::blocked_range<int>(0, n_frames, 256), [&](const tbb::blocked_range<int>& range) {
+  mv::parallel_for(tbb::blocked_range<int>(0, n_frames, 256), [&](const tbb::blocked_range<int>& range) {
     Pose pose;
     for (int f = range.begin(); f != range.end(); ++f) {
       forward_kinematics(motion.skeleton,

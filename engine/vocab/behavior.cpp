@@ -1,6 +1,6 @@
 #include "engine/vocab/behavior.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -75,7 +75,7 @@ Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid_transitions(
   using Postures = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   std::vector<Postures> ends(p), starts(p);
   std::vector<Eigen::RowVectorXd> end_low(p), end_high(p), start_low(p), start_high(p);
-  tbb::parallel_for(0, p, [&](int m) {
+  mv::parallel_for(0, p, [&](int m) {
     ends[m] = sample_values(modules[m], values - dofs, dofs).cast<double>();
     starts[m] = sample_values(modules[m], 0, dofs).cast<double>();
     end_low[m] = ends[m].colwise().minCoeff();
@@ -84,7 +84,7 @@ Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid_transitions(
     start_high[m] = starts[m].colwise().maxCoeff();
   });
   const double limit = options.threshold_deg * options.threshold_deg * static_cast<double>(dofs);
-  tbb::parallel_for(0, p, [&](int a) {
+  mv::parallel_for(0, p, [&](int a) {
     for (int b = 0; b < p; ++b) {
       if (!tested(a, b)) continue;
       // The gap between the boxes around a's end postures and b's start postures bounds

@@ -1,6 +1,6 @@
 #include "engine/vocab/primitive_module.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -106,7 +106,7 @@ std::vector<PrimitiveModule> build_primitive_modules(const Eigen::MatrixXd& embe
     if (p < 0 || p >= primitive_count) throw std::invalid_argument("build_primitive_modules: label out of range");
     modules[p].exemplars.push_back(static_cast<int>(i));
   }
-  tbb::parallel_for(0, primitive_count, [&](int p) {
+  mv::parallel_for(0, primitive_count, [&](int p) {
     PrimitiveModule& module = modules[p];
     const Eigen::Index m = static_cast<Eigen::Index>(module.exemplars.size());
     module.exemplar_coordinates.resize(m, embedding.cols());

@@ -2,7 +2,7 @@
 // DIR/<session>/<stream>.bvh, DIR/<session>/<stream>.labels.csv and DIR/labels.csv.
 
 #include <spdlog/spdlog.h>
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -84,7 +84,7 @@ int run_generate_command(GenerateArguments& arguments) {
   std::vector<std::string> rows(static_cast<std::size_t>(total));
   std::vector<std::int64_t> frames(static_cast<std::size_t>(total), 0);
   std::vector<std::int64_t> primitives(static_cast<std::size_t>(total), 0);
-  tbb::parallel_for(0, total, [&](int i) {
+  mv::parallel_for(0, total, [&](int i) {
     const int session = i / options.streams_per_session;
     const int stream = i % options.streams_per_session;
     const GeneratedStream generated = generate_stream(options, session, stream);

@@ -2,7 +2,7 @@
 
 #include <spdlog/spdlog.h>
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -169,7 +169,7 @@ IngestSummary run_ingest(const IngestOptions& options, io::ArchiveWriter& archiv
     throw_if_stop_requested();  // safe point: sessions before this batch are committed
     const std::size_t end = std::min(files.size(), begin + batch);
     std::vector<Parsed> parsed(end - begin);
-    tbb::parallel_for(begin, end, [&](std::size_t i) { parsed[i - begin] = parse_one(files[i], options, known); });
+    mv::parallel_for(begin, end, [&](std::size_t i) { parsed[i - begin] = parse_one(files[i], options, known); });
 
     // One thread, input order: the archive's content does not depend on scheduling.
     for (std::size_t i = begin; i < end; ++i) {

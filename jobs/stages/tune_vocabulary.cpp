@@ -1,6 +1,6 @@
 #include "jobs/stages/tune_vocabulary.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <cmath>
 #include <limits>
@@ -152,7 +152,7 @@ TuneResult tune_vocabulary(const io::ArchiveReader& archive, const std::vector<s
   const size_t n_settings = result.settings.size(), n_sessions = sessions.size();
   result.scores.assign(n_settings, std::vector<TuneScore>(n_sessions));
   // Every (setting, session) derivation is independent and deterministic.
-  tbb::parallel_for(size_t{0}, n_settings * n_sessions, [&](size_t cell) {
+  mv::parallel_for(size_t{0}, n_settings * n_sessions, [&](size_t cell) {
     const size_t s = cell / n_sessions, t = cell % n_sessions;
     TuneScore& out = result.scores[s][t];
     try {

@@ -24,7 +24,7 @@ ApproximateDistances::ApproximateDistances(const Eigen::Ref<const PointMatrix>& 
   std::fill(centred_.get() + n * stride_, centred_.get() + padded_rows * stride_, 0.0f);
   norm_squared_.resize(static_cast<size_t>(n));
   norm_.resize(static_cast<size_t>(n));
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 64),
+  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 64),
                     [&](const tbb::blocked_range<Eigen::Index>& r) {
                       for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
                         float* out = centred_.get() + i * stride_;

@@ -14,7 +14,7 @@
 // summed in double. Rounding to float moves a distance by at most u·(‖x‖ + ‖y‖). Together,
 // |ã − d²| ≤ c·(‖x̃‖ + ‖ỹ‖)² with c = γ_D/2 + 3u (+ double rounding), see bound().
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -64,7 +64,7 @@ class ApproximateDistances {
     for (Eigen::Index a = 0; a < blocks; ++a) {
       for (Eigen::Index b = a; b < blocks; ++b) tiles.emplace_back(a, b);
     }
-    tbb::parallel_for(
+    mv::parallel_for(
         tbb::blocked_range<size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
           // Padded so that the kernel's whole blocks fit: see gram_tile().
           FloatMatrix gram(kTile + 4, kTile + 4);

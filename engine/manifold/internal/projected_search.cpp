@@ -1,6 +1,6 @@
 #include "engine/manifold/internal/projected_search.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -83,7 +83,7 @@ bool projected_candidates(const Eigen::Ref<const PointMatrix>& points,
   std::atomic<double> admitted_total{0};
   std::atomic<bool> gave_up{false};
   const std::vector<Eigen::Index> order = bounds.locality_order();
-  tbb::parallel_for(
+  mv::parallel_for(
       tbb::blocked_range<size_t>(0, order.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
         RowSearch s;
         s.spread.resize(static_cast<size_t>(bounds.width()));

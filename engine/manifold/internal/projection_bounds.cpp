@@ -1,6 +1,6 @@
 #include "engine/manifold/internal/projection_bounds.hpp"
 
-#include <tbb/parallel_for.h>
+#include "engine/parallel/parallel_for.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -72,7 +72,7 @@ ProjectionBounds::ProjectionBounds(const Eigen::Ref<const PointMatrix>& points) 
   columns_.assign(static_cast<size_t>(directions_ * width_), 0.0f);
   error_.assign(static_cast<size_t>(points_), 0.0);
   std::vector<double> sizes(static_cast<size_t>(points_));  // ‖p̂_i‖
-  tbb::parallel_for(
+  mv::parallel_for(
       tbb::blocked_range<Eigen::Index>(0, points_, 64), [&](const tbb::blocked_range<Eigen::Index>& r) {
         std::vector<double> p(static_cast<size_t>(directions_));
         for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
