@@ -12,6 +12,7 @@
 #include <mutex>
 #include <set>
 
+#include "engine/parallel/thread_sanitizer.hpp"
 #include "io/archive/sha256.hpp"
 #include "jobs/pipeline/global_step.hpp"
 #include "jobs/pipeline/session_steps.hpp"
@@ -129,6 +130,7 @@ PipelineResult run_pipeline(const io::Config& config, const PipelineOptions& opt
                   std::size_t concurrency = tbb::flow::unlimited) {
     return tbb::flow::function_node<Slot, Slot>(graph, concurrency, [&, name, body](Slot slot) {
       SessionWork& work = works[slot];
+      const TaskCode task(&work, &work);  // handed from node to node inside libtbb
       if (work.halted) return slot;
       if (stop()) {
         mark_stopped(work);
@@ -142,6 +144,7 @@ PipelineResult run_pipeline(const io::Config& config, const PipelineOptions& opt
   auto ingest = step("ingest", ingest_step, tbb::flow::serial);
   auto claim = tbb::flow::function_node<Slot, Slot>(graph, tbb::flow::unlimited, [&](Slot slot) {
     SessionWork& work = works[slot];
+    const TaskCode task(&work, &work);  // handed from node to node inside libtbb
     if (work.halted || work.run.session.empty()) return slot;
     std::lock_guard<std::mutex> lock(claimed_mutex);
     if (!claimed.insert(work.run.session).second) {
@@ -156,6 +159,7 @@ PipelineResult run_pipeline(const io::Config& config, const PipelineOptions& opt
   auto synth = step("synth", synth_step);
   auto done = tbb::flow::function_node<Slot, tbb::flow::continue_msg>(graph, tbb::flow::serial, [&](Slot slot) {
     SessionWork& work = works[slot];
+    const TaskCode task(&work, &work);  // handed from node to node inside libtbb
     progress.session_finished(slot, work.input_bytes, work.run.frames);
     return tbb::flow::continue_msg();
   });
@@ -167,8 +171,13 @@ PipelineResult run_pipeline(const io::Config& config, const PipelineOptions& opt
   tbb::flow::make_edge(derive, synth);
   tbb::flow::make_edge(synth, done);
   tbb::flow::make_edge(done, in_flight.decrementer());
-  for (Slot slot = 0; slot < works.size(); ++slot) waiting.try_put(slot);
-  graph.wait_for_all();
+  for (SessionWork& work : works) happens_before(&work);
+  {
+    const SchedulerCode scheduler;
+    for (Slot slot = 0; slot < works.size(); ++slot) waiting.try_put(slot);
+    graph.wait_for_all();
+  }
+  for (const SessionWork& work : works) happens_after(&work);
   progress.finish();
 
   // Provenance: sessions in input order, each archive session once.
