@@ -31,10 +31,12 @@ double entropy(const Counts& sizes, double n) {
   return h;
 }
 
-// log k! for k = 0 .. n.
+// log k! for k = 0 .. n. lgamma_r, not std::lgamma: glibc's lgamma writes the global
+// signgam, a data race when tune scores settings in parallel (found by ThreadSanitizer).
 std::vector<double> log_factorials(std::int64_t n) {
   std::vector<double> table(static_cast<std::size_t>(n + 1));
-  for (std::int64_t k = 0; k <= n; ++k) table[k] = std::lgamma(static_cast<double>(k) + 1.0);
+  int sign = 0;
+  for (std::int64_t k = 0; k <= n; ++k) table[k] = lgamma_r(static_cast<double>(k) + 1.0, &sign);
   return table;
 }
 
