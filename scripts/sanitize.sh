@@ -14,16 +14,21 @@ jobs=$(nproc)
 launcher=()
 status=0
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# -O1 -g1, as the sanitizers' manuals advise: line tables are all a report needs, and GCC
+# compiles the TBB- and Eigen-heavy files three times faster than at -O2 -g (pipeline.cpp
+# with ASan: 57 s against 173 s), which is what lets CI afford these builds.
+flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
 
 # ThreadSanitizer runs the suites of the rooms with TBB-parallel code (engine kernels) and
-# the integration tests that drive the parallel stages (ingest's parallel parse, the CLI
-# with its thread budget).
+# the integration tests that drive the parallel stages (ingest's parallel parse, the run
+# pipeline's flow graph over sessions, tune's parallel cells, the CLI with its thread budget).
 tsan_rooms=${MV_TSAN_ROOMS:-'^(manifold|segment|skeleton|vocab|generator)$'}
-tsan_integration=${MV_TSAN_INTEGRATION:-'^(Ingest|StopRequest|IsomapCommand)\.'}
+tsan_integration=${MV_TSAN_INTEGRATION:-'^(Ingest|Run|StopRequest|IsomapCommand|GlobalVocabulary|Tune)\.'}
 
 run_asan() {
   local dir=${MV_ASAN_BUILD_DIR:-$root/build-asan}
-  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMV_SANITIZE=address,undefined \
+  cmake -S "$root" -B "$dir" "${flags[@]}" -DMV_SANITIZE=address,undefined \
     -DMV_BUILD_PERF=OFF "${launcher[@]}" >/dev/null
   cmake --build "$dir" -j"$jobs"
   # halt_on_error + -fno-sanitize-recover=all (CMakeLists): the first report fails the test.
@@ -54,12 +59,23 @@ check_reports() {
 
 run_tsan() {
   local dir=${MV_TSAN_BUILD_DIR:-$root/build-tsan}
-  cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMV_SANITIZE=thread \
+  cmake -S "$root" -B "$dir" "${flags[@]}" -DMV_SANITIZE=thread \
     -DMV_BUILD_PERF=OFF "${launcher[@]}" >/dev/null
   cmake --build "$dir" -j"$jobs" --target test_manifold test_segment test_skeleton test_vocab test_generator \
-    test_integration motionvocab
+    test_integration motionvocab tsan_race_canary
   local reports=$dir/sanitizer-reports rc=0
   rm -rf "$reports" && mkdir -p "$reports"
+  # First the canary: a race between two loop bodies must be reported, or the annotations
+  # that hide oneTBB (engine/parallel/thread_sanitizer.hpp) hide our races too.
+  local canary=$dir/race-canary
+  rm -rf "$canary" && mkdir -p "$canary"
+  TSAN_OPTIONS="log_path=$canary/tsan" "$dir/tests/tsan_race_canary" >/dev/null 2>&1 || true
+  if grep -q "WARNING: ThreadSanitizer: data race" -r "$canary" && grep -q "race_canary.cpp" -r "$canary"; then
+    echo "sanitize: tsan: the canary's race is reported"
+  else
+    echo "sanitize: tsan: the canary's race (tests/sanitizers/race_canary.cpp) was NOT reported"
+    status=1
+  fi
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp:log_path=$reports/tsan"
   (cd "$dir" && ctest --output-on-failure -j"$jobs" --timeout 1800 -L "$tsan_rooms" &&
     ctest --output-on-failure -j"$jobs" --timeout 1800 -L '^integration$' -R "$tsan_integration") || rc=$?

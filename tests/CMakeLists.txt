@@ -43,3 +43,16 @@ if(MV_WITH_MPI)
   add_test(NAME run_mpi_two_ranks COMMAND test_integration --gtest_filter=RunMpi.*)
   set_tests_properties(run_mpi_two_ranks PROPERTIES ENVIRONMENT "MV_MPIEXEC=${MV_MPIEXEC}" LABELS integration TIMEOUT 600)
 endif()
+
+# ThreadSanitizer builds: a deliberate race that scripts/sanitize.sh tsan must see reported.
+if(MV_SANITIZE STREQUAL "thread")
+  add_executable(tsan_race_canary sanitizers/race_canary.cpp)
+  target_link_libraries(tsan_race_canary PRIVATE mv_engine_parallel mv_warnings)
+endif()
+
+# Every loop goes through mv::parallel_for (engine/parallel/): a direct tbb::parallel_for
+# would bring back ThreadSanitizer's false reports and hide the real ones among them.
+add_test(NAME Conventions.LoopsUseMvParallelFor
+  COMMAND sh -c "! grep -rnE 'tbb::parallel_(for|reduce|invoke|for_each)' engine io jobs --include=*.cpp --include=*.hpp | grep -v '^engine/parallel/'"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Conventions.LoopsUseMvParallelFor PROPERTIES LABELS conventions)
