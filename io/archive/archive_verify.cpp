@@ -8,6 +8,7 @@
 
 #include "io/archive/archive_error.hpp"
 #include "io/archive/internal/hdf5_handle.hpp"
+#include "io/archive/internal/storage_bound.hpp"
 
 namespace mv::io {
 
@@ -71,6 +72,12 @@ std::string read_dataset(hid_t file, const std::string& path, std::size_t& bytes
   }
   if (element > kMaxRowBytes || row_elements > kMaxRowBytes / std::max<std::size_t>(1, element)) {
     return "a row of " + std::to_string(row_elements) + " x " + std::to_string(element) + " bytes (damaged shape?)";
+  }
+  const std::size_t stored = static_cast<std::size_t>(H5Dget_storage_size(dataset.get()));
+  const std::size_t claimed = internal::saturated_bytes(dims, element);
+  if (!internal::storage_can_hold(stored, claimed)) {
+    return "the shape claims " + std::to_string(claimed) + " bytes but " + std::to_string(stored) +
+           " are stored (damaged shape?)";
   }
   const std::size_t row_bytes = std::max<std::size_t>(1, row_elements * element);
   const hsize_t block_rows = std::max<hsize_t>(1, kBlockBytes / row_bytes);

@@ -5,12 +5,15 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <span>
 #include <utility>
 #include <vector>
 
 #include "engine/numeric/finite.hpp"
 #include "engine/numeric/huge_pages.hpp"
 #include "io/archive/archive_error.hpp"
+#include "io/archive/internal/storage_bound.hpp"
 
 namespace mv::io {
 
@@ -77,6 +80,13 @@ RowMatrixXd read_matrix_dataset(const std::string& file, const std::string& path
   }
   hsize_t dims[2] = {0, 1};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  const std::size_t claimed = internal::saturated_bytes(std::span<const hsize_t>(dims, 2), sizeof(double));
+  const std::size_t stored = static_cast<std::size_t>(H5Dget_storage_size(d.get()));
+  if (claimed == std::numeric_limits<std::size_t>::max() || !internal::storage_can_hold(stored, claimed)) {
+    throw ArchiveError(file, path,
+                       "the shape " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " claims more than the " +
+                           std::to_string(stored) + " bytes stored (damaged?)");
+  }
   RowMatrixXd m(static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
   numeric::advise_huge_pages(m.data(), sizeof(double) * static_cast<size_t>(m.size()));
   if (m.size() > 0 &&

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <utility>
 
 #include "io/archive/internal/fixed_strings.hpp"
+#include "io/archive/internal/storage_bound.hpp"
 
 namespace mv::io::internal {
 
@@ -198,9 +200,20 @@ ArrayData<T> Hdf5File::read_array(const std::string& dataset_path) const {
   if (rank > 0 && H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0) {
     fail(dataset_path, "cannot read the dataset's shape");
   }
+  // A damaged dataspace can claim any shape (storage_bound.hpp); the size must not wrap
+  // around either, or HDF5 would write the true size into a short buffer.
+  const std::size_t claimed = saturated_bytes(dims, sizeof(T));
+  if (claimed == std::numeric_limits<std::size_t>::max()) {
+    fail(dataset_path, "the dataset's shape is too large to hold (damaged?)");
+  }
+  const std::size_t stored = static_cast<std::size_t>(H5Dget_storage_size(dataset.get()));
+  if (!storage_can_hold(stored, claimed)) {
+    fail(dataset_path, "the dataset claims " + std::to_string(claimed) + " bytes but stores " +
+                           std::to_string(stored) + " (damaged?)");
+  }
   ArrayData<T> data;
   data.shape.assign(dims.begin(), dims.end());
-  data.values.resize(element_count(dims));
+  data.values.resize(claimed / sizeof(T));
   if (!data.values.empty() && H5Dread(dataset.get(), memory_type<T>(), H5S_ALL, H5S_ALL,
                                       H5P_DEFAULT, data.values.data()) < 0) {
     fail(dataset_path, "cannot read dataset (corrupt chunk or checksum mismatch?)");

@@ -1,7 +1,8 @@
-// Strings in the archive (format_version 2): stored fixed-length and read back exactly;
-// variable-length strings, and string types that claim absurd sizes, refused before
-// anything is read, naming the file and the object. Files with foreign string types are
-// made through the raw HDF5 C API.
+// Objects in an archive that this code did not write. Strings (format_version 2): stored
+// fixed-length and read back exactly; variable-length strings, and string types that claim
+// absurd sizes, refused before anything is read, naming the file and the object. Numeric
+// datasets whose shape claims more than their storage could hold: refused before
+// allocating. The foreign objects are made through the raw HDF5 C API.
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -161,6 +162,60 @@ TEST(ArchiveStrings, AbsurdStringSizeIsRefusedBeforeAllocating) {
   });
   const ArchiveReader reader(path.string());
   expect_refused([&] { (void)reader.read_strings("/huge"); }, {path.string() + ":/huge:", "64 MiB"});
+}
+
+// A chunked dataset of 2^31 doubles (16 GiB) with no chunk written: a damaged dataspace
+// looks like this. The reader must refuse it by its storage, not try to allocate it.
+TEST(ArchiveShapes, ShapeClaimingMoreThanItStoresIsRefusedBeforeAllocating) {
+  const fs::path path = small_archive("huge_numeric");
+  edit_raw(path, [](hid_t file) {
+    const hsize_t dims[2] = {hsize_t{1} << 21, hsize_t{1} << 10};
+    const hsize_t chunk[2] = {1024, 1024};
+    const hid_t space = H5Screate_simple(2, dims, nullptr);
+    const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(plist, 2, chunk);
+    H5Dclose(H5Dcreate2(file, "/huge", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist, H5P_DEFAULT));
+    H5Pclose(plist);
+    H5Sclose(space);
+  });
+  const ArchiveReader reader(path.string());
+  expect_refused([&] { (void)reader.read_array<double>("/huge"); },
+                 {path.string() + ":/huge:", "claims 17179869184 bytes but stores 0"});
+}
+
+// A shape whose size in bytes wraps around 64 bits (2^33 × 2^30 floats): without a
+// checked product the buffer would be sized from the wrapped count.
+TEST(ArchiveShapes, ShapeWhoseSizeOverflowsIsRefused) {
+  const fs::path path = small_archive("overflow");
+  edit_raw(path, [](hid_t file) {
+    const hsize_t dims[2] = {hsize_t{1} << 33, hsize_t{1} << 30};
+    const hsize_t chunk[2] = {1, 1024};
+    const hid_t space = H5Screate_simple(2, dims, nullptr);
+    const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(plist, 2, chunk);
+    H5Dclose(H5Dcreate2(file, "/wraps", H5T_NATIVE_FLOAT, space, H5P_DEFAULT, plist, H5P_DEFAULT));
+    H5Pclose(plist);
+    H5Sclose(space);
+  });
+  const ArchiveReader reader(path.string());
+  expect_refused([&] { (void)reader.read_array<float>("/wraps"); },
+                 {path.string() + ":/wraps:", "too large to hold"});
+}
+
+// A dataset that stores what it claims is read (the bound is not a size limit).
+TEST(ArchiveShapes, LargeDatasetThatStoresItsBytesIsRead) {
+  const fs::path path = small_archive("large_ok");
+  std::vector<double> values(std::size_t{1} << 20);
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<double>(i % 977) * 0.5;
+  {
+    ArchiveWriter writer(path.string(), kTool);
+    writer.write_array<double>("/large", {values.size() / 4, 4}, std::span<const double>(values), ArrayOptions{});
+    writer.commit();
+  }
+  const ArchiveReader reader(path.string());
+  const ArrayData<double> read = reader.read_array<double>("/large");
+  EXPECT_EQ(read.shape, (std::vector<std::size_t>{values.size() / 4, 4}));
+  EXPECT_EQ(read.values, values);
 }
 
 }  // namespace

@@ -170,6 +170,30 @@ TEST(ArchiveVerify, VariableLengthDatasetIsReportedNotRead) {
   EXPECT_EQ(result.datasets_ok + 1, count_datasets(path));
 }
 
+// A shape that claims 2^40 rows with nothing stored (a damaged dataspace): reading it row
+// block by row block would take hours of fill values; it is reported instead.
+TEST(ArchiveVerify, ShapeClaimingMoreThanItStoresIsReportedNotRead) {
+  const fs::path path = fresh_dir("huge_shape") / "a.h5";
+  write_two_sessions(path);
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hsize_t dims[2] = {hsize_t{1} << 40, 2}, chunk[2] = {4096, 2};
+    const hid_t space = H5Screate_simple(2, dims, nullptr);
+    const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(plist, 2, chunk);
+    H5Dclose(H5Dcreate2(file, "/extra/huge", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist, H5P_DEFAULT));
+    H5Pclose(plist);
+    H5Sclose(space);
+    H5Fclose(file);
+  }
+  const ArchiveVerification result = verify_archive(path.string());
+  ASSERT_EQ(result.damaged.size(), 1u);
+  EXPECT_EQ(result.damaged[0].path, "/extra/huge");
+  EXPECT_NE(result.damaged[0].error.find("claims 17592186044416 bytes but 0 are stored"), std::string::npos)
+      << result.damaged[0].error;
+  EXPECT_EQ(result.datasets_ok + 1, count_datasets(path));
+}
+
 TEST(ArchiveVerify, NotHdf5IsAnArchiveError) {
   const fs::path path = fresh_dir("garbage") / "a.h5";
   std::ofstream(path) << "not an archive\n";
