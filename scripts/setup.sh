@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libssl-dev hdf5-tools
   valgrind
+  clang libclang-rt-14-dev
   openmpi-bin libopenmpi-dev
   esbuild chromium chromium-driver
   python3 python3-numpy python3-sklearn python3-h5py libopenblas0-pthread
