@@ -74,12 +74,35 @@ LandmarkResult landmark_isomap(const NeighborhoodGraph& graph, const LandmarkOpt
       delta(i, j) = s * s;
     }
   }
-  const Eigen::VectorXd mean_delta = delta.rowwise().mean();  // δ̄ (Δ is symmetric)
-  Eigen::MatrixXd b = delta;
-  b.rowwise() -= delta.colwise().mean();
-  b.colwise() -= mean_delta;
-  b.array() += delta.mean();
-  b *= -0.5;
+  // Weights: each point counts for its nearest landmark (first on ties), or 1/m each.
+  Eigen::VectorXd& w = result.weights;
+  if (options.weights == LandmarkWeights::uniform) {
+    w = Eigen::VectorXd::Constant(m, 1.0 / static_cast<double>(m));
+  } else {
+    std::vector<Eigen::Index> owner(static_cast<size_t>(n));
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1024), [&](const tbb::blocked_range<Eigen::Index>& r) {
+      for (Eigen::Index a = r.begin(); a != r.end(); ++a) {
+        Eigen::Index best = 0;
+        for (Eigen::Index l = 1; l < m; ++l) {
+          if (dl(l, a) < dl(best, a)) best = l;
+        }
+        owner[static_cast<size_t>(a)] = best;
+      }
+    });
+    Eigen::VectorXd count = Eigen::VectorXd::Zero(m);
+    for (const Eigen::Index l : owner) count[l] += 1.0;  // whole numbers: exact in any order
+    w = count / static_cast<double>(n);
+  }
+  // B_w = −½·(Δ − δ̄ 1ᵀ − 1 δ̄ᵀ + wᵀΔw), δ̄ = Δw; the eigenproblem is W^½ B_w W^½.
+  const Eigen::VectorXd mean_delta = delta * w;  // δ̄
+  const double grand = w.dot(mean_delta);
+  const Eigen::VectorXd root_w = w.cwiseSqrt();
+  Eigen::MatrixXd b(m, m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index i = 0; i < m; ++i) {
+      b(i, j) = -0.5 * (delta(i, j) - mean_delta[i] - mean_delta[j] + grand) * root_w[i] * root_w[j];
+    }
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(b);
   if (eig.info() != Eigen::Success) {
     result.summary.status = EigenSolverStatus::numerical_issue;
@@ -90,13 +113,14 @@ LandmarkResult landmark_isomap(const NeighborhoodGraph& graph, const LandmarkOpt
   result.eigenvalues.resize(d);
   Eigen::MatrixXd v(m, d);
   for (Eigen::Index c = 0; c < d; ++c) {
-    result.eigenvalues[c] = eig.eigenvalues()[m - 1 - c];
+    result.eigenvalues[c] = static_cast<double>(n) * eig.eigenvalues()[m - 1 - c];
     v.col(c) = eig.eigenvectors().col(m - 1 - c);
   }
-  // Pseudo-inverse transpose L# = Λ^{−½} Vᵀ (dimensions with λ ≤ 0 triangulate to 0).
+  // Rows Λ^{−½} Uᵀ W^½ (dimensions with λ ≤ 0 triangulate to 0).
   Eigen::MatrixXd pinv = Eigen::MatrixXd::Zero(d, m);
   for (Eigen::Index c = 0; c < d; ++c) {
-    if (result.eigenvalues[c] > 0) pinv.row(c) = v.col(c).transpose() / std::sqrt(result.eigenvalues[c]);
+    const double lambda = eig.eigenvalues()[m - 1 - c];
+    if (lambda > 0) pinv.row(c) = v.col(c).cwiseProduct(root_w).transpose() / std::sqrt(lambda);
   }
   result.embedding.resize(n, d);
   mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 256), [&](const tbb::blocked_range<Eigen::Index>& r) {

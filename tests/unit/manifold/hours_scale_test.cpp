@@ -4,9 +4,11 @@
 // equals a full recompute.
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <random>
 
@@ -213,12 +215,66 @@ TEST(LandmarkIsomap, AllPointsAsLandmarksIsClassicalMds) {
   // The landmark rows are textbook double Dijkstra, the exact matrix float with seeds
   // rounded (geodesics.hpp: ≤ 2.3e-7 relative): the embeddings differ by that much.
   EXPECT_LT(relative_difference(landmark.embedding, classical.embedding), 1e-6);
+  EXPECT_EQ(landmark.weights, Eigen::VectorXd::Constant(graph.vertex_count(), 1.0 / static_cast<double>(graph.vertex_count())));
+}
+
+TEST(LandmarkIsomap, VoronoiWeightsAreTheShareOfPointsNearestEachLandmark) {
+  const Roll roll = swiss_roll_paths(5, 60, 12);
+  const NeighborhoodGraph graph = roll_graph(roll, roll_options());
+  MdsOptions mds;
+  mds.dims = 2;
+  LandmarkOptions lo;
+  lo.landmarks = 25;
+  const LandmarkResult r = landmark_isomap(graph, lo, mds);
+  ASSERT_EQ(r.summary.status, EigenSolverStatus::converged);
+  ASSERT_EQ(r.weights.size(), 25);
+  // Brute force from the returned distances: the nearest landmark, first on ties.
+  Eigen::VectorXd count = Eigen::VectorXd::Zero(25);
+  for (Eigen::Index a = 0; a < graph.vertex_count(); ++a) {
+    Eigen::Index best = 0;
+    for (Eigen::Index l = 1; l < 25; ++l) {
+      if (r.landmark_distances(l, a) < r.landmark_distances(best, a)) best = l;
+    }
+    count[best] += 1;
+  }
+  EXPECT_EQ(r.weights, count / static_cast<double>(graph.vertex_count()));
+  EXPECT_DOUBLE_EQ(r.weights.sum(), 1.0);
+  EXPECT_GT(r.weights.minCoeff(), 0.0);  // max–min: each landmark owns at least itself
+  EXPECT_GT(r.weights.maxCoeff(), 1.5 * r.weights.minCoeff());  // cells differ: not 1/m in disguise
+  lo.weights = LandmarkWeights::uniform;
+  const LandmarkResult u = landmark_isomap(graph, lo, mds);
+  EXPECT_EQ(u.weights, Eigen::VectorXd::Constant(25, 1.0 / 25));
+  EXPECT_EQ(u.landmarks, r.landmarks);
+  EXPECT_GT(relative_difference(u.embedding, r.embedding), 1e-6);
+}
+
+TEST(LandmarkIsomap, IdenticalBytesForOneAndTwoThreads) {
+  const Roll roll = swiss_roll_paths(8, 100, 13);
+  const NeighborhoodGraph graph = roll_graph(roll, roll_options());
+  MdsOptions mds;
+  mds.dims = 2;
+  LandmarkOptions lo;
+  lo.landmarks = 60;
+  LandmarkResult one, two;
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+    one = landmark_isomap(graph, lo, mds);
+  }
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+    two = landmark_isomap(graph, lo, mds);
+  }
+  ASSERT_EQ(one.embedding.size(), two.embedding.size());
+  EXPECT_EQ(std::memcmp(one.embedding.data(), two.embedding.data(), sizeof(double) * one.embedding.size()), 0);
+  EXPECT_EQ(one.eigenvalues, two.eigenvalues);
+  EXPECT_EQ(one.weights, two.weights);
+  EXPECT_EQ(one.landmarks, two.landmarks);
 }
 
 TEST(LandmarkIsomap, FewLandmarksAgreeWithTheExactEmbedding) {
   // N = 1800 on a swiss roll, sampled about evenly along and across it (spacing ≈ 1).
-  // Plain Isomap geodesics are nearly flat: 120 landmarks agree within 1 % of the extent
-  // (measured 0.68 %).
+  // Plain Isomap geodesics are nearly flat: 120 landmarks agree within 0.5 % of the extent
+  // (measured 0.09 %; unweighted landmark MDS 0.68 %).
   const Roll roll = swiss_roll_paths(20, 90, 9, 19.0);
   StIsomapOptions o = roll_options();
   o.mode = EmbeddingMode::spatial;
@@ -231,21 +287,24 @@ TEST(LandmarkIsomap, FewLandmarksAgreeWithTheExactEmbedding) {
   EXPECT_EQ(landmark.summary.landmarks, 120);
   const double residual = procrustes_residual(landmark.embedding, exact.embedding);
   RecordProperty("procrustes_residual_spatial", std::to_string(residual));
-  EXPECT_LT(residual, 0.01);
+  EXPECT_LT(residual, 0.005);
+  // The eigenvalues estimate the exact method's (N × the weighted landmark problem's).
+  EXPECT_LT(relative_difference(landmark.eigenvalues, exact.eigenvalues), 0.02);
 }
 
-TEST(LandmarkIsomap, StGraphIsTheExactMethodsAndAgreementGrowsWithLandmarks) {
+TEST(LandmarkIsomap, StGraphIsTheExactMethodsAndVoronoiWeightsMeetTwoPercent) {
   // With CTN (c_ctn = 100 pulls the sequences' common temporal neighbours together) the
-  // geodesics are far from flat, and landmark MDS weights them by where the landmarks lie:
-  // agreement is looser and improves with m (measured 4.7 % at m = 120, 3.3 % at 240, 1.9 %
-  // at 480 of 1800).
+  // geodesics are far from flat and max–min landmarks, spread evenly in geodesic distance,
+  // are not spread like the points: unweighted landmark MDS is off by 4.7 % of the extent at
+  // m = 120 (3.3 % at 240, 1.9 % at 480 of 1800); weighted by their Voronoi cells, 0.03 %
+  // at m = 120 and 0.005 % at 480 (measured).
   const Roll roll = swiss_roll_paths(20, 90, 9, 19.0);
   StIsomapOptions o = roll_options();
   const StIsomapResult exact = st_isomap(roll.points, roll.starts, o);
   o.geodesic_method = GeodesicMethod::landmark;
-  double previous = 1.0;
   for (int m : {120, 480}) {
     o.landmark.landmarks = m;
+    o.landmark.weights = LandmarkWeights::voronoi;
     const StIsomapResult landmark = st_isomap(roll.points, roll.starts, o);
     ASSERT_EQ(landmark.summary.status, StIsomapStatus::ok) << landmark.summary.message;
     // WTN and CTN went into the same graph before any shortest path.
@@ -253,10 +312,30 @@ TEST(LandmarkIsomap, StGraphIsTheExactMethodsAndAgreementGrowsWithLandmarks) {
     EXPECT_EQ(landmark.summary.wtn_edges, exact.summary.wtn_edges);
     EXPECT_EQ(landmark.summary.graph_edges, exact.summary.graph_edges);
     const double residual = procrustes_residual(landmark.embedding, exact.embedding);
-    EXPECT_LT(residual, previous);
-    previous = residual;
+    RecordProperty("procrustes_residual_st_m" + std::to_string(m), std::to_string(residual));
+    EXPECT_LT(residual, 0.002) << "m = " << m;
+    o.landmark.weights = LandmarkWeights::uniform;
+    const double unweighted = procrustes_residual(st_isomap(roll.points, roll.starts, o).embedding, exact.embedding);
+    EXPECT_GT(unweighted, 0.015) << "m = " << m;  // the failure the weights remove
   }
-  EXPECT_LT(previous, 0.025);
+}
+
+TEST(LandmarkIsomap, HoursScaleBoundOnTheBenchData) {
+  // Issue #9's measurement: perf/bench_hours's data (80 trajectories of 100 samples, spacing
+  // ≈ 1 along and across, mode st), N = 8000, m = 500: Procrustes residual ≤ 2 % of the extent.
+  // Measured 0.005 % (unweighted landmark MDS: 4.4 %).
+  const Roll roll = swiss_roll_paths(80, 100, 1, 88.5 * 79 / 99);
+  StIsomapOptions o = roll_options();
+  o.residual_variance = false;
+  const StIsomapResult exact = st_isomap(roll.points, roll.starts, o);
+  ASSERT_EQ(exact.summary.status, StIsomapStatus::ok) << exact.summary.message;
+  o.geodesic_method = GeodesicMethod::landmark;
+  o.landmark.landmarks = 500;
+  const StIsomapResult landmark = st_isomap(roll.points, roll.starts, o);
+  ASSERT_EQ(landmark.summary.status, StIsomapStatus::ok) << landmark.summary.message;
+  const double residual = procrustes_residual(landmark.embedding, exact.embedding);
+  RecordProperty("procrustes_residual_n8000_m500", std::to_string(residual));
+  EXPECT_LT(residual, 0.02);
 }
 
 TEST(IncrementalGeodesics, AppendedSequencesEqualAFullRecompute) {
