@@ -2,7 +2,8 @@
 // points, and the incremental update against a full recompute. One method per process, so
 // /usr/bin/time's peak RSS is that method's (perf/hours_scale.sh runs them all and compares).
 //
-//   bench_hours --points N --method exact|blockwise|landmark [--landmarks M] [--scratch DIR] [--out Y.bin]
+//   bench_hours --points N --method exact|blockwise|landmark [--landmarks M] [--landmark-weights voronoi|uniform]
+//               [--scratch DIR] [--out Y.bin]
 //   bench_hours --points N --append FRACTION      (incremental vs full, both timed here)
 //
 // Data: trajectories across a swiss roll (tests/unit/manifold/hours_scale_test.cpp's design),
@@ -77,9 +78,10 @@ const char* arg(int argc, char** argv, const std::string& name, const char* fall
   return fallback;
 }
 
-int run_method(const Roll& roll, const std::string& method, int landmarks, const std::string& scratch, const std::string& out) {
+int run_method(const Roll& roll, const std::string& method, const LandmarkOptions& landmark, const std::string& scratch,
+               const std::string& out) {
   StIsomapOptions o = options();
-  o.landmark.landmarks = landmarks;
+  o.landmark = landmark;
   if (method == "exact") o.geodesic_method = GeodesicMethod::exact;
   else if (method == "blockwise") o.geodesic_method = GeodesicMethod::blockwise;
   else if (method == "landmark") o.geodesic_method = GeodesicMethod::landmark;
@@ -172,6 +174,14 @@ int main(int argc, char** argv) {
   const Roll roll = swiss_roll_paths(sequences, samples, 1);
   const std::string append = arg(argc, argv, "--append", "");
   if (!append.empty()) return run_append(roll, sequences, samples, std::atof(append.c_str()));
-  return run_method(roll, arg(argc, argv, "--method", "exact"), std::atoi(arg(argc, argv, "--landmarks", "500")),
-                    arg(argc, argv, "--scratch", "/tmp"), arg(argc, argv, "--out", ""));
+  LandmarkOptions landmark;
+  landmark.landmarks = std::atoi(arg(argc, argv, "--landmarks", "500"));
+  const std::string weights = arg(argc, argv, "--landmark-weights", "voronoi");
+  if (weights == "uniform") landmark.weights = LandmarkWeights::uniform;
+  else if (weights != "voronoi") {
+    std::fprintf(stderr, "unknown landmark weights %s\n", weights.c_str());
+    return 1;
+  }
+  return run_method(roll, arg(argc, argv, "--method", "exact"), landmark, arg(argc, argv, "--scratch", "/tmp"),
+                    arg(argc, argv, "--out", ""));
 }
