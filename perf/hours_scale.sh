@@ -47,7 +47,7 @@ print(f"\nblockwise vs exact: max |diff| / max |exact| = {np.abs(block - exact).
 a = land - land.mean(0); b = exact - exact.mean(0)
 u, _, vt = np.linalg.svd(a.T @ b); aligned = a @ (u @ vt)
 extent = (b.max(0) - b.min(0)).max()
-print(f"landmark (m = {m}) vs exact: Procrustes RMS residual = {np.sqrt(((aligned - b) ** 2).sum(1).mean()) / extent * 100:.2f} % of the extent")
+print(f"landmark (m = {m}) vs exact: Procrustes RMS residual = {np.sqrt(((aligned - b) ** 2).sum(1).mean()) / extent * 100:.3f} % of the extent")
 PY
 echo
 /usr/bin/time -v "$bench" --points "$points" --append "$append" 2> "$work/append.time"
