@@ -80,7 +80,7 @@ LandmarkResult landmark_isomap(const NeighborhoodGraph& graph, const LandmarkOpt
     w = Eigen::VectorXd::Constant(m, 1.0 / static_cast<double>(m));
   } else {
     std::vector<Eigen::Index> owner(static_cast<size_t>(n));
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1024), [&](const tbb::blocked_range<Eigen::Index>& r) {
+    mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1024), [&](const tbb::blocked_range<Eigen::Index>& r) {
       for (Eigen::Index a = r.begin(); a != r.end(); ++a) {
         Eigen::Index best = 0;
         for (Eigen::Index l = 1; l < m; ++l) {
