@@ -14,7 +14,10 @@ ApproximateDistances::ApproximateDistances(const Eigen::Ref<const PointMatrix>& 
   rows_ = n;
   dims_ = dims;
   stride_ = (dims + 15) / 16 * 16;
-  const Eigen::Index padded_rows = (n + kRowPadding - 1) / kRowPadding * kRowPadding;
+  // kRowPadding rows after the last, not n rounded up to it: a tile starts at a multiple
+  // of kTile (256, not a multiple of the kernel's 6 rows), and the kernel rounds the tile's
+  // own row count up from there (found by AddressSanitizer, ComponentLinks.* at n = 300).
+  const Eigen::Index padded_rows = n + kRowPadding;
   const size_t bytes = sizeof(float) * static_cast<size_t>(padded_rows * stride_);
   centred_.reset(static_cast<float*>(std::aligned_alloc(64, (bytes + 63) / 64 * 64)));
   if (!centred_) throw std::bad_alloc();

@@ -88,7 +88,7 @@ class ApproximateDistances {
   Eigen::Index rows_ = 0;
   Eigen::Index dims_ = 0;
   Eigen::Index stride_ = 0;  // floats per row: dims rounded up to 16, zero padded
-  std::unique_ptr<float[], Free> centred_;  // rows padded to kRowPadding, 64-byte aligned
+  std::unique_ptr<float[], Free> centred_;  // kRowPadding zero rows after the last, 64-byte aligned
   std::vector<double> norm_squared_;
   std::vector<double> norm_;
   double coefficient_ = 0;

@@ -17,7 +17,7 @@ namespace mv::internal {
 void gram_tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows_b,
                Eigen::Index depth, Eigen::Index stride, float* g, Eigen::Index ldg);
 
-/// Rows the caller must allocate beyond the last row (rows rounded up to this multiple).
+/// Zero rows the caller must allocate after the last row of A and of B.
 inline constexpr Eigen::Index kRowPadding = 12;
 
 /// Name of the kernel this CPU uses ("avx512", "avx2", "sse2"): for benchmark reports.
