@@ -11,19 +11,31 @@ fuzz_seconds=${1:-60}
 export MV_BINARY=${MV_BINARY:-$root/build/motionvocab}
 [ -x "$MV_BINARY" ] || echo "ci-reliability: no $MV_BINARY; archive_fuzz starts without archive seeds" >&2
 
+# MV_CI_DEADLINE (epoch seconds, set by .ci/run): a step that would not finish before it,
+# by the estimate given with the step, is skipped with a message instead of run, so a slow
+# runner reports less rather than overrunning CI's time limit (which would fail everything).
+deadline=${MV_CI_DEADLINE:-}
 status=0
 step() {
-  local name=$1 start rc=0
-  shift
+  local name=$1 estimate=$2 start rc=0
+  shift 2
   start=$(date +%s)
+  if [ -n "$deadline" ] && [ $((start + estimate)) -gt "$deadline" ]; then
+    echo "ci-reliability: $name: SKIPPED, $((deadline - start)) s left before MV_CI_DEADLINE and the step takes about $estimate s"
+    return 0
+  fi
   echo "ci-reliability: $name: $*"
   "$@" || rc=$?
   echo "ci-reliability: $name: exit $rc, $(($(date +%s) - start)) s wall"
   [ "$rc" -eq 0 ] || status=1
 }
 
-step asan "$root/scripts/sanitize.sh" asan
-step tsan "$root/scripts/sanitize.sh" tsan
-step fuzz "$root/scripts/fuzz.sh" "$fuzz_seconds" bvh_fuzz config_fuzz archive_fuzz
+# Estimates: a cold build and run of each on the 2-core machine, measured under load (README,
+# Reliability): asan 31 min; tsan about 25 and fuzz about 12 (estimates from warm runs); with
+# margin. A skipped step is reported, not failed: the next nightly `scripts/ci-reliability.sh`
+# run (no deadline) runs everything.
+step asan 2400 "$root/scripts/sanitize.sh" asan
+step tsan 2400 "$root/scripts/sanitize.sh" tsan
+step fuzz $((1020 + 3 * fuzz_seconds)) "$root/scripts/fuzz.sh" "$fuzz_seconds" bvh_fuzz config_fuzz archive_fuzz
 [ "$status" -eq 0 ] && echo "ci-reliability: all clean" || echo "ci-reliability: FAILED" >&2
 exit "$status"

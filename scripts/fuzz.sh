@@ -60,7 +60,9 @@ for t in "${targets[@]}"; do
   # ceiling a nightly job may use. -timeout: a single input taking 10 s is a hang.
   # HDF5 is built without frame pointers: the fast unwinder stops inside it, and lsan.supp's
   # HDF5 entries need the function names above the allocation (slower, so archive_fuzz only).
-  asan_options=${ASAN_OPTIONS:-}
+  # allocator_may_return_null=1: HDF5 mallocs whatever size a damaged header claims and
+  # handles NULL, as malloc answers outside ASan (tests/data/fuzz-regressions/README.md).
+  asan_options=allocator_may_return_null=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}
   [ "$t" = archive_fuzz ] && asan_options=fast_unwind_on_malloc=0${asan_options:+:$asan_options}
   if ! ASAN_OPTIONS=$asan_options "$build_dir/tests/fuzz/$t" "$corpus" "$seeds/$t" -max_total_time="$seconds" \
       -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \

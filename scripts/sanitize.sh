@@ -36,7 +36,9 @@ run_asan() {
   rm -rf "$reports" && mkdir -p "$reports"
   # fast_unwind_on_malloc=0: HDF5 is built without frame pointers, so the fast unwinder stops
   # inside it and lsan.supp's HDF5 entries could not see the function names they name.
-  export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:fast_unwind_on_malloc=0:log_path=$reports/asan
+  # allocator_may_return_null=1: a damaged file makes HDF5 malloc absurd sizes, and it
+  # handles the NULL that malloc returns outside ASan (tests/data/fuzz-regressions/README.md).
+  export ASAN_OPTIONS=allocator_may_return_null=1:halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:fast_unwind_on_malloc=0:log_path=$reports/asan
   export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$root/tests/sanitizers/ubsan.supp:log_path=$reports/ubsan
   export LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp
   (cd "$dir" && ctest --output-on-failure -j"$jobs" --timeout 1800) || rc=$?
