@@ -16,12 +16,14 @@ export MV_BINARY=${MV_BINARY:-$root/build/motionvocab}
 # runner reports less rather than overrunning CI's time limit (which would fail everything).
 deadline=${MV_CI_DEADLINE:-}
 status=0
+skipped=()
 step() {
   local name=$1 estimate=$2 start rc=0
   shift 2
   start=$(date +%s)
   if [ -n "$deadline" ] && [ $((start + estimate)) -gt "$deadline" ]; then
     echo "ci-reliability: $name: SKIPPED, $((deadline - start)) s left before MV_CI_DEADLINE and the step takes about $estimate s"
+    skipped+=("$name")
     return 0
   fi
   echo "ci-reliability: $name: $*"
@@ -37,5 +39,11 @@ step() {
 step asan 2400 "$root/scripts/sanitize.sh" asan
 step tsan 1600 "$root/scripts/sanitize.sh" tsan
 step fuzz $((1020 + 3 * fuzz_seconds)) "$root/scripts/fuzz.sh" "$fuzz_seconds" bvh_fuzz config_fuzz archive_fuzz
-[ "$status" -eq 0 ] && echo "ci-reliability: all clean" || echo "ci-reliability: FAILED" >&2
+if [ "$status" -ne 0 ]; then
+  echo "ci-reliability: FAILED" >&2
+elif [ ${#skipped[@]} -gt 0 ]; then
+  echo "ci-reliability: clean, but not run for lack of time: ${skipped[*]}"
+else
+  echo "ci-reliability: all clean"
+fi
 exit "$status"
