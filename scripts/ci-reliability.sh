@@ -33,12 +33,13 @@ step() {
 }
 
 # Estimates: a cold build and run of each on the 2-core machine, measured under load (README,
-# Reliability): asan 31 min, tsan 20 min (cold, 2026-12-17); fuzz about 12 (warm runs); with
+# Reliability): asan 31 min, tsan 20 min, fuzz 9 min (cold build and three 60 s runs), all
+# 2026-12-17; with
 # margin. A skipped step is reported, not failed: the next nightly `scripts/ci-reliability.sh`
 # run (no deadline) runs everything.
 step asan 2400 "$root/scripts/sanitize.sh" asan
 step tsan 1600 "$root/scripts/sanitize.sh" tsan
-step fuzz $((1020 + 3 * fuzz_seconds)) "$root/scripts/fuzz.sh" "$fuzz_seconds" bvh_fuzz config_fuzz archive_fuzz
+step fuzz $((600 + 3 * fuzz_seconds)) "$root/scripts/fuzz.sh" "$fuzz_seconds" bvh_fuzz config_fuzz archive_fuzz
 if [ "$status" -ne 0 ]; then
   echo "ci-reliability: FAILED" >&2
 elif [ ${#skipped[@]} -gt 0 ]; then
