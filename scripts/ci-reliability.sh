@@ -32,11 +32,9 @@ step() {
   [ "$rc" -eq 0 ] || status=1
 }
 
-# Estimates: a cold build and run of each on the 2-core machine, measured under load (README,
-# Reliability): asan 31 min, tsan 20 min, fuzz 9 min (cold build and three 60 s runs), all
-# 2026-12-17; with
-# margin. A skipped step is reported, not failed: the next nightly `scripts/ci-reliability.sh`
-# run (no deadline) runs everything.
+# Estimates, with margin: a cold build and run of each on the 2-core machine under load,
+# 2026-12-17 (README, Reliability): asan 31 min, tsan 20 min, fuzz 9 min. A skipped step is
+# reported, not failed: the nightly `scripts/ci-reliability.sh` (no deadline) runs everything.
 step asan 2400 "$root/scripts/sanitize.sh" asan
 step tsan 1600 "$root/scripts/sanitize.sh" tsan
 step fuzz $((600 + 3 * fuzz_seconds)) "$root/scripts/fuzz.sh" "$fuzz_seconds" bvh_fuzz config_fuzz archive_fuzz
