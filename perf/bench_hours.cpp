@@ -21,6 +21,7 @@
 #include "engine/manifold/blockwise_geodesics.hpp"
 #include "engine/manifold/incremental.hpp"
 #include "engine/manifold/st_isomap.hpp"
+#include "perf/swiss_roll_paths.hpp"
 #include "engine/manifold/streamed_mds.hpp"
 #include "io/archive/geodesic_file.hpp"
 
@@ -28,44 +29,8 @@ namespace {
 
 using namespace mv;
 
-struct Roll {
-  PointMatrix points;
-  std::vector<Eigen::Index> starts;
-};
-
-/// `sequences` trajectories of `samples` points; spacing ≈ 1 along and across.
-Roll swiss_roll_paths(int sequences, int samples, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
-  const double along = 1.5 * std::numbers::pi;
-  // Arc length of the spiral from t = 1.5π to 4.5π ≈ 88.5: pick the height for even spacing.
-  const double height = 88.5 * (sequences - 1) / std::max(1, samples - 1);
-  Roll roll;
-  roll.points.resize(static_cast<Eigen::Index>(sequences) * samples, 3);
-  for (int q = 0; q < sequences; ++q) {
-    if (q > 0) roll.starts.push_back(static_cast<Eigen::Index>(q) * samples);
-    const double y = height * q / std::max(1, sequences - 1) + jitter(rng);
-    for (int i = 0; i < samples; ++i) {
-      const double t = along * (1.0 + 2.0 * (i + 0.5 * jitter(rng)) / (samples - 1));
-      const Eigen::Index r = static_cast<Eigen::Index>(q) * samples + i;
-      roll.points(r, 0) = t * std::cos(t) + jitter(rng);
-      roll.points(r, 1) = y;
-      roll.points(r, 2) = t * std::sin(t) + jitter(rng);
-    }
-  }
-  return roll;
-}
-
-StIsomapOptions options() {
-  StIsomapOptions o;
-  o.k = 8;
-  o.c_atn = -1;
-  o.c_ctn = 100;
-  o.dims = 2;
-  o.join_components = true;
-  o.residual_variance = false;
-  return o;
-}
+using perf::Roll;
+using perf::swiss_roll_paths;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -80,7 +45,7 @@ const char* arg(int argc, char** argv, const std::string& name, const char* fall
 
 int run_method(const Roll& roll, const std::string& method, const LandmarkOptions& landmark, const std::string& scratch,
                const std::string& out) {
-  StIsomapOptions o = options();
+  StIsomapOptions o = perf::roll_options();
   o.landmark = landmark;
   if (method == "exact") o.geodesic_method = GeodesicMethod::exact;
   else if (method == "blockwise") o.geodesic_method = GeodesicMethod::blockwise;
@@ -117,7 +82,7 @@ int run_append(const Roll& all, int sequences, int samples, double fraction) {
   Roll old;
   old.points = all.points.topRows(n_old);
   old.starts.assign(all.starts.begin(), all.starts.end() - new_sequences);
-  const StIsomapOptions o = options();
+  const StIsomapOptions o = perf::roll_options();
   StIsomapResult step1_old, step1_new;
   const NeighborhoodGraph old_graph = st_isomap_graph(old.points, old.starts, o, step1_old);
   // The state an earlier run left: old geodesics and embedding (not timed).

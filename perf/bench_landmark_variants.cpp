@@ -23,46 +23,15 @@
 #include "engine/manifold/geodesics.hpp"
 #include "engine/manifold/landmark_isomap.hpp"
 #include "engine/manifold/st_isomap.hpp"
+#include "perf/swiss_roll_paths.hpp"
 
 namespace {
 using namespace mv;
 using Mat = Eigen::MatrixXd;
 using Vec = Eigen::VectorXd;
 
-struct Roll {
-  PointMatrix points;
-  std::vector<Eigen::Index> starts;
-};
-Roll swiss_roll_paths(int sequences, int samples, unsigned seed, double height_override) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
-  const double along = 1.5 * std::numbers::pi;
-  const double height = height_override > 0 ? height_override : 88.5 * (sequences - 1) / std::max(1, samples - 1);
-  Roll roll;
-  roll.points.resize(static_cast<Eigen::Index>(sequences) * samples, 3);
-  for (int q = 0; q < sequences; ++q) {
-    if (q > 0) roll.starts.push_back(static_cast<Eigen::Index>(q) * samples);
-    const double y = height * q / std::max(1, sequences - 1) + jitter(rng);
-    for (int i = 0; i < samples; ++i) {
-      const double t = along * (1.0 + 2.0 * (i + 0.5 * jitter(rng)) / (samples - 1));
-      const Eigen::Index r = static_cast<Eigen::Index>(q) * samples + i;
-      roll.points(r, 0) = t * std::cos(t) + jitter(rng);
-      roll.points(r, 1) = y;
-      roll.points(r, 2) = t * std::sin(t) + jitter(rng);
-    }
-  }
-  return roll;
-}
-StIsomapOptions options() {
-  StIsomapOptions o;
-  o.k = 8;
-  o.c_atn = -1;
-  o.c_ctn = 100;
-  o.dims = 2;
-  o.join_components = true;
-  o.residual_variance = false;
-  return o;
-}
+using perf::Roll;
+using perf::swiss_roll_paths;
 const char* arg(int argc, char** argv, const std::string& name, const char* fallback) {
   for (int i = 1; i + 1 < argc; ++i)
     if (name == argv[i]) return argv[i + 1];
@@ -212,7 +181,7 @@ int main(int argc, char** argv) {
   const int sequences = static_cast<int>(std::max(2L, points / samples));
   const Roll roll = swiss_roll_paths(sequences, samples, static_cast<unsigned>(std::atoi(arg(argc, argv, "--seed", "1"))),
                                      std::atof(arg(argc, argv, "--height", "0")));
-  StIsomapOptions o = options();
+  StIsomapOptions o = perf::roll_options();
   if (std::string(arg(argc, argv, "--mode", "st")) == "spatial") o.mode = EmbeddingMode::spatial;
   StIsomapResult step1;
   const NeighborhoodGraph graph = st_isomap_graph(roll.points, roll.starts, o, step1);
