@@ -14,6 +14,7 @@
 
 #include "io/archive/archive.hpp"
 #include "tests/support/fresh_dir.hpp"
+#include "tests/support/unwritten_dataset.hpp"
 
 namespace mv::io {
 namespace {
@@ -169,14 +170,7 @@ TEST(ArchiveStrings, AbsurdStringSizeIsRefusedBeforeAllocating) {
 TEST(ArchiveShapes, ShapeClaimingMoreThanItStoresIsRefusedBeforeAllocating) {
   const fs::path path = small_archive("huge_numeric");
   edit_raw(path, [](hid_t file) {
-    const hsize_t dims[2] = {hsize_t{1} << 21, hsize_t{1} << 10};
-    const hsize_t chunk[2] = {1024, 1024};
-    const hid_t space = H5Screate_simple(2, dims, nullptr);
-    const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
-    H5Pset_chunk(plist, 2, chunk);
-    H5Dclose(H5Dcreate2(file, "/huge", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist, H5P_DEFAULT));
-    H5Pclose(plist);
-    H5Sclose(space);
+    test::create_unwritten_dataset(file, "/huge", H5T_NATIVE_DOUBLE, {hsize_t{1} << 21, hsize_t{1} << 10}, {1024, 1024});
   });
   const ArchiveReader reader(path.string());
   expect_refused([&] { (void)reader.read_array<double>("/huge"); },
@@ -188,14 +182,7 @@ TEST(ArchiveShapes, ShapeClaimingMoreThanItStoresIsRefusedBeforeAllocating) {
 TEST(ArchiveShapes, ShapeWhoseSizeOverflowsIsRefused) {
   const fs::path path = small_archive("overflow");
   edit_raw(path, [](hid_t file) {
-    const hsize_t dims[2] = {hsize_t{1} << 33, hsize_t{1} << 30};
-    const hsize_t chunk[2] = {1, 1024};
-    const hid_t space = H5Screate_simple(2, dims, nullptr);
-    const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
-    H5Pset_chunk(plist, 2, chunk);
-    H5Dclose(H5Dcreate2(file, "/wraps", H5T_NATIVE_FLOAT, space, H5P_DEFAULT, plist, H5P_DEFAULT));
-    H5Pclose(plist);
-    H5Sclose(space);
+    test::create_unwritten_dataset(file, "/wraps", H5T_NATIVE_FLOAT, {hsize_t{1} << 33, hsize_t{1} << 30}, {1, 1024});
   });
   const ArchiveReader reader(path.string());
   expect_refused([&] { (void)reader.read_array<float>("/wraps"); },

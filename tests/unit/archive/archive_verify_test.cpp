@@ -15,6 +15,7 @@
 #include "io/archive/archive.hpp"
 #include "io/motion/bvh.hpp"
 #include "tests/support/fresh_dir.hpp"
+#include "tests/support/unwritten_dataset.hpp"
 
 namespace mv::io {
 namespace {
@@ -177,13 +178,7 @@ TEST(ArchiveVerify, ShapeClaimingMoreThanItStoresIsReportedNotRead) {
   write_two_sessions(path);
   {
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    const hsize_t dims[2] = {hsize_t{1} << 40, 2}, chunk[2] = {4096, 2};
-    const hid_t space = H5Screate_simple(2, dims, nullptr);
-    const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
-    H5Pset_chunk(plist, 2, chunk);
-    H5Dclose(H5Dcreate2(file, "/extra/huge", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist, H5P_DEFAULT));
-    H5Pclose(plist);
-    H5Sclose(space);
+    test::create_unwritten_dataset(file, "/extra/huge", H5T_NATIVE_DOUBLE, {hsize_t{1} << 40, 2}, {4096, 2});
     H5Fclose(file);
   }
   const ArchiveVerification result = verify_archive(path.string());
