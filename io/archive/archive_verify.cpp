@@ -3,11 +3,14 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "io/archive/archive_error.hpp"
 #include "io/archive/internal/hdf5_handle.hpp"
+#include "io/archive/internal/isolated_child.hpp"
 #include "io/archive/internal/storage_bound.hpp"
 
 namespace mv::io {
@@ -23,8 +26,17 @@ constexpr std::size_t kBlockBytes = std::size_t{32} << 20;
 // verify allocate it.
 constexpr std::size_t kMaxRowBytes = std::size_t{64} << 20;
 
+// Record kinds from the children (internal/isolated_child.hpp).
+constexpr char kLink = 'L';        // a hard link found by the walk
+constexpr char kWalkFailed = 'W';  // the walk stopped with an HDF5 error
+constexpr char kNotDataset = 'N';  // an object that is not a dataset: nothing to read
+constexpr char kReadOk = 'K';      // a dataset read in full; payload: bytes read
+constexpr char kDamaged = 'D';     // an object that cannot be read; payload: why
+
+// Each hard link is sent to the parent as it is visited, so a walk that crashes HDF5 still
+// leaves the links found before it.
 herr_t collect_link(hid_t /*group*/, const char* name, const H5L_info_t* info, void* data) {
-  if (info->type == H5L_TYPE_HARD) static_cast<std::vector<std::string>*>(data)->push_back(std::string("/") + name);
+  if (info->type == H5L_TYPE_HARD) static_cast<internal::RecordWriter*>(data)->write(kLink, std::string("/") + name);
   return 0;
 }
 
@@ -101,31 +113,80 @@ std::string read_dataset(hid_t file, const std::string& path, std::size_t& bytes
 
 }  // namespace
 
+// The walk and the reads run in child processes (internal/isolated_child.hpp), since
+// HDF5 1.10.8 segfaults on some damaged groups (tests/data/fuzz-regressions/README.md). A
+// child that dies costs the object it was on: that object is reported and a new child goes
+// on with the next one.
 ArchiveVerification verify_archive(const std::string& path) {
   internal::silence_hdf5_errors();
-  const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.valid()) throw ArchiveError(path, "", "cannot open as HDF5 (" + internal::take_hdf5_error_stack() + ")");
+  {
+    const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (!file.valid()) throw ArchiveError(path, "", "cannot open as HDF5 (" + internal::take_hdf5_error_stack() + ")");
+  }
+  const auto open = [&] {
+    Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (!file.valid()) throw ArchiveError(path, "", "cannot open as HDF5");
+    return file;
+  };
+  const auto run = [&](const std::function<void(internal::RecordWriter&)>& work,
+                       const std::function<void(char, std::string)>& on_record) {
+    try {
+      return internal::run_in_child(work, on_record);
+    } catch (const std::runtime_error& e) {
+      throw ArchiveError(path, "", std::string("cannot verify: ") + e.what());
+    }
+  };
   ArchiveVerification result;
   std::vector<std::string> links;
+  std::string walk_error;
   // Native order, sorted here: for an ordered walk HDF5 1.10 builds a table of a dense
   // group's links, and frees uninitialised entries when a damaged link stops it.
-  if (H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_NATIVE, collect_link, &links) < 0) {
-    // A damaged group stops the walk; what was collected before it is still checked.
-    result.damaged.push_back({"/", "cannot walk every group (HDF5: " + internal::take_hdf5_error_stack() + ")"});
-  }
+  const internal::ChildEnd walk = run(
+      [&](internal::RecordWriter& out) {
+        const Handle file = open();
+        if (H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_NATIVE, collect_link, &out) < 0) {
+          out.write(kWalkFailed, internal::take_hdf5_error_stack());
+        }
+      },
+      [&](char kind, std::string payload) {
+        if (kind == kLink) links.push_back(std::move(payload));
+        if (kind == kWalkFailed) walk_error = "HDF5: " + payload;
+      });
+  if (!walk.clean) walk_error = "the walk crashed HDF5: " + walk.how;
+  // A damaged group stops the walk; what was collected before it is still checked.
+  if (!walk_error.empty()) result.damaged.push_back({"/", "cannot walk every group (" + walk_error + ")"});
   std::sort(links.begin(), links.end(), path_before);
-  for (const std::string& link : links) {
-    H5O_info_t info;
-    if (H5Oget_info_by_name2(file.get(), link.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) {
-      result.damaged.push_back({link, "cannot read the object header (" + internal::take_hdf5_error_stack() + ")"});
-      continue;
-    }
-    if (info.type != H5O_TYPE_DATASET) continue;
-    const std::string problem = read_dataset(file.get(), link, result.bytes_read);
-    if (problem.empty()) {
-      ++result.datasets_ok;
-    } else {
-      result.damaged.push_back({link, problem});
+  for (std::size_t next = 0; next < links.size();) {
+    const std::size_t first = next;
+    const internal::ChildEnd end = run(
+        [&](internal::RecordWriter& out) {
+          const Handle file = open();
+          std::size_t bytes = 0;
+          for (std::size_t i = first; i < links.size(); ++i) {
+            H5O_info_t info;
+            if (H5Oget_info_by_name2(file.get(), links[i].c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) {
+              out.write(kDamaged, "cannot read the object header (" + internal::take_hdf5_error_stack() + ")");
+            } else if (info.type != H5O_TYPE_DATASET) {
+              out.write(kNotDataset, "");
+            } else if (const std::string problem = read_dataset(file.get(), links[i], bytes); !problem.empty()) {
+              out.write(kDamaged, problem);
+            } else {
+              out.write(kReadOk, std::to_string(bytes));
+            }
+            bytes = 0;
+          }
+        },
+        [&](char kind, std::string payload) {
+          const std::string& link = links[next++];
+          if (kind == kDamaged) result.damaged.push_back({link, std::move(payload)});
+          if (kind == kReadOk) {
+            ++result.datasets_ok;
+            result.bytes_read += static_cast<std::size_t>(std::stoull(payload));
+          }
+        });
+    if (next < links.size()) {  // the child ended before the last object: it ended on this one
+      result.damaged.push_back({links[next], end.clean ? "its reader stopped early" : "reading it crashed HDF5: " + end.how});
+      ++next;
     }
   }
   return result;

@@ -1,9 +1,8 @@
 // libFuzzer target: the archive opener on arbitrary bytes written to a temporary file,
 // then every read a stage makes of the sessions and streams. ArchiveError is the
-// documented answer to a damaged or foreign file; anything else is a finding.
-// verify_archive (`inspect --verify`) is not called here yet: its link walk crashes inside
-// HDF5 1.10.8 on an input it found (tests/data/fuzz-open/README.md), which would stop every
-// run at that input until the walk is made safe.
+// documented answer to a damaged or foreign file; anything else is a finding. Then
+// verify_archive (`inspect --verify`): its HDF5 work runs in child processes, so what this
+// checks in-process is that a crashing child is reported, never fatal.
 
 #include <unistd.h>
 
@@ -14,6 +13,7 @@
 #include <string>
 
 #include "io/archive/archive.hpp"
+#include "io/archive/archive_verify.hpp"
 
 namespace {
 
@@ -47,6 +47,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const mv::io::ArchiveReader archive(scratch_path());
     read_everything(archive);
+  } catch (const mv::io::ArchiveError&) {
+  }
+  try {
+    for (const mv::io::DamagedObject& damaged : mv::io::verify_archive(scratch_path()).damaged) {
+      if (damaged.path.empty() || damaged.error.empty()) __builtin_trap();
+    }
   } catch (const mv::io::ArchiveError&) {
   }
   return 0;

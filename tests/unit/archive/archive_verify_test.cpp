@@ -189,6 +189,17 @@ TEST(ArchiveVerify, ShapeClaimingMoreThanItStoresIsReportedNotRead) {
   EXPECT_EQ(result.datasets_ok + 1, count_datasets(path));
 }
 
+// HDF5 1.10.8 segfaults walking this file's damaged dense group (found by archive_fuzz):
+// the crash is reported at "/", and verify itself survives it.
+TEST(ArchiveVerify, AWalkThatCrashesHdf5IsReportedNotFatal) {
+  const ArchiveVerification result =
+      verify_archive(std::string(MV_TEST_DATA_DIR) + "/fuzz-regressions/archive-verify-segv-H5B2_open.h5");
+  ASSERT_FALSE(result.damaged.empty());
+  EXPECT_EQ(result.damaged.front().path, "/");
+  EXPECT_NE(result.damaged.front().error.find("the walk crashed HDF5: killed by signal"), std::string::npos)
+      << result.damaged.front().error;
+}
+
 TEST(ArchiveVerify, NotHdf5IsAnArchiveError) {
   const fs::path path = fresh_dir("garbage") / "a.h5";
   std::ofstream(path) << "not an archive\n";
