@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/numeric/finite.hpp"
+#include "engine/manifold/internal/finish_from_store.hpp"
 #include "engine/manifold/internal/format.hpp"
 #include "engine/manifold/neighborhood_graph.hpp"
 #include "engine/manifold/pca.hpp"
@@ -220,19 +221,7 @@ StIsomapResult finish_blockwise(const NeighborhoodGraph& graph, const StIsomapOp
     summary.times.total_s = total.seconds();
     return std::move(result);
   }
-  const MdsResult mds = streamed_classical_mds(*store, options.mds_options());
-  summary.times.eigensolve_s = phase.lap();
-  finish_eigensolve(mds, result);
-  if (summary.status == StIsomapStatus::eigensolver_failed) {
-    summary.times.total_s = total.seconds();
-    return std::move(result);
-  }
-  if (options.residual_variance) {
-    result.residual_variance = streamed_residual_variance(*store, result.embedding);
-    summary.times.residual_variance_s = phase.lap();
-  }
-  summary.status = StIsomapStatus::ok;
-  summary.message.clear();
+  internal::finish_from_store(*store, options, result);
   summary.times.total_s = total.seconds();
   return std::move(result);
 }
@@ -265,6 +254,22 @@ StIsomapResult finish_landmark(const NeighborhoodGraph& graph, const StIsomapOpt
 }
 
 }  // namespace
+
+void internal::finish_from_store(const GeodesicStore& store, const StIsomapOptions& options, StIsomapResult& result,
+                                 const Eigen::VectorXd& start) {
+  StIsomapSummary& summary = result.summary;
+  Stopwatch phase;
+  const MdsResult mds = streamed_classical_mds(store, options.mds_options(), start);
+  summary.times.eigensolve_s = phase.lap();
+  finish_eigensolve(mds, result);
+  if (summary.status == StIsomapStatus::eigensolver_failed) return;
+  if (options.residual_variance) {
+    result.residual_variance = streamed_residual_variance(store, result.embedding);
+    summary.times.residual_variance_s = phase.lap();
+  }
+  summary.status = StIsomapStatus::ok;
+  summary.message.clear();
+}
 
 NeighborhoodGraph st_isomap_graph(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
                                   const StIsomapOptions& options, StIsomapResult& result) {

@@ -140,6 +140,9 @@ struct StIsomapSummary {
   GeodesicMethod geodesic_method = GeodesicMethod::exact;
   /// Landmarks used (landmark method); −1 otherwise.
   Eigen::Index landmarks = -1;
+  /// Points whose geodesics and embedding came from an earlier run (st_isomap_update);
+  /// 0 = computed from scratch.
+  Eigen::Index prior_points = 0;
   StIsomapTimes times;
 
   /// One line: status, counts and total time.

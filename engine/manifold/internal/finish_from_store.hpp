@@ -1,0 +1,18 @@
+#pragma once
+// Steps 3 and after of ST-Isomap once the geodesics are in a GeodesicStore: the streamed
+// eigensolve (optionally from a start vector), the residual variance, the status. Shared by
+// the blockwise method and the update from an earlier run (st_isomap_update.hpp).
+
+#include <Eigen/Core>
+
+#include "engine/manifold/geodesic_store.hpp"
+#include "engine/manifold/st_isomap.hpp"
+
+namespace mv::internal {
+
+/// Fills `result`'s embedding, eigenvalues, residual variance (when asked), eigensolver
+/// summary, status and the eigensolve / residual-variance times.
+void finish_from_store(const GeodesicStore& store, const StIsomapOptions& options, StIsomapResult& result,
+                       const Eigen::VectorXd& start = {});
+
+}  // namespace mv::internal

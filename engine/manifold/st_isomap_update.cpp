@@ -1,0 +1,99 @@
+#include "engine/manifold/st_isomap_update.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "engine/manifold/blockwise_geodesics.hpp"
+#include "engine/manifold/incremental.hpp"
+#include "engine/manifold/internal/finish_from_store.hpp"
+#include "engine/manifold/streamed_mds.hpp"
+
+namespace mv {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void check_mode(const StIsomapOptions& options, const char* who) {
+  if (options.mode == EmbeddingMode::pca) throw std::invalid_argument(std::string(who) + ": mode pca has no geodesics");
+}
+
+StIsomapResult disconnected(StIsomapResult result, const std::string& message) {
+  result.summary.status = StIsomapStatus::disconnected_graph;
+  result.summary.message = message;
+  return result;
+}
+
+}  // namespace
+
+StIsomapResult st_isomap_keeping(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
+                                 const StIsomapOptions& options, GeodesicStore& geodesics) {
+  check_mode(options, "st_isomap_keeping");
+  const auto t0 = std::chrono::steady_clock::now();
+  StIsomapResult result;
+  const Eigen::Index n = points.rows();
+  if (geodesics.points() != n) {
+    throw std::invalid_argument("st_isomap_keeping: a store of " + std::to_string(geodesics.points()) + " points for " +
+                                std::to_string(n) + " points");
+  }
+  const NeighborhoodGraph graph = st_isomap_graph(std::move(points), sequence_starts, options, result);
+  result.summary.geodesic_method = GeodesicMethod::blockwise;
+  auto phase = std::chrono::steady_clock::now();
+  GeodesicOptions geodesic_options;
+  geodesic_options.source_block = options.geodesic_block;
+  const BlockwiseGeodesicResult paths = blockwise_geodesic_distances(graph, geodesics, geodesic_options);
+  result.summary.times.geodesics_s = seconds_since(phase);
+  if (paths.status != GeodesicStatus::ok) return disconnected(std::move(result), paths.message);
+  internal::finish_from_store(geodesics, options, result);
+  result.summary.times.total_s = seconds_since(t0);
+  return result;
+}
+
+StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
+                                const StIsomapOptions& options, const StIsomapPrior& prior, GeodesicStore& geodesics) {
+  check_mode(options, "st_isomap_update");
+  const auto t0 = std::chrono::steady_clock::now();
+  if (prior.distances == nullptr) throw std::invalid_argument("st_isomap_update: the prior has no geodesics");
+  const Eigen::Index n = points.rows();
+  const Eigen::Index n_old = prior.distances->points();
+  if (n_old < 1 || n_old > n || prior.embedding.rows() != n_old || prior.embedding.cols() != options.dims ||
+      geodesics.points() != n) {
+    throw std::invalid_argument("st_isomap_update: a prior of " + std::to_string(n_old) + " points (embedding " +
+                                std::to_string(prior.embedding.rows()) + " x " + std::to_string(prior.embedding.cols()) +
+                                "), " + std::to_string(n) + " points now, a store of " +
+                                std::to_string(geodesics.points()) + " and " + std::to_string(options.dims) +
+                                " dimensions; expected the prior's input to be the first rows of this one");
+  }
+  // The prior's input: the same rows and sequences, so the same graph its run built.
+  std::vector<Eigen::Index> old_starts;
+  bool break_at_old_end = n_old == n;
+  for (const Eigen::Index s : sequence_starts) {
+    if (s < n_old) old_starts.push_back(s);
+    break_at_old_end = break_at_old_end || s == n_old;
+  }
+  if (!break_at_old_end) {
+    throw std::invalid_argument("st_isomap_update: a sequence runs across point " + std::to_string(n_old) +
+                                ", the end of the prior's input; appended points must start new sequences");
+  }
+  StIsomapResult old_parts;
+  const NeighborhoodGraph old_graph = st_isomap_graph(points.topRows(n_old), old_starts, options, old_parts);
+  StIsomapResult result;
+  const NeighborhoodGraph graph = st_isomap_graph(std::move(points), sequence_starts, options, result);
+  result.summary.geodesic_method = GeodesicMethod::blockwise;
+  result.summary.prior_points = n_old;
+  auto phase = std::chrono::steady_clock::now();
+  GeodesicOptions geodesic_options;
+  geodesic_options.source_block = options.geodesic_block;
+  const IncrementalGeodesicResult paths =
+      incremental_geodesic_distances(old_graph, *prior.distances, graph, geodesics, geodesic_options);
+  result.summary.times.geodesics_s = seconds_since(phase);
+  if (paths.status != GeodesicStatus::ok) return disconnected(std::move(result), paths.message);
+  internal::finish_from_store(geodesics, options, result, warm_start_vector(prior.embedding, n));
+  result.summary.times.total_s = seconds_since(t0);
+  return result;
+}
+
+}  // namespace mv

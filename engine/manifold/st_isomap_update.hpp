@@ -1,0 +1,40 @@
+#pragma once
+// ST-Isomap that keeps its geodesics for a later run, and the later run itself: when
+// sequences are appended to the input (new sessions at the end of an archive), the
+// geodesics are updated from the earlier ones (incremental.hpp) instead of recomputed,
+// and the eigensolve starts from the earlier embedding. Both leave the geodesics of
+// their input in the caller's store, so updates can follow one another.
+//
+// The result is st_isomap's (same graph, same eigenproblem) up to the float rounding of
+// the stored geodesics and the eigensolver's tolerance: not bit-identical to a run from
+// scratch, which stays available and is what the update is tested against.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "engine/manifold/geodesic_store.hpp"
+#include "engine/manifold/st_isomap.hpp"
+
+namespace mv {
+
+/// What an earlier run over the first `distances->points()` rows of the input left.
+struct StIsomapPrior {
+  /// Its geodesics (N_old × N_old).
+  const GeodesicStore* distances = nullptr;
+  /// Its embedding (N_old × dims).
+  Eigen::MatrixXd embedding;
+};
+
+/// st_isomap (modes spatial and st) with the geodesics computed into `geodesics` (N × N)
+/// and left there; the eigensolve streams over that store.
+StIsomapResult st_isomap_keeping(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
+                                 const StIsomapOptions& options, GeodesicStore& geodesics);
+
+/// As st_isomap_keeping, for an input whose first N_old rows (and the sequence starts
+/// before N_old) are the prior run's input. The summary's `prior_points` says how many
+/// points were carried over. Throws std::invalid_argument when the prior does not fit
+/// (sizes, dimensions, a sequence that straddles N_old).
+StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
+                                const StIsomapOptions& options, const StIsomapPrior& prior, GeodesicStore& geodesics);
+
+}  // namespace mv
