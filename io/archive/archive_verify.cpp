@@ -29,16 +29,10 @@ constexpr std::size_t kMaxRowBytes = std::size_t{64} << 20;
 // Record kinds from the children (internal/isolated_child.hpp).
 constexpr char kLink = 'L';        // a hard link found by the walk
 constexpr char kWalkFailed = 'W';  // the walk stopped with an HDF5 error
+constexpr char kWalkDone = 'E';    // the walk is over: per-object records follow
 constexpr char kNotDataset = 'N';  // an object that is not a dataset: nothing to read
 constexpr char kReadOk = 'K';      // a dataset read in full; payload: bytes read
 constexpr char kDamaged = 'D';     // an object that cannot be read; payload: why
-
-// Each hard link is sent to the parent as it is visited, so a walk that crashes HDF5 still
-// leaves the links found before it.
-herr_t collect_link(hid_t /*group*/, const char* name, const H5L_info_t* info, void* data) {
-  if (info->type == H5L_TYPE_HARD) static_cast<internal::RecordWriter*>(data)->write(kLink, std::string("/") + name);
-  return 0;
-}
 
 // Link-name order as an ordered H5Lvisit gives it: a group's members right after it.
 bool path_before(const std::string& a, const std::string& b) {
@@ -111,84 +105,108 @@ std::string read_dataset(hid_t file, const std::string& path, std::size_t& bytes
   return "";
 }
 
+// One child's work: unless `links` is given, walk the file first (each link sent as
+// found, then kWalkDone), sort what was found the way the parent does, then check every
+// link from `first` on, one record each.
+void verify_in_child(const std::string& path, const std::vector<std::string>* given, std::size_t first,
+                     internal::RecordWriter& out) {
+  const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) throw ArchiveError(path, "", "cannot open as HDF5");
+  std::vector<std::string> found;
+  if (given == nullptr) {
+    struct Walk {
+      internal::RecordWriter& out;
+      std::vector<std::string>& found;
+    } walk{out, found};
+    // Native order, sorted after: for an ordered walk HDF5 1.10 builds a table of a dense
+    // group's links, and frees uninitialised entries when a damaged link stops it.
+    const auto visit = [](hid_t, const char* name, const H5L_info_t* info, void* data) -> herr_t {
+      if (info->type != H5L_TYPE_HARD) return 0;
+      auto& w = *static_cast<Walk*>(data);
+      w.found.push_back(std::string("/") + name);
+      w.out.write(kLink, w.found.back());
+      return 0;
+    };
+    if (H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_NATIVE, visit, &walk) < 0) {
+      out.write(kWalkFailed, internal::take_hdf5_error_stack());
+    }
+    out.write(kWalkDone, "");
+    std::sort(found.begin(), found.end(), path_before);
+  }
+  const std::vector<std::string>& links = given != nullptr ? *given : found;
+  for (std::size_t i = first; i < links.size(); ++i) {
+    H5O_info_t info;
+    std::size_t bytes = 0;
+    if (H5Oget_info_by_name2(file.get(), links[i].c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) {
+      out.write(kDamaged, "cannot read the object header (" + internal::take_hdf5_error_stack() + ")");
+    } else if (info.type != H5O_TYPE_DATASET) {
+      out.write(kNotDataset, "");
+    } else if (const std::string problem = read_dataset(file.get(), links[i], bytes); !problem.empty()) {
+      out.write(kDamaged, problem);
+    } else {
+      out.write(kReadOk, std::to_string(bytes));
+    }
+  }
+}
+
 }  // namespace
 
-// The walk and the reads run in child processes (internal/isolated_child.hpp), since
+// The walk and the reads run in a child process (internal/isolated_child.hpp), since
 // HDF5 1.10.8 segfaults on some damaged groups (tests/data/fuzz-regressions/README.md). A
 // child that dies costs the object it was on: that object is reported and a new child goes
-// on with the next one.
+// on with the next one. An intact file takes one child.
 ArchiveVerification verify_archive(const std::string& path) {
   internal::silence_hdf5_errors();
   {
     const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file.valid()) throw ArchiveError(path, "", "cannot open as HDF5 (" + internal::take_hdf5_error_stack() + ")");
   }
-  const auto open = [&] {
-    Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (!file.valid()) throw ArchiveError(path, "", "cannot open as HDF5");
-    return file;
+  ArchiveVerification result;
+  std::vector<std::string> links;
+  bool walked = false;
+  std::string walk_error;
+  std::size_t next = 0;  // the link the next per-object record is about
+  const auto on_record = [&](char kind, std::string payload) {
+    if (!walked) {
+      if (kind == kLink) links.push_back(std::move(payload));
+      if (kind == kWalkFailed) walk_error = "HDF5: " + payload;
+      if (kind == kWalkDone) {
+        walked = true;
+        std::sort(links.begin(), links.end(), path_before);
+      }
+      return;
+    }
+    const std::string& link = links.at(next++);
+    if (kind == kDamaged) result.damaged.push_back({link, std::move(payload)});
+    if (kind == kReadOk) {
+      ++result.datasets_ok;
+      result.bytes_read += static_cast<std::size_t>(std::stoull(payload));
+    }
   };
-  const auto run = [&](const std::function<void(internal::RecordWriter&)>& work,
-                       const std::function<void(char, std::string)>& on_record) {
+  bool first_child = true;
+  while (first_child || next < links.size()) {
+    const std::size_t first = next;
+    const bool walking = first_child;
+    internal::ChildEnd end;
     try {
-      return internal::run_in_child(work, on_record);
+      end = internal::run_in_child(
+          [&](internal::RecordWriter& out) { verify_in_child(path, walking ? nullptr : &links, first, out); }, on_record);
     } catch (const std::runtime_error& e) {
       throw ArchiveError(path, "", std::string("cannot verify: ") + e.what());
     }
-  };
-  ArchiveVerification result;
-  std::vector<std::string> links;
-  std::string walk_error;
-  // Native order, sorted here: for an ordered walk HDF5 1.10 builds a table of a dense
-  // group's links, and frees uninitialised entries when a damaged link stops it.
-  const internal::ChildEnd walk = run(
-      [&](internal::RecordWriter& out) {
-        const Handle file = open();
-        if (H5Lvisit(file.get(), H5_INDEX_NAME, H5_ITER_NATIVE, collect_link, &out) < 0) {
-          out.write(kWalkFailed, internal::take_hdf5_error_stack());
-        }
-      },
-      [&](char kind, std::string payload) {
-        if (kind == kLink) links.push_back(std::move(payload));
-        if (kind == kWalkFailed) walk_error = "HDF5: " + payload;
-      });
-  if (!walk.clean) walk_error = "the walk crashed HDF5: " + walk.how;
-  // A damaged group stops the walk; what was collected before it is still checked.
-  if (!walk_error.empty()) result.damaged.push_back({"/", "cannot walk every group (" + walk_error + ")"});
-  std::sort(links.begin(), links.end(), path_before);
-  for (std::size_t next = 0; next < links.size();) {
-    const std::size_t first = next;
-    const internal::ChildEnd end = run(
-        [&](internal::RecordWriter& out) {
-          const Handle file = open();
-          std::size_t bytes = 0;
-          for (std::size_t i = first; i < links.size(); ++i) {
-            H5O_info_t info;
-            if (H5Oget_info_by_name2(file.get(), links[i].c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0) {
-              out.write(kDamaged, "cannot read the object header (" + internal::take_hdf5_error_stack() + ")");
-            } else if (info.type != H5O_TYPE_DATASET) {
-              out.write(kNotDataset, "");
-            } else if (const std::string problem = read_dataset(file.get(), links[i], bytes); !problem.empty()) {
-              out.write(kDamaged, problem);
-            } else {
-              out.write(kReadOk, std::to_string(bytes));
-            }
-            bytes = 0;
-          }
-        },
-        [&](char kind, std::string payload) {
-          const std::string& link = links[next++];
-          if (kind == kDamaged) result.damaged.push_back({link, std::move(payload)});
-          if (kind == kReadOk) {
-            ++result.datasets_ok;
-            result.bytes_read += static_cast<std::size_t>(std::stoull(payload));
-          }
-        });
-    if (next < links.size()) {  // the child ended before the last object: it ended on this one
+    first_child = false;
+    if (!walked) {  // the walk itself ended the child
+      walked = true;
+      std::sort(links.begin(), links.end(), path_before);
+      walk_error = "the walk crashed HDF5: " + (end.clean ? std::string("it stopped early") : end.how);
+    } else if (next < links.size() && (!end.clean || next == first)) {
+      // The child ended on this object (a clean end before the last is a child that stopped early).
       result.damaged.push_back({links[next], end.clean ? "its reader stopped early" : "reading it crashed HDF5: " + end.how});
       ++next;
     }
   }
+  // A damaged group stops the walk; what was collected before it is still checked.
+  if (!walk_error.empty()) result.damaged.insert(result.damaged.begin(), {"/", "cannot walk every group (" + walk_error + ")"});
   return result;
 }
 
