@@ -95,7 +95,8 @@ global:
   block_rows: 64  # sources per block of shortest paths, >= 1
   landmarks: 500  # landmarks of the landmark method, >= 3
   landmark_seed: 1  # seed of the first landmark
-  scratch_dir: ""  # directory of the blockwise scratch file; empty = beside the archive
+  scratch_dir: ""  # directory of the blockwise scratch file and the kept geodesics; empty = beside the archive
+  incremental: false  # keep the primitive pass's geodesics (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method
 
 # motion synthesis from behaviors (paper 5)
 synth:

@@ -32,7 +32,7 @@ namespace {
 
 // A session with few segments still embeds: k is capped at N - 1 (recorded in the summary).
 StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts, StIsomapOptions options,
-                     const char* pass) {
+                     const char* pass, const decltype(VocabularyOptions::primitive_pass)& embedder = {}) {
   if (points.rows() < 3) {
     throw std::invalid_argument(std::string(pass) + " embedding needs at least 3 segments; got " + std::to_string(points.rows()));
   }
@@ -40,7 +40,7 @@ StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts
     options.k = static_cast<int>(std::min<Eigen::Index>(options.k, points.rows() - 1 - 2 * options.trivial_window));
     if (options.k < 1) throw std::invalid_argument(std::string(pass) + " embedding: too few segments for the trivial window");
   }
-  StIsomapResult result = st_isomap(std::move(points), starts, options);
+  StIsomapResult result = embedder ? embedder(std::move(points), starts, options) : st_isomap(std::move(points), starts, options);
   if (result.summary.status != StIsomapStatus::ok) {
     throw std::runtime_error(std::string(pass) + " embedding failed: " + result.summary.message);
   }
@@ -81,7 +81,7 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   v.behavior_separation = options.behavior_clustering.relative_separation;
 
   // Pass 1: primitive feature groups.
-  StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive");
+  StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive", options.primitive_pass);
   v.embedding1 = std::move(first.embedding);
   v.primitive_summary = first.summary;
   v.primitive_eigenvalues = first.eigenvalues;

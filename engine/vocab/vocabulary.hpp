@@ -6,6 +6,7 @@
 // which become meta-level behaviors with transition probabilities.
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,6 +62,10 @@ struct VocabularyOptions {
   /// Vocabulary::selection.
   bool auto_select = false;
   AutoSelectOptions auto_options;
+  /// How the first pass embeds once its options are final (k capped by the segment count);
+  /// empty = st_isomap. The global vocabulary sets it to keep the pass's geodesics for the
+  /// next derive after sessions are appended (st_isomap_update.hpp).
+  std::function<StIsomapResult(PointMatrix, const std::vector<Eigen::Index>&, const StIsomapOptions&)> primitive_pass;
 
   std::string Validate() const;
 };

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <utility>
 #include <memory>
 
 #include "io/archive/archive_error.hpp"
@@ -100,6 +102,38 @@ void Hdf5GeodesicStore::read_block(Eigen::Index row0, Eigen::Index col0, Geodesi
   H5Sclose(file_space);
   if (status < 0) fail(path_, "read failed");
   read_ += 4.0 * static_cast<double>(out.size());
+}
+
+void Hdf5GeodesicStore::keep_with(const std::string& provenance) {
+  if (dataset_ < 0) fail(path_, "the store is closed");
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, std::max<std::size_t>(1, provenance.size()));
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attribute = H5Acreate2(dataset_, "provenance", type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const std::string text = provenance.empty() ? std::string(1, '\0') : provenance;
+  const bool written = attribute >= 0 && H5Awrite(attribute, type, text.data()) >= 0;
+  if (attribute >= 0) H5Aclose(attribute);
+  H5Sclose(space);
+  H5Tclose(type);
+  const bool closed = H5Dclose(std::exchange(dataset_, -1)) >= 0 && H5Fclose(std::exchange(file_, -1)) >= 0;
+  keep_ = true;
+  if (!written || !closed) fail(path_, "cannot write and close the kept file (disk full?)");
+}
+
+std::string Hdf5GeodesicStore::provenance() const {
+  if (dataset_ < 0 || H5Aexists(dataset_, "provenance") <= 0) return "";
+  const hid_t attribute = H5Aopen(dataset_, "provenance", H5P_DEFAULT);
+  if (attribute < 0) return "";
+  const hid_t type = H5Aget_type(attribute);
+  std::string text;
+  if (H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) <= 0 && H5Tget_size(type) <= (std::size_t{1} << 20)) {
+    text.resize(H5Tget_size(type));
+    if (H5Aread(attribute, type, text.data()) < 0) text.clear();
+  }
+  H5Tclose(type);
+  H5Aclose(attribute);
+  text.resize(std::strlen(text.c_str()));  // fixed-length strings may be NUL-padded
+  return text;
 }
 
 }  // namespace mv::io

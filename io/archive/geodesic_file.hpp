@@ -31,6 +31,12 @@ class Hdf5GeodesicStore final : public GeodesicStore {
   void write_rows(Eigen::Index first, const GeodesicMatrix& rows) override;
   void read_block(Eigen::Index row0, Eigen::Index col0, GeodesicMatrix& out) const override;
   const std::string& path() const { return path_; }
+  /// Keeps the file: writes `provenance` (text, e.g. JSON saying what the matrix is of) as
+  /// the dataset's attribute "provenance" and closes it, checking that the close flushed.
+  /// The store cannot be read or written after. Throws ArchiveError on failure.
+  void keep_with(const std::string& provenance);
+  /// The "provenance" attribute ("" when there is none).
+  std::string provenance() const;
   /// Bytes written and read so far (for benchmarks).
   double bytes_written() const { return written_; }
   double bytes_read() const { return read_; }

@@ -67,8 +67,12 @@ struct GlobalConfig {
   int landmarks = 500;
   /// Seed of the first landmark.
   std::uint64_t landmark_seed = 1;
-  /// Directory of the blockwise scratch file; "" = beside the archive.
+  /// Directory of the blockwise scratch file and of the kept geodesics; "" = beside the archive.
   std::string scratch_dir;
+  /// Keep the primitive pass's geodesics (N x N floats, <archive>.global-geodesics.h5) so
+  /// that the next global derive after sessions are appended updates them instead of
+  /// recomputing all pairs (jobs/stages/global_primitive_pass.hpp). Not with landmark.
+  bool incremental = false;
 
   /// Applies the method settings to both ST-Isomap passes of `options`.
   void apply(VocabularyOptions& options) const;

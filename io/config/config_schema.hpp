@@ -138,7 +138,9 @@ void visit(V& v, GlobalConfig& c) {
   v.field("block_rows", c.block_rows, "sources per block of shortest paths, >= 1");
   v.field("landmarks", c.landmarks, "landmarks of the landmark method, >= 3");
   v.field("landmark_seed", c.landmark_seed, "seed of the first landmark");
-  v.field("scratch_dir", c.scratch_dir, "directory of the blockwise scratch file; empty = beside the archive");
+  v.field("scratch_dir", c.scratch_dir, "directory of the blockwise scratch file and the kept geodesics; empty = beside the archive");
+  v.field("incremental", c.incremental,
+          "keep the primitive pass's geodesics (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method");
   v.validate(c.Validate());
 }
 

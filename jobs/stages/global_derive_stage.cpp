@@ -9,6 +9,7 @@
 #include "io/archive/archive_layout.hpp"
 #include "io/archive/geodesic_file.hpp"
 #include "io/archive/segmentation_store.hpp"
+#include "jobs/stages/global_primitive_pass.hpp"
 #include "jobs/stages/stage_stamp.hpp"
 
 namespace mv::jobs {
@@ -92,11 +93,16 @@ io::StageStamp global_stamp(const io::ArchiveReader& archive, const GlobalDerive
   return make_stamp(io::stage_parameters_yaml(config, "global"), inputs);
 }
 
-std::string scratch_path(const io::ArchiveReader& archive, const io::GlobalConfig& global, const char* pass) {
+// <scratch_dir or the archive's directory>/<archive file name><suffix>
+std::string beside_archive(const io::ArchiveReader& archive, const io::GlobalConfig& global, const std::string& suffix) {
   const std::filesystem::path archive_path(archive.path());
   const std::filesystem::path dir =
       global.scratch_dir.empty() ? archive_path.parent_path() : std::filesystem::path(global.scratch_dir);
-  return (dir / (archive_path.filename().string() + ".geodesics-" + pass + ".h5")).string();
+  return (dir / (archive_path.filename().string() + suffix)).string();
+}
+
+std::string scratch_path(const io::ArchiveReader& archive, const io::GlobalConfig& global, const char* pass) {
+  return beside_archive(archive, global, std::string(".geodesics-") + pass + ".h5");
 }
 
 void write_global_extras(io::ArchiveWriter& archive, const GlobalDeriveInput& g, const Vocabulary& v) {
@@ -167,6 +173,14 @@ StageSummary run_global_derive_stage(io::ArchiveWriter& archive, const io::Confi
     };
     options.primitive_embedding.geodesic_store = factory;
     options.behavior_embedding.geodesic_store = factory;
+    std::unique_ptr<GlobalPrimitivePass> kept;
+    if (config.global.incremental) {
+      kept = std::make_unique<GlobalPrimitivePass>(archive, beside_archive(archive, config.global, ".global-geodesics.h5"),
+                                                   stamp.params_hash, config.global.exact_max_points);
+      options.primitive_pass = [&](PointMatrix points, const std::vector<Eigen::Index>& starts, const StIsomapOptions& o) {
+        return (*kept)(std::move(points), starts, o);
+      };
+    }
     const Vocabulary v = derive_vocabulary(g.input.segments, options);
     nlohmann::json json = vocabulary_summary(kGlobalVocabulary, v, g.input, config);
     json["sessions"] = g.sessions;
@@ -174,12 +188,16 @@ StageSummary run_global_derive_stage(io::ArchiveWriter& archive, const io::Confi
     json["primitive_pass"]["method"] = std::string(to_string(v.primitive_summary.geodesic_method));
     json["behavior_pass"]["method"] = std::string(to_string(v.behavior_summary.geodesic_method));
     json["primitive_pass"]["landmarks"] = v.primitive_summary.landmarks;
+    json["primitive_pass"]["update"] = kept ? kept->update() : "full: global.incremental is off";
     json["behavior_pass"]["landmarks"] = v.behavior_summary.landmarks;
     json["parameters"] = io::stage_parameters_yaml(config, "global");
     io::write_vocabulary(archive, kGlobalVocabulary, v, g.input.origin, g.input.dof_names, g.input.segments.normalized_frames,
                          stamp, json.dump());
     write_global_extras(archive, g, v);
+    archive.write_attribute<std::string>(root, "primitive_update", json["primitive_pass"]["update"].get<std::string>());
     archive.commit();
+    // Only now: kept geodesics that name this vocabulary must not exist without it.
+    if (kept) kept->keep(stamp.input_hash);
     spdlog::info("global vocabulary: {} sessions, {} segments -> {} primitives, {} behaviors (methods {} / {})",
                  g.sessions.size(), v.primitive_of.size(), v.primitive_count, v.behavior_count,
                  to_string(v.primitive_summary.geodesic_method), to_string(v.behavior_summary.geodesic_method));

@@ -47,7 +47,8 @@ TEST(EvaluateSensitivity, EachDeriveParameterOneStepEitherSide) {
   const io::ArchiveReader archive(derived_86_01("evaluate_sensitivity", config));
   const io::LabelsFile labels = io::read_labels_csv(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv");
   // The command's config says k = 8; the vocabulary was derived with 9.
-  const jobs::SessionEvaluation e = jobs::evaluate_session(archive, "86_01", labels, io::Config{}, {.sensitivity = true});
+  const io::Config command_config;  // named: a temporary trips GCC 12's -Wmaybe-uninitialized
+  const jobs::SessionEvaluation e = jobs::evaluate_session(archive, "86_01", labels, command_config, {.sensitivity = true});
   ASSERT_EQ(e.sensitivity.size(), 14u);
   const jobs::VocabularyScore& stored = e.scores.front();
   std::set<std::string> parameters;
