@@ -24,7 +24,7 @@ flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -
 # the integration tests that drive the parallel stages (ingest's parallel parse, the run
 # pipeline's flow graph over sessions, tune's parallel cells, the CLI with its thread budget).
 tsan_rooms=${MV_TSAN_ROOMS:-'^(manifold|segment|skeleton|vocab|generator)$'}
-tsan_integration=${MV_TSAN_INTEGRATION:-'^(Ingest|Run|StopRequest|IsomapCommand|GlobalVocabulary|Tune)\.'}
+tsan_integration=${MV_TSAN_INTEGRATION:-'^(Ingest|Run|StopRequest|IsomapCommand|GlobalVocabulary|GlobalIncremental|Tune)\.'}
 
 run_asan() {
   local dir=${MV_ASAN_BUILD_DIR:-$root/build-asan}

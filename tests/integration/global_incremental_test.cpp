@@ -16,6 +16,7 @@
 #include "jobs/stages/global_derive_stage.hpp"
 #include "jobs/stages/global_primitive_pass.hpp"
 #include "jobs/stages/segment_stage.hpp"
+#include "tests/support/fresh_dir.hpp"
 
 namespace mv {
 namespace {
@@ -45,9 +46,7 @@ std::string update_of(const std::string& archive) {
 
 TEST(GlobalIncremental, AnAppendedSessionUpdatesTheKeptGeodesicsAndAgreesWithAFullRun) {
   spdlog::set_level(spdlog::level::warn);
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "global_incremental" / "append";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_dir("global_incremental", "append");
   const std::string archive = (dir / "a.h5").string();
   const std::string kept = archive + ".global-geodesics.h5";
   io::Config config;
@@ -88,9 +87,7 @@ TEST(GlobalIncremental, AnAppendedSessionUpdatesTheKeptGeodesicsAndAgreesWithAFu
 
 TEST(GlobalIncremental, AKeptFileThatIsNotThePriorIsNotUsed) {
   spdlog::set_level(spdlog::level::warn);
-  const fs::path dir = fs::path(MV_TEST_TMP_DIR) / "global_incremental" / "stale";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_dir("global_incremental", "stale");
   const std::string archive = (dir / "a.h5").string();
   io::Config config;
   config.derive.sampling.samples = 10;
