@@ -16,6 +16,7 @@
 #include "io/archive/archive_verify.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "jobs/cli/commands.hpp"
+#include "jobs/stages/global_derive_stage.hpp"
 
 namespace mv::cli {
 
@@ -44,6 +45,21 @@ ordered_json segment_lengths(const io::ArchiveReader& archive, const io::StreamI
           {"min_s", lengths.front() * stream.frame_time_s},
           {"median_s", median * stream.frame_time_s},
           {"max_s", lengths.back() * stream.frame_time_s}};
+}
+
+// The global vocabulary (derive --global), from its attributes: null when there is none.
+ordered_json describe_global(const io::ArchiveReader& archive) {
+  const std::string root = io::layout::vocab_path(jobs::kGlobalVocabulary);
+  if (!archive.exists(root)) return nullptr;
+  const auto text = [&](const char* name) {
+    return archive.has_attribute(root, name) ? archive.read_attribute<std::string>(root, name) : std::string();
+  };
+  return {{"sessions", archive.exists(root + "/session_names") ? archive.read_strings(root + "/session_names").size() : 0},
+          {"primitives", archive.read_attribute<std::int64_t>(root, "primitive_count")},
+          {"behaviors", archive.read_attribute<std::int64_t>(root, "behavior_count")},
+          {"primitive_method", text("primitive_method")},
+          {"behavior_method", text("behavior_method")},
+          {"primitive_update", text("primitive_update")}};
 }
 
 ordered_json describe(const io::ArchiveReader& archive) {
@@ -91,6 +107,7 @@ ordered_json describe(const io::ArchiveReader& archive) {
           {"created_by", archive.created_by()},
           {"totals", {{"sessions", sessions.size()}, {"streams", total_streams}, {"frames", total_frames}}},
           {"sessions", sessions},
+          {"global_vocabulary", describe_global(archive)},
           {"runs", archive.exists(runs_group) ? archive.children(runs_group) : std::vector<std::string>{}}};
 }
 
@@ -168,6 +185,13 @@ std::string format_text(const ordered_json& model) {
   std::vector<bool> stream_right = {false, false, true, true, true, true};
   text += "\n" + format_table(streams, stream_right);
   text += "\n" + format_table(stages, {false, true});
+  if (const auto& global = model["global_vocabulary"]; !global.is_null()) {
+    const std::string update = global["primitive_update"].get<std::string>();
+    text += fmt::format("\nglobal vocabulary: {} primitives, {} behaviors over {} sessions (methods {} / {}{})\n",
+                        global["primitives"].get<std::int64_t>(), global["behaviors"].get<std::int64_t>(),
+                        global["sessions"].get<std::size_t>(), global["primitive_method"].get<std::string>(),
+                        global["behavior_method"].get<std::string>(), update.empty() ? "" : "; primitive pass " + update);
+  }
   const auto& runs = model["runs"];
   text += runs.empty() ? std::string("\nruns: none\n") : fmt::format("\nruns: {}\n", runs.size());
   return text;

@@ -4,6 +4,7 @@
 // the input is not used, and the reason is recorded.
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "jobs/stages/global_primitive_pass.hpp"
 #include "jobs/stages/segment_stage.hpp"
 #include "tests/support/fresh_dir.hpp"
+#include "tests/support/run_binary.hpp"
 
 namespace mv {
 namespace {
@@ -83,6 +85,14 @@ TEST(GlobalIncremental, AnAppendedSessionUpdatesTheKeptGeodesicsAndAgreesWithAFu
   EXPECT_EQ(updated.read_array<std::int32_t>(kRoot + "/behavior_of").values,
             full.read_array<std::int32_t>(kRoot + "/behavior_of").values);
   EXPECT_EQ(full.read_attribute<std::string>(kRoot, "primitive_update"), "full: global.incremental is off");
+
+  // inspect shows it.
+  const test::RunResult shown = test::run({"inspect", archive, "--json"});
+  ASSERT_EQ(shown.code, 0) << shown.err;
+  const nlohmann::json global = nlohmann::json::parse(shown.out)["global_vocabulary"];
+  EXPECT_EQ(global["primitives"].get<std::int64_t>(), updated.read_attribute<std::int64_t>(kRoot, "primitive_count"));
+  EXPECT_EQ(global["sessions"].get<int>(), 2);
+  EXPECT_EQ(global["primitive_update"].get<std::string>(), update);
 }
 
 TEST(GlobalIncremental, AKeptFileThatIsNotThePriorIsNotUsed) {
