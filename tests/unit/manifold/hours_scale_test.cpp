@@ -18,6 +18,7 @@
 #include "engine/manifold/residual_variance.hpp"
 #include "engine/manifold/st_isomap.hpp"
 #include "engine/manifold/streamed_mds.hpp"
+#include "engine/manifold/warm_mds.hpp"
 #include "tests/unit/manifold/test_support.hpp"
 
 namespace mv {
@@ -370,6 +371,12 @@ TEST(IncrementalGeodesics, AppendedSequencesEqualAFullRecompute) {
   EXPECT_LT(relative_difference(warm.embedding, cold.embedding), 1e-6);
   RecordProperty("warm_products", std::to_string(warm.summary.matrix_vector_products));
   RecordProperty("cold_products", std::to_string(cold.summary.matrix_vector_products));
+  // The incremental path's solver: subspace iteration from the old embedding.
+  const WarmMdsResult block = warm_classical_mds(out.matrix(), mds, old_embedding.embedding);
+  ASSERT_EQ(block.mds.summary.status, EigenSolverStatus::converged);
+  EXPECT_FALSE(block.fell_back);
+  EXPECT_LT(relative_difference(block.mds.embedding, cold.embedding), 1e-6);
+  RecordProperty("subspace_passes", std::to_string(block.passes));
 }
 
 TEST(IncrementalGeodesics, NoNewPointsAndNoChangeReproducesTheRows) {

@@ -1,0 +1,221 @@
+#include "engine/manifold/internal/block_product.hpp"
+
+#include <immintrin.h>
+
+#include "engine/manifold/internal/vector_unit.hpp"
+#include "engine/parallel/parallel_for.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace mv::internal {
+
+namespace {
+
+/// Row i of the upper triangle (columns (i, n)): y_i += Σ_j S_ij²·x_j and z_j += S_ij²·x_i,
+/// for B columns. Four interleaved sums per column break the add latency chain; they are
+/// combined in a fixed order.
+template <int B>
+void row_kernel(const float* row, const double* x, double* y_i, double* z, Eigen::Index i, Eigen::Index n) {
+  double acc[4][B] = {};
+  double xi[B];
+  for (int c = 0; c < B; ++c) xi[c] = x[i * B + c];
+  Eigen::Index j = i + 1;
+  for (; j + 4 <= n; j += 4) {
+    for (int l = 0; l < 4; ++l) {
+      const double d = row[j + l];
+      const double s = d * d;
+      const double* xj = x + (j + l) * B;
+      double* zj = z + (j + l) * B;
+      for (int c = 0; c < B; ++c) {
+        acc[l][c] += s * xj[c];
+        zj[c] += s * xi[c];
+      }
+    }
+  }
+  for (int c = 0; c < B; ++c) y_i[c] = (acc[0][c] + acc[1][c]) + (acc[2][c] + acc[3][c]);
+  for (; j < n; ++j) {
+    const double d = row[j];
+    const double s = d * d;
+    for (int c = 0; c < B; ++c) {
+      y_i[c] += s * x[j * B + c];
+      z[j * B + c] += s * xi[c];
+    }
+  }
+}
+
+/// row_kernel<4 V> with V AVX2 registers per point: the same operations in the same order
+/// (separate multiply and add, no FMA), so the same doubles as the portable kernel.
+template <int V>
+[[gnu::target("avx2")]] void row_kernel_avx2(const float* row, const double* x, double* y_i, double* z, Eigen::Index i,
+                                             Eigen::Index n) {
+  constexpr int B = 4 * V;
+  __m256d acc[4][V], xi[V];
+  for (int v = 0; v < V; ++v) {
+    xi[v] = _mm256_loadu_pd(x + i * B + 4 * v);
+    for (int l = 0; l < 4; ++l) acc[l][v] = _mm256_setzero_pd();
+  }
+  Eigen::Index j = i + 1;
+  for (; j + 4 <= n; j += 4) {
+    __m256d d = _mm256_cvtps_pd(_mm_loadu_ps(row + j));
+    d = _mm256_mul_pd(d, d);
+    const __m256d s[4] = {_mm256_permute4x64_pd(d, 0x00), _mm256_permute4x64_pd(d, 0x55), _mm256_permute4x64_pd(d, 0xAA),
+                          _mm256_permute4x64_pd(d, 0xFF)};
+    for (int l = 0; l < 4; ++l) {
+      const double* xj = x + (j + l) * B;
+      double* zj = z + (j + l) * B;
+      for (int v = 0; v < V; ++v) {
+        acc[l][v] = _mm256_add_pd(acc[l][v], _mm256_mul_pd(s[l], _mm256_loadu_pd(xj + 4 * v)));
+        _mm256_storeu_pd(zj + 4 * v, _mm256_add_pd(_mm256_loadu_pd(zj + 4 * v), _mm256_mul_pd(s[l], xi[v])));
+      }
+    }
+  }
+  for (int v = 0; v < V; ++v) {
+    _mm256_storeu_pd(y_i + 4 * v, _mm256_add_pd(_mm256_add_pd(acc[0][v], acc[1][v]), _mm256_add_pd(acc[2][v], acc[3][v])));
+  }
+  alignas(32) double xs[B];
+  for (int v = 0; v < V; ++v) _mm256_store_pd(xs + 4 * v, xi[v]);
+  for (; j < n; ++j) {
+    const double d = row[j];
+    const double s = d * d;
+    for (int c = 0; c < B; ++c) {
+      y_i[c] += s * x[j * B + c];
+      z[j * B + c] += s * xs[c];
+    }
+  }
+}
+
+/// Four rows i0..i0+3 at once for b = 4 (AVX2 + FMA): each load and store of z_j serves four
+/// rows, which makes the pass memory-bound again. Fixed order: the rows' corner of the
+/// triangle first, then j ascending with two interleaved sums per row, z_j updated row 0
+/// to 3.
+[[gnu::target("avx2,fma")]] void four_rows_avx2(const float* first_row, Eigen::Index pitch, const double* x, double* y,
+                                                double* z, Eigen::Index i0, Eigen::Index n) {
+  const float* rows[4] = {first_row, first_row + pitch, first_row + 2 * pitch, first_row + 3 * pitch};
+  __m256d xi[4], acc[4][2];
+  for (int r = 0; r < 4; ++r) {
+    xi[r] = _mm256_loadu_pd(x + (i0 + r) * 4);
+    acc[r][0] = acc[r][1] = _mm256_setzero_pd();
+  }
+  for (int r = 0; r < 3; ++r) {
+    for (Eigen::Index j = i0 + r + 1; j < i0 + 4; ++j) {
+      const double d = rows[r][j];
+      const __m256d s = _mm256_set1_pd(d * d);
+      acc[r][0] = _mm256_fmadd_pd(s, _mm256_loadu_pd(x + j * 4), acc[r][0]);
+      _mm256_storeu_pd(z + j * 4, _mm256_fmadd_pd(s, xi[r], _mm256_loadu_pd(z + j * 4)));
+    }
+  }
+  Eigen::Index j = i0 + 4;
+  for (; j + 2 <= n; j += 2) {
+    for (int u = 0; u < 2; ++u) {
+      const __m256d xj = _mm256_loadu_pd(x + (j + u) * 4);
+      __m256d zj = _mm256_loadu_pd(z + (j + u) * 4);
+      for (int r = 0; r < 4; ++r) {
+        const double d = rows[r][j + u];
+        const __m256d s = _mm256_set1_pd(d * d);
+        acc[r][u] = _mm256_fmadd_pd(s, xj, acc[r][u]);
+        zj = _mm256_fmadd_pd(s, xi[r], zj);
+      }
+      _mm256_storeu_pd(z + (j + u) * 4, zj);
+    }
+  }
+  for (; j < n; ++j) {
+    const __m256d xj = _mm256_loadu_pd(x + j * 4);
+    __m256d zj = _mm256_loadu_pd(z + j * 4);
+    for (int r = 0; r < 4; ++r) {
+      const double d = rows[r][j];
+      const __m256d s = _mm256_set1_pd(d * d);
+      acc[r][0] = _mm256_fmadd_pd(s, xj, acc[r][0]);
+      zj = _mm256_fmadd_pd(s, xi[r], zj);
+    }
+    _mm256_storeu_pd(z + j * 4, zj);
+  }
+  for (int r = 0; r < 4; ++r) _mm256_storeu_pd(y + (i0 + r) * 4, _mm256_add_pd(acc[r][0], acc[r][1]));
+}
+
+using Kernel = void (*)(const float*, const double*, double*, double*, Eigen::Index, Eigen::Index);
+
+Kernel kernel_for(Eigen::Index b) {
+  const bool avx2 = vector_unit() != VectorUnit::sse2;
+  if (avx2 && b == 4) return row_kernel_avx2<1>;
+  if (avx2 && b == 8) return row_kernel_avx2<2>;
+  switch (b) {
+    case 1: return row_kernel<1>;
+    case 2: return row_kernel<2>;
+    case 3: return row_kernel<3>;
+    case 4: return row_kernel<4>;
+    case 5: return row_kernel<5>;
+    case 6: return row_kernel<6>;
+    case 7: return row_kernel<7>;
+    case 8: return row_kernel<8>;
+    default: throw std::invalid_argument("block product: " + std::to_string(b) + " columns, expected 1 to 8");
+  }
+}
+
+/// Column means in index order, subtracted (H·x).
+void centre_columns(RowBlock& x) {
+  const Eigen::Index n = x.rows(), b = x.cols();
+  for (Eigen::Index c = 0; c < b; ++c) {
+    double sum = 0;
+    for (Eigen::Index i = 0; i < n; ++i) sum += x(i, c);
+    const double mean = sum / static_cast<double>(n);
+    for (Eigen::Index i = 0; i < n; ++i) x(i, c) -= mean;
+  }
+}
+
+}  // namespace
+
+BlockDoubleCentredSquaredDistances::BlockDoubleCentredSquaredDistances(const Eigen::Ref<const GeodesicMatrix>& distances)
+    : distances_(distances) {
+  if (distances.rows() != distances.cols()) {
+    throw std::invalid_argument("BlockDoubleCentredSquaredDistances: distance matrix is " + std::to_string(distances.rows()) +
+                                "x" + std::to_string(distances.cols()) + ", expected square");
+  }
+}
+
+void BlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y) const {
+  const Eigen::Index n = rows(), b = x_in.cols();
+  if (x_in.rows() != n) throw std::invalid_argument("block product: block has " + std::to_string(x_in.rows()) + " rows");
+  const Kernel kernel = kernel_for(b);
+  const bool four_rows = b == 4 && vector_unit() != VectorUnit::sse2;
+  RowBlock x = x_in;
+  centre_columns(x);
+  y.resize(n, b);
+  // Row ranges of equal triangle area (as mds.cpp), each scattering into its own buffer;
+  // the buffers are added in range order.
+  const Eigen::Index parts = std::min<Eigen::Index>(kParts, std::max<Eigen::Index>(1, n / 64));
+  std::vector<Eigen::Index> first(static_cast<size_t>(parts) + 1);
+  for (Eigen::Index p = 0; p <= parts; ++p) {
+    const double left = 1.0 - static_cast<double>(p) / static_cast<double>(parts);
+    first[static_cast<size_t>(p)] =
+        p == parts ? n : n - static_cast<Eigen::Index>(std::llround(static_cast<double>(n) * std::sqrt(left)));
+  }
+  const size_t stride = static_cast<size_t>(n * b);
+  scattered_.assign(static_cast<size_t>(parts) * stride, 0.0);
+  mv::parallel_for(Eigen::Index{0}, parts, [&](Eigen::Index p) {
+    double* z = scattered_.data() + static_cast<size_t>(p) * stride;
+    const Eigen::Index end = first[static_cast<size_t>(p) + 1];
+    Eigen::Index i = first[static_cast<size_t>(p)];
+    if (four_rows) {
+      for (; i + 4 <= end; i += 4) four_rows_avx2(distances_.row(i).data(), distances_.outerStride(), x.data(), y.data(), z, i, n);
+    }
+    for (; i < end; ++i) kernel(distances_.row(i).data(), x.data(), y.row(i).data(), z, i, n);
+  });
+  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1024), [&](const tbb::blocked_range<Eigen::Index>& r) {
+    for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
+      for (Eigen::Index c = 0; c < b; ++c) {
+        double sum = y(i, c);
+        for (Eigen::Index p = 0; p < parts && first[static_cast<size_t>(p)] < i; ++p) {
+          sum += scattered_[static_cast<size_t>(p) * stride + static_cast<size_t>(i * b + c)];
+        }
+        y(i, c) = sum;
+      }
+    }
+  });
+  centre_columns(y);
+  y *= -0.5;
+}
+
+}  // namespace mv::internal

@@ -1,0 +1,36 @@
+#pragma once
+// Y = B·X for a block of b columns at once, B = −½·H·(S∘S)·H (mds.hpp), S in memory. One pass
+// over S serves all b columns: the product is memory-bound, so a pass costs about what one
+// single-vector product costs (the warm subspace iteration's whole point). Reads only the
+// upper triangle, like DoubleCentredSquaredDistances, with the same fixed row ranges and
+// scatter buffers, so the result is identical for any thread count.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "engine/manifold/matrix_types.hpp"
+
+namespace mv::internal {
+
+/// n×b, one point per row so that a point's b entries are contiguous (the inner loop).
+using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+class BlockDoubleCentredSquaredDistances {
+ public:
+  /// S symmetric with a zero diagonal, held by reference; b in [1, kMaxColumns].
+  explicit BlockDoubleCentredSquaredDistances(const Eigen::Ref<const GeodesicMatrix>& distances);
+
+  static constexpr Eigen::Index kMaxColumns = 8;
+
+  Eigen::Index rows() const { return distances_.rows(); }
+  /// y = B·x, x and y n×b.
+  void apply(const RowBlock& x, RowBlock& y) const;
+
+ private:
+  static constexpr Eigen::Index kParts = 16;
+
+  Eigen::Ref<const GeodesicMatrix> distances_;
+  mutable std::vector<double> scattered_;
+};
+
+}  // namespace mv::internal

@@ -1,0 +1,40 @@
+#pragma once
+// Classical MDS of an updated distance matrix from the previous embedding (the incremental
+// update, incremental.hpp). A Lanczos run warm-started from one vector saves nothing; the
+// previous d eigenvectors instead span nearly the new top-d space, so subspace iteration
+// with Rayleigh–Ritz from a block of them (plus a few extra columns, which widen the
+// convergence ratio to λ_{b+1}/λ_d) converges in a few passes, and one pass over S serves
+// the whole block (internal/block_product.hpp). Stopping is Spectra's test on the true
+// residual, ‖B·v − λ·v‖ ≤ tolerance·|λ| for each of the d pairs; when it is not met within
+// max_passes the cold Lanczos solve (classical_mds) runs instead.
+
+#include <Eigen/Core>
+
+#include "engine/manifold/matrix_types.hpp"
+#include "engine/manifold/mds.hpp"
+
+namespace mv {
+
+struct WarmMdsOptions {
+  /// Columns beyond d in the block (deterministic pseudo-random starts); d + extra ≤ 8.
+  int extra_columns = 2;
+  /// Passes over S (block products) before falling back to the cold solve; ≥ 1.
+  int max_passes = 30;
+};
+
+struct WarmMdsResult {
+  MdsResult mds;
+  /// Block products done by the subspace iteration (each one pass over S).
+  Eigen::Index passes = 0;
+  /// The cold Lanczos solve ran because the iteration did not converge.
+  bool fell_back = false;
+};
+
+/// `previous_embedding`: N_old × d (N_old ≤ N), the old points first in the same order; its
+/// columns start the block, extended by zeros to the new points (the first product fills
+/// them in). Same output conventions as classical_mds (signs, √λ₊ scaling).
+WarmMdsResult warm_classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances, const MdsOptions& options,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding,
+                                 const WarmMdsOptions& warm = {});
+
+}  // namespace mv
