@@ -1,6 +1,8 @@
 #include "engine/manifold/geodesic_store.hpp"
 
 #include <stdexcept>
+
+#include "engine/parallel/parallel_for.hpp"
 #include <string>
 
 namespace mv {
@@ -11,14 +13,17 @@ void MemoryGeodesicStore::write_rows(Eigen::Index first, const GeodesicMatrix& r
                                 std::to_string(first + rows.rows()) + ") x " + std::to_string(rows.cols()) +
                                 " outside " + std::to_string(points()) + "x" + std::to_string(points()));
   }
-  matrix_.middleRows(first, rows.rows()) = rows;
+  // Row by row in parallel: a copy of this size is memory-bound, and one core does not
+  // reach the memory's bandwidth.
+  mv::parallel_for(Eigen::Index{0}, rows.rows(), [&](Eigen::Index r) { matrix_.row(first + r) = rows.row(r); });
 }
 
 void MemoryGeodesicStore::read_block(Eigen::Index row0, Eigen::Index col0, GeodesicMatrix& out) const {
   if (row0 < 0 || col0 < 0 || row0 + out.rows() > points() || col0 + out.cols() > points()) {
     throw std::invalid_argument("MemoryGeodesicStore: block outside the matrix");
   }
-  out = matrix_.block(row0, col0, out.rows(), out.cols());
+  mv::parallel_for(Eigen::Index{0}, out.rows(),
+                   [&](Eigen::Index r) { out.row(r) = matrix_.block(row0 + r, col0, 1, out.cols()); });
 }
 
 }  // namespace mv

@@ -5,13 +5,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
 #include <limits>
-#include <queue>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
-#include "engine/manifold/internal/path_search.hpp"
+#include "engine/manifold/internal/row_repair.hpp"
 
 namespace mv {
 
@@ -23,12 +25,20 @@ struct Edge {
   double weight;
 };
 
-/// Relative slack of the tightness test: stored distances are floats (2^-24 relative), so
-/// an edge within 1e-6 of a shortest path counts as on it (a false positive only costs a
-/// recompute).
-constexpr double kTight = 1e-6;
+/// Relative slack of the tightness test: stored distances are floats (each within 2^-24
+/// relative), so an edge within 2^-22 of a shortest path counts as on it (twice the worst
+/// rounding of the two ends; a false positive only costs a recompute).
+constexpr double kTight = 0x1.0p-22;
+/// Improvements smaller than this (relative) are not propagated: a row restored from floats
+/// is up to 2^-24 above its double value everywhere, and chasing those roundings would
+/// settle most of the row again for nothing.
+constexpr double kMargin = 0x1.0p-22;
 
 bool tight(double da, double db, double w) { return da + w <= db * (1.0 + kTight); }
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 }  // namespace
 
@@ -84,13 +94,10 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
 
   // Rows of the new sources, in full.
   const Eigen::Index n_new = n - n_old;
-  GeodesicMatrix new_rows(n_new, n);
-  tbb::enumerable_thread_specific<internal::PathSearch> searches([&] { return internal::PathSearch(n); });
-  mv::parallel_for(Eigen::Index{0}, n_new, [&](Eigen::Index x) {
-    internal::PathSearch& search = searches.local();
-    search.from_source(new_graph, n_old + x);
-    for (Eigen::Index v = 0; v < n; ++v) new_rows(x, v) = static_cast<float>(search.distance()[static_cast<size_t>(v)]);
-  });
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<Eigen::Index> new_sources(static_cast<size_t>(n_new));
+  for (Eigen::Index x = 0; x < n_new; ++x) new_sources[static_cast<size_t>(x)] = n_old + x;
+  GeodesicMatrix new_rows = geodesic_rows(new_graph, new_sources);
   for (Eigen::Index i = 0; i < n_new; ++i) {
     for (Eigen::Index j = i + 1; j < n_new; ++j) {
       const float m = std::min(new_rows(i, n_old + j), new_rows(j, n_old + i));
@@ -99,87 +106,107 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
     }
   }
   result.new_sources = n_new;
+  // Their old columns, one contiguous row per old source (the old rows' new columns).
+  GeodesicMatrix new_columns = new_rows.leftCols(n_old).transpose();
+  result.new_rows_s = seconds_since(t0);
 
   // Rows of the old sources, block by block.
-  std::atomic<Eigen::Index> recomputed{0}, shortened{0};
-  tbb::enumerable_thread_specific<std::vector<char>> marks;
+  std::atomic<Eigen::Index> recomputed{0}, shortened{0}, lost_total{0};
+  struct Workspace {
+    internal::RowRepair repair;
+    std::vector<Eigen::Index> lost;
+  };
+  tbb::enumerable_thread_specific<Workspace> workspaces([&] { return Workspace{internal::RowRepair(n), {}}; });
   const Eigen::Index block = options.source_block;
   GeodesicMatrix old_rows, rows;
   for (Eigen::Index begin = 0; begin < n_old; begin += block) {
     const Eigen::Index count = std::min(block, n_old - begin);
+    t0 = std::chrono::steady_clock::now();
     old_rows.resize(count, n_old);
     old_distances.read_block(begin, 0, old_rows);
     rows.resize(count, n);
+    result.store_s += seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
     mv::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index r) {
       const Eigen::Index s = begin + r;
-      internal::PathSearch& search = searches.local();
-      std::vector<double>& d = search.distance();
-      const float* old_row = old_rows.row(r).data();
-      for (Eigen::Index v = 0; v < n_old; ++v) d[static_cast<size_t>(v)] = old_row[v];
-      for (Eigen::Index x = 0; x < n_new; ++x) d[static_cast<size_t>(n_old + x)] = new_rows(x, s);
+      Workspace& work = workspaces.local();
+      internal::RowRepair& d = work.repair;
+      float* row = rows.row(r).data();
+      std::copy_n(old_rows.row(r).data(), n_old, row);
+      std::copy_n(new_columns.row(s).data(), n_new, row + n_old);
+      d.begin(row);
       // Vertices whose shortest paths from s all used a removed or lengthened edge
       // (Ramalingam & Reps): in increasing distance, a candidate stays when some
       // unaffected vertex closer to s still supports it over an edge of the new graph.
-      std::vector<char>& affected = marks.local();
-      affected.assign(static_cast<size_t>(n_old), 0);
-      std::vector<Eigen::Index> lost;
-      std::priority_queue<std::pair<double, Eigen::Index>, std::vector<std::pair<double, Eigen::Index>>, std::greater<>> candidates;
+      std::vector<Eigen::Index>& lost = work.lost;
+      lost.clear();
+      auto& candidates = d.scratch_queue();
+      candidates.clear();
+      auto push = [&](double dv, Eigen::Index v) {
+        candidates.emplace_back(dv, static_cast<std::uint32_t>(v));
+        std::push_heap(candidates.begin(), candidates.end(), std::greater<>());
+      };
       for (const Edge& e : raised) {
-        const double da = d[static_cast<size_t>(e.a)], db = d[static_cast<size_t>(e.b)];
-        if (tight(da, db, e.weight)) candidates.emplace(db, e.b);
-        if (tight(db, da, e.weight)) candidates.emplace(da, e.a);
+        const double da = d.value(e.a), db = d.value(e.b);
+        if (tight(da, db, e.weight)) push(db, e.b);
+        if (tight(db, da, e.weight)) push(da, e.a);
       }
       while (!candidates.empty()) {
-        const auto [dv, v] = candidates.top();
-        candidates.pop();
-        if (affected[static_cast<size_t>(v)] || v == s) continue;
+        std::pop_heap(candidates.begin(), candidates.end(), std::greater<>());
+        const double dv = candidates.back().first;
+        const Eigen::Index v = candidates.back().second;
+        candidates.pop_back();
+        if (d.affected(v) || v == s) continue;
         bool supported = false;
         for (auto f = new_graph.row_offsets[static_cast<size_t>(v)]; f < new_graph.row_offsets[static_cast<size_t>(v) + 1]; ++f) {
           const Eigen::Index u = new_graph.columns[static_cast<size_t>(f)];
-          const double du = d[static_cast<size_t>(u)];
-          if (du < dv && (u >= n_old || !affected[static_cast<size_t>(u)]) && tight(du, dv, new_graph.weights[static_cast<size_t>(f)])) {
+          const double du = d.value(u);
+          if (du < dv && !d.affected(u) && tight(du, dv, new_graph.weights[static_cast<size_t>(f)])) {
             supported = true;
             break;
           }
         }
         if (supported) continue;
-        affected[static_cast<size_t>(v)] = 1;
+        d.mark_affected(v);
         lost.push_back(v);
         // Its children in the old shortest-path DAG become candidates.
         for (auto e = old_graph.row_offsets[static_cast<size_t>(v)]; e < old_graph.row_offsets[static_cast<size_t>(v) + 1]; ++e) {
           const Eigen::Index t = old_graph.columns[static_cast<size_t>(e)];
-          if (!affected[static_cast<size_t>(t)] && tight(dv, d[static_cast<size_t>(t)], old_graph.weights[static_cast<size_t>(e)])) {
-            candidates.emplace(d[static_cast<size_t>(t)], t);
-          }
+          if (!d.affected(t) && tight(dv, d.value(t), old_graph.weights[static_cast<size_t>(e)])) push(d.value(t), t);
         }
       }
       if (!lost.empty()) ++recomputed;
-      for (const Eigen::Index v : lost) d[static_cast<size_t>(v)] = std::numeric_limits<double>::infinity();
+      lost_total += static_cast<Eigen::Index>(lost.size());
+      for (const Eigen::Index v : lost) d.set(v, std::numeric_limits<double>::infinity());
       // Affected vertices restart from their unaffected neighbours; then every improvement
       // from the new vertices and the shortened edges propagates.
       for (const Eigen::Index v : lost) {
         for (auto f = new_graph.row_offsets[static_cast<size_t>(v)]; f < new_graph.row_offsets[static_cast<size_t>(v) + 1]; ++f) {
           const Eigen::Index u = new_graph.columns[static_cast<size_t>(f)];
-          if (u >= n_old || !affected[static_cast<size_t>(u)]) search.offer(v, d[static_cast<size_t>(u)] + new_graph.weights[static_cast<size_t>(f)]);
+          if (!d.affected(u)) d.offer(v, d.value(u) + new_graph.weights[static_cast<size_t>(f)], 0.0);
         }
       }
-      for (const Edge& e : crossing) search.offer(e.b, d[static_cast<size_t>(e.a)] + e.weight);
+      for (const Edge& e : crossing) d.offer(e.b, d.value(e.a) + e.weight, 0.0);
       for (const Edge& e : lowered) {
-        search.offer(e.b, d[static_cast<size_t>(e.a)] + e.weight);
-        search.offer(e.a, d[static_cast<size_t>(e.b)] + e.weight);
+        d.offer(e.b, d.value(e.a) + e.weight, 0.0);
+        d.offer(e.a, d.value(e.b) + e.weight, 0.0);
       }
-      search.settle(new_graph, 0, n_old);
-      Eigen::Index changed = 0;
-      for (Eigen::Index v = 0; v < n_old; ++v) changed += static_cast<float>(d[static_cast<size_t>(v)]) != old_row[v];
-      shortened += changed;
-      for (Eigen::Index v = 0; v < n; ++v) rows(r, v) = static_cast<float>(d[static_cast<size_t>(v)]);
+      d.settle(new_graph, 0, n_old, kMargin);
+      shortened += d.finish(n_old);
     });
+    result.old_rows_s += seconds_since(t0);
+
+    t0 = std::chrono::steady_clock::now();
     out.write_rows(begin, rows);
+    result.store_s += seconds_since(t0);
   }
+  t0 = std::chrono::steady_clock::now();
   for (Eigen::Index begin = 0; begin < n_new; begin += block) {
     const Eigen::Index count = std::min(block, n_new - begin);
     out.write_rows(n_old + begin, new_rows.middleRows(begin, count));
   }
+  result.store_s += seconds_since(t0);
+  result.lost_entries = lost_total.load();
   result.recomputed_sources = recomputed.load();
   result.updated_sources = n_old - result.recomputed_sources;
   result.shortened_entries = shortened.load();

@@ -2,18 +2,21 @@
 // Incremental geodesics for appended points (new sessions at the end of an archive): the
 // new neighbourhood graph has the old vertices first, in the same order, and the new ones
 // after them. Rather than all-pairs shortest paths again:
-//   - rows of new sources: Dijkstra from each (N_new × N);
+//   - rows of new sources: Dijkstra from each (N_new × N, geodesics.hpp's geodesic_rows);
 //   - rows of old sources: the old row, its new columns from the new rows (symmetry), then
 //     only the improvements — Dijkstra seeded from the edges that touch a new vertex or
-//     became shorter, propagating only where a distance drops;
+//     became shorter, propagating only where a distance drops by more than 2^-22 relative
+//     (smaller drops are the float rounding of the stored row, not new paths);
 //   - where an edge was removed or lengthened (a new point displaced an old neighbour, CTN
 //     changed), the vertices whose every shortest path from the source used it (tight
-//     within a relative 1e-6: stored distances are floats) are found in increasing distance
+//     within a relative 2^-22: stored distances are floats) are found in increasing distance
 //     (Ramalingam & Reps) and restarted from their unaffected neighbours; the rest of the
 //     row stays.
-// Then the embedding comes from Lanczos started from the previous solution
-// (streamed_mds.hpp: warm_start_vector). The result equals a full recompute up to float
-// rounding of the stored distances (tested against one).
+// Each old row is repaired in place in float with doubles only where it is touched
+// (internal/row_repair.hpp), so a source costs a copy of its row plus what changed.
+// Then the embedding comes from subspace iteration started from the previous one
+// (warm_mds.hpp). The result equals a full recompute up to float rounding of the stored
+// distances (tested against one).
 
 #include <Eigen/Core>
 
@@ -37,6 +40,13 @@ struct IncrementalGeodesicResult {
   /// Edges between old vertices removed or lengthened / added or shortened.
   Eigen::Index raised_edges = 0;
   Eigen::Index lowered_edges = 0;
+  /// Entries of old rows whose shortest paths were lost (summed over sources).
+  Eigen::Index lost_entries = 0;
+  /// Wall seconds: the new rows' Dijkstras; the old rows' update; reading and writing the
+  /// stores.
+  double new_rows_s = 0;
+  double old_rows_s = 0;
+  double store_s = 0;
 };
 
 /// `old_distances`: the geodesics of `old_graph` (N_old × N_old). `out`: receives the
