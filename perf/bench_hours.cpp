@@ -4,7 +4,7 @@
 //
 //   bench_hours --points N --method exact|blockwise|landmark [--landmarks M] [--landmark-weights voronoi|uniform]
 //               [--scratch DIR] [--out Y.bin]
-//   bench_hours --points N --append FRACTION      (incremental vs full, both timed here)
+//   bench_hours --points N --append FRACTION [--extra-columns P]   (incremental vs full, both timed here)
 //
 // Data: trajectories across a swiss roll (tests/unit/manifold/hours_scale_test.cpp's design),
 // sampled about evenly along and across it, mode st (WTN + CTN, k = 8, c_atn < 0).
@@ -23,6 +23,7 @@
 #include "engine/manifold/st_isomap.hpp"
 #include "perf/swiss_roll_paths.hpp"
 #include "engine/manifold/streamed_mds.hpp"
+#include "engine/manifold/warm_mds.hpp"
 #include "io/archive/geodesic_file.hpp"
 
 namespace {
@@ -76,7 +77,7 @@ int run_method(const Roll& roll, const std::string& method, const LandmarkOption
   return 0;
 }
 
-int run_append(const Roll& all, int sequences, int samples, double fraction) {
+int run_append(const Roll& all, int sequences, int samples, double fraction, const WarmMdsOptions& warm_options) {
   const int new_sequences = std::max(1, static_cast<int>(std::lround(fraction * sequences)));
   const Eigen::Index n_old = static_cast<Eigen::Index>(sequences - new_sequences) * samples;
   Roll old;
@@ -109,7 +110,8 @@ int run_append(const Roll& all, int sequences, int samples, double fraction) {
   const IncrementalGeodesicResult inc = incremental_geodesic_distances(old_graph, old_store, new_graph, out);
   const double inc_geo_s = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  const MdsResult warm = classical_mds_from(out.matrix(), o.mds_options(), warm_start_vector(old_mds.embedding, all.points.rows()));
+  const WarmMdsResult warm_block = warm_classical_mds(out.matrix(), o.mds_options(), old_mds.embedding, warm_options);
+  const MdsResult& warm = warm_block.mds;
   const double warm_s = seconds_since(t0);
 
   const Eigen::ArrayXXf rel = (out.matrix() - full.distances).array().abs() / full.distances.array().max(1e-30f);
@@ -119,13 +121,16 @@ int run_append(const Roll& all, int sequences, int samples, double fraction) {
   std::printf("  graph (both) %.2f s\n", graph_s);
   std::printf("  full:        geodesics %.2f s + Lanczos %.2f s (%lld products) = %.2f s\n", full_geo_s, cold_s,
               static_cast<long long>(cold.summary.matrix_vector_products), full_geo_s + cold_s);
-  std::printf("  incremental: geodesics %.2f s + Lanczos %.2f s (%lld products) = %.2f s  (%.1f %% of full)\n", inc_geo_s, warm_s,
-              static_cast<long long>(warm.summary.matrix_vector_products), inc_geo_s + warm_s,
+  std::printf("  incremental: geodesics %.3f s + subspace iteration %.3f s (%lld passes of %lld columns%s) = %.3f s  (%.1f %% of full)\n",
+              inc_geo_s, warm_s, static_cast<long long>(warm_block.passes), static_cast<long long>(warm.summary.lanczos_vectors),
+              warm_block.fell_back ? ", fell back to cold Lanczos" : "", inc_geo_s + warm_s,
               100.0 * (inc_geo_s + warm_s) / (full_geo_s + cold_s));
   std::printf("  old sources updated %lld, recomputed %lld; raised edges %lld, lowered %lld; shortened entries %lld\n",
               static_cast<long long>(inc.updated_sources), static_cast<long long>(inc.recomputed_sources),
               static_cast<long long>(inc.raised_edges), static_cast<long long>(inc.lowered_edges),
               static_cast<long long>(inc.shortened_entries));
+  std::printf("  incremental geodesics: new rows %.3f s, old rows %.3f s, store reads/writes %.3f s; lost entries %lld\n",
+              inc.new_rows_s, inc.old_rows_s, inc.store_s, static_cast<long long>(inc.lost_entries));
   std::printf("  agreement: distances max rel %.2e, embedding rel %.2e\n", static_cast<double>(rel.maxCoeff()), embed_rel);
   return 0;
 }
@@ -138,7 +143,11 @@ int main(int argc, char** argv) {
   const int sequences = static_cast<int>(std::max(2L, points / samples));
   const Roll roll = swiss_roll_paths(sequences, samples, 1);
   const std::string append = arg(argc, argv, "--append", "");
-  if (!append.empty()) return run_append(roll, sequences, samples, std::atof(append.c_str()));
+  if (!append.empty()) {
+    WarmMdsOptions warm;
+    warm.extra_columns = std::atoi(arg(argc, argv, "--extra-columns", "2"));
+    return run_append(roll, sequences, samples, std::atof(append.c_str()), warm);
+  }
   LandmarkOptions landmark;
   landmark.landmarks = std::atoi(arg(argc, argv, "--landmarks", "500"));
   const std::string weights = arg(argc, argv, "--landmark-weights", "voronoi");
