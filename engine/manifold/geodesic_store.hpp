@@ -31,7 +31,9 @@ class GeodesicStore {
 /// The store as one N×N matrix in memory.
 class MemoryGeodesicStore final : public GeodesicStore {
  public:
-  explicit MemoryGeodesicStore(Eigen::Index n) : matrix_(GeodesicMatrix::Zero(n, n)) {}
+  /// Not zero-filled: only written rows may be read, and an N×N fill would be a pass over
+  /// memory of its own (the incremental update writes every row anyway).
+  explicit MemoryGeodesicStore(Eigen::Index n) : matrix_(n, n) {}
   Eigen::Index points() const override { return matrix_.rows(); }
   void write_rows(Eigen::Index first, const GeodesicMatrix& rows) override;
   void read_block(Eigen::Index row0, Eigen::Index col0, GeodesicMatrix& out) const override;

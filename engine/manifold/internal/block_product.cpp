@@ -87,52 +87,55 @@ template <int V>
   }
 }
 
-/// Four rows i0..i0+3 at once for b = 4 (AVX2 + FMA): each load and store of z_j serves four
-/// rows, which makes the pass memory-bound again. Fixed order: the rows' corner of the
-/// triangle first, then j ascending with two interleaved sums per row, z_j updated row 0
-/// to 3.
+/// Four rows i0..i0+3 at once for b = 4·V (AVX2 + FMA, V registers per point): each load
+/// and store of z_j serves four rows, which makes the pass memory-bound again. Fixed order:
+/// the rows' corner of the triangle first, then j ascending with two interleaved sums per
+/// row, z_j updated row 0 to 3.
+/// z_j and the sums of rows [r_first, 4) for one column j (four_rows_avx2's step).
+template <int V>
+[[gnu::target("avx2,fma")]] inline void four_rows_column(const float* const* rows, const double* x, double* z,
+                                                         Eigen::Index j, int r_first, int r_last, int u,
+                                                         const __m256d (*xi)[V], __m256d (*acc)[2][V]) {
+  constexpr int B = 4 * V;
+  __m256d xj[V], zj[V];
+  for (int v = 0; v < V; ++v) {
+    xj[v] = _mm256_loadu_pd(x + j * B + 4 * v);
+    zj[v] = _mm256_loadu_pd(z + j * B + 4 * v);
+  }
+  for (int r = r_first; r < r_last; ++r) {
+    const double d = rows[r][j];
+    const __m256d s = _mm256_set1_pd(d * d);
+    for (int v = 0; v < V; ++v) {
+      acc[r][u][v] = _mm256_fmadd_pd(s, xj[v], acc[r][u][v]);
+      zj[v] = _mm256_fmadd_pd(s, xi[r][v], zj[v]);
+    }
+  }
+  for (int v = 0; v < V; ++v) _mm256_storeu_pd(z + j * B + 4 * v, zj[v]);
+}
+
+template <int V>
 [[gnu::target("avx2,fma")]] void four_rows_avx2(const float* first_row, Eigen::Index pitch, const double* x, double* y,
                                                 double* z, Eigen::Index i0, Eigen::Index n) {
+  constexpr int B = 4 * V;
   const float* rows[4] = {first_row, first_row + pitch, first_row + 2 * pitch, first_row + 3 * pitch};
-  __m256d xi[4], acc[4][2];
+  __m256d xi[4][V], acc[4][2][V];
   for (int r = 0; r < 4; ++r) {
-    xi[r] = _mm256_loadu_pd(x + (i0 + r) * 4);
-    acc[r][0] = acc[r][1] = _mm256_setzero_pd();
-  }
-  for (int r = 0; r < 3; ++r) {
-    for (Eigen::Index j = i0 + r + 1; j < i0 + 4; ++j) {
-      const double d = rows[r][j];
-      const __m256d s = _mm256_set1_pd(d * d);
-      acc[r][0] = _mm256_fmadd_pd(s, _mm256_loadu_pd(x + j * 4), acc[r][0]);
-      _mm256_storeu_pd(z + j * 4, _mm256_fmadd_pd(s, xi[r], _mm256_loadu_pd(z + j * 4)));
+    for (int v = 0; v < V; ++v) {
+      xi[r][v] = _mm256_loadu_pd(x + (i0 + r) * B + 4 * v);
+      acc[r][0][v] = acc[r][1][v] = _mm256_setzero_pd();
     }
   }
+  // The corner: column i0 + c is in the triangle of rows r < c.
+  for (int c = 1; c < 4; ++c) four_rows_column<V>(rows, x, z, i0 + c, 0, c, 0, xi, acc);
   Eigen::Index j = i0 + 4;
   for (; j + 2 <= n; j += 2) {
-    for (int u = 0; u < 2; ++u) {
-      const __m256d xj = _mm256_loadu_pd(x + (j + u) * 4);
-      __m256d zj = _mm256_loadu_pd(z + (j + u) * 4);
-      for (int r = 0; r < 4; ++r) {
-        const double d = rows[r][j + u];
-        const __m256d s = _mm256_set1_pd(d * d);
-        acc[r][u] = _mm256_fmadd_pd(s, xj, acc[r][u]);
-        zj = _mm256_fmadd_pd(s, xi[r], zj);
-      }
-      _mm256_storeu_pd(z + (j + u) * 4, zj);
-    }
+    four_rows_column<V>(rows, x, z, j, 0, 4, 0, xi, acc);
+    four_rows_column<V>(rows, x, z, j + 1, 0, 4, 1, xi, acc);
   }
-  for (; j < n; ++j) {
-    const __m256d xj = _mm256_loadu_pd(x + j * 4);
-    __m256d zj = _mm256_loadu_pd(z + j * 4);
-    for (int r = 0; r < 4; ++r) {
-      const double d = rows[r][j];
-      const __m256d s = _mm256_set1_pd(d * d);
-      acc[r][0] = _mm256_fmadd_pd(s, xj, acc[r][0]);
-      zj = _mm256_fmadd_pd(s, xi[r], zj);
-    }
-    _mm256_storeu_pd(z + j * 4, zj);
+  for (; j < n; ++j) four_rows_column<V>(rows, x, z, j, 0, 4, 0, xi, acc);
+  for (int r = 0; r < 4; ++r) {
+    for (int v = 0; v < V; ++v) _mm256_storeu_pd(y + (i0 + r) * B + 4 * v, _mm256_add_pd(acc[r][0][v], acc[r][1][v]));
   }
-  for (int r = 0; r < 4; ++r) _mm256_storeu_pd(y + (i0 + r) * 4, _mm256_add_pd(acc[r][0], acc[r][1]));
 }
 
 using Kernel = void (*)(const float*, const double*, double*, double*, Eigen::Index, Eigen::Index);
@@ -179,7 +182,8 @@ void BlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y
   const Eigen::Index n = rows(), b = x_in.cols();
   if (x_in.rows() != n) throw std::invalid_argument("block product: block has " + std::to_string(x_in.rows()) + " rows");
   const Kernel kernel = kernel_for(b);
-  const bool four_rows = b == 4 && vector_unit() != VectorUnit::sse2;
+  const bool avx2 = vector_unit() != VectorUnit::sse2;
+  const auto four_rows = !avx2 ? nullptr : b == 4 ? four_rows_avx2<1> : b == 8 ? four_rows_avx2<2> : nullptr;
   RowBlock x = x_in;
   centre_columns(x);
   y.resize(n, b);
@@ -199,7 +203,7 @@ void BlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y
     const Eigen::Index end = first[static_cast<size_t>(p) + 1];
     Eigen::Index i = first[static_cast<size_t>(p)];
     if (four_rows) {
-      for (; i + 4 <= end; i += 4) four_rows_avx2(distances_.row(i).data(), distances_.outerStride(), x.data(), y.data(), z, i, n);
+      for (; i + 4 <= end; i += 4) four_rows(distances_.row(i).data(), distances_.outerStride(), x.data(), y.data(), z, i, n);
     }
     for (; i < end; ++i) kernel(distances_.row(i).data(), x.data(), y.row(i).data(), z, i, n);
   });
