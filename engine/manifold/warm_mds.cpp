@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "engine/manifold/internal/block_product.hpp"
+#include "engine/manifold/streamed_mds.hpp"
 
 namespace mv {
 
@@ -28,22 +30,24 @@ double pseudo_random(Eigen::Index i, Eigen::Index column) {
   return static_cast<double>(z >> 11) * 0x1.0p-53 - 0.5;
 }
 
+/// Row i of S (valid until the next call).
+using RowOf = std::function<const float*(Eigen::Index)>;
+
 /// The previous embedding extended to the new points by the out-of-sample formula of
 /// Isomap (Bengio et al. 2004; out_of_sample.hpp): y_x = −½ Λ⁻¹ Yᵀ (δ²_x − μ), with Λ = YᵀY
 /// (the previous eigenvalues). Yᵀμ is a constant per column; it is taken from old points,
 /// for which the formula must give back their own coordinates (the mean over kReferenceRows
 /// evenly spaced ones, through the new distances: an estimate, the iteration corrects it).
-Eigen::MatrixXd extended_embedding(const Eigen::Ref<const GeodesicMatrix>& distances,
-                                   const Eigen::Ref<const Eigen::MatrixXd>& previous) {
+Eigen::MatrixXd extended_embedding(Eigen::Index n, const RowOf& row_of, const Eigen::Ref<const Eigen::MatrixXd>& previous) {
   constexpr Eigen::Index kReferenceRows = 16;
-  const Eigen::Index n = distances.rows(), n_old = std::min(n, previous.rows()), dims = previous.cols();
+  const Eigen::Index n_old = std::min(n, previous.rows()), dims = previous.cols();
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n, dims);
   y.topRows(n_old) = previous.topRows(n_old);
   if (n_old == n || n_old == 0) return y;
   // Σ_j S_ij² Y_j· for a row i of S (its old columns).
   auto squared_projection = [&](Eigen::Index i) {
     Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(dims);
-    const float* row = distances.row(i).data();
+    const float* row = row_of(i);
     for (Eigen::Index j = 0; j < n_old; ++j) sum += (static_cast<double>(row[j]) * row[j]) * previous.row(j);
     return sum;
   };
@@ -62,10 +66,8 @@ Eigen::MatrixXd extended_embedding(const Eigen::Ref<const GeodesicMatrix>& dista
 }
 
 /// The start block: the extended previous columns (unit length), then the extra columns.
-RowBlock start_block(const Eigen::Ref<const GeodesicMatrix>& distances, const Eigen::Ref<const Eigen::MatrixXd>& previous,
-                     Eigen::Index b) {
-  const Eigen::Index n = distances.rows();
-  const Eigen::MatrixXd extended = extended_embedding(distances, previous);
+RowBlock start_block(Eigen::Index n, const RowOf& row_of, const Eigen::Ref<const Eigen::MatrixXd>& previous, Eigen::Index b) {
+  const Eigen::MatrixXd extended = extended_embedding(n, row_of, previous);
   RowBlock x = RowBlock::Zero(n, b);
   for (Eigen::Index c = 0; c < b; ++c) {
     if (c < extended.cols() && extended.col(c).norm() > 0) {
@@ -85,10 +87,10 @@ RowBlock orthonormal_centred(const Eigen::MatrixXd& x) {
   return q;
 }
 
-}  // namespace
-
-WarmMdsResult warm_classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances, const MdsOptions& options,
-                                 const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding, const WarmMdsOptions& warm) {
+/// The iteration for any block operator; `cold` is the fallback solve.
+template <class Op, class Cold>
+WarmMdsResult iterate(const Op& op, const RowOf& row_of, const MdsOptions& options,
+                      const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding, const WarmMdsOptions& warm, const Cold& cold) {
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("MdsOptions: " + why);
   const Eigen::Index d = options.dims;
   const Eigen::Index b = d + warm.extra_columns;
@@ -96,15 +98,14 @@ WarmMdsResult warm_classical_mds(const Eigen::Ref<const GeodesicMatrix>& distanc
     throw std::invalid_argument("WarmMdsOptions: extra_columns = " + std::to_string(warm.extra_columns) + ", max_passes = " +
                                 std::to_string(warm.max_passes) + "; violated: 0 <= extra_columns, dims + extra_columns <= 8, max_passes >= 1");
   }
-  const Eigen::Index n = distances.rows();
+  const Eigen::Index n = op.rows();
   WarmMdsResult result;
   if (n < b + 2) {  // too small for a block: the cold solve handles (or rejects) it
-    result.mds = classical_mds(distances, options);
+    result.mds = cold();
     result.fell_back = true;
     return result;
   }
-  const internal::BlockDoubleCentredSquaredDistances op(distances);
-  Eigen::MatrixXd x = start_block(distances, previous_embedding, b);
+  Eigen::MatrixXd x = start_block(n, row_of, previous_embedding, b);
   RowBlock q, w;
   Eigen::VectorXd values;
   Eigen::MatrixXd vectors;
@@ -131,7 +132,7 @@ WarmMdsResult warm_classical_mds(const Eigen::Ref<const GeodesicMatrix>& distanc
     x = bv;  // the next power step, B·(Ritz vectors)
   }
   if (!converged) {
-    result.mds = classical_mds(distances, options);
+    result.mds = cold();
     result.fell_back = true;
     result.mds.summary.message = "warm subspace iteration did not converge in " + std::to_string(result.passes) +
                                  " passes; solved cold" + (result.mds.summary.message.empty() ? "" : ": " + result.mds.summary.message);
@@ -149,6 +150,28 @@ WarmMdsResult warm_classical_mds(const Eigen::Ref<const GeodesicMatrix>& distanc
   mds.embedding.resize(n, d);
   for (Eigen::Index m = 0; m < d; ++m) mds.embedding.col(m) = v.col(m) * std::sqrt(std::max(0.0, mds.eigenvalues[m]));
   return result;
+}
+
+}  // namespace
+
+WarmMdsResult warm_classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances, const MdsOptions& options,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding, const WarmMdsOptions& warm) {
+  const internal::BlockDoubleCentredSquaredDistances op(distances);
+  const RowOf row_of = [&](Eigen::Index i) { return distances.row(i).data(); };
+  return iterate(op, row_of, options, previous_embedding, warm, [&] { return classical_mds(distances, options); });
+}
+
+WarmMdsResult warm_streamed_classical_mds(const GeodesicStore& store, const MdsOptions& options,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding,
+                                          const WarmMdsOptions& warm) {
+  constexpr double kReadBytes = 64.0 * 1024 * 1024;  // as streamed_classical_mds
+  const internal::StreamedBlockDoubleCentredSquaredDistances op(store, rows_for_bytes(store.points(), kReadBytes));
+  GeodesicMatrix row(1, store.points());
+  const RowOf row_of = [&](Eigen::Index i) {
+    store.read_block(i, 0, row);
+    return row.data();
+  };
+  return iterate(op, row_of, options, previous_embedding, warm, [&] { return streamed_classical_mds(store, options); });
 }
 
 }  // namespace mv

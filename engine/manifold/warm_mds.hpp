@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "engine/manifold/geodesic_store.hpp"
 #include "engine/manifold/matrix_types.hpp"
 #include "engine/manifold/mds.hpp"
 
@@ -36,5 +37,11 @@ struct WarmMdsResult {
 WarmMdsResult warm_classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances, const MdsOptions& options,
                                  const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding,
                                  const WarmMdsOptions& warm = {});
+
+/// The same for S in a store (streamed_mds.hpp's setting): whole rows read about 64 MiB at
+/// a time per pass; the fallback is streamed_classical_mds.
+WarmMdsResult warm_streamed_classical_mds(const GeodesicStore& store, const MdsOptions& options,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding,
+                                          const WarmMdsOptions& warm = {});
 
 }  // namespace mv

@@ -138,6 +138,41 @@ template <int V>
   }
 }
 
+/// y_i = Σ_j S_ij²·x_j over a whole row, B columns, four interleaved sums per column.
+template <int B>
+void full_row(const float* row, const double* x, double* y_i, Eigen::Index n) {
+  double acc[4][B] = {};
+  Eigen::Index j = 0;
+  for (; j + 4 <= n; j += 4) {
+    for (int l = 0; l < 4; ++l) {
+      const double d = row[j + l];
+      const double s = d * d;
+      for (int c = 0; c < B; ++c) acc[l][c] += s * x[(j + l) * B + c];
+    }
+  }
+  for (int c = 0; c < B; ++c) y_i[c] = (acc[0][c] + acc[1][c]) + (acc[2][c] + acc[3][c]);
+  for (; j < n; ++j) {
+    const double d = row[j];
+    for (int c = 0; c < B; ++c) y_i[c] += d * d * x[j * B + c];
+  }
+}
+
+using FullRowKernel = void (*)(const float*, const double*, double*, Eigen::Index);
+
+FullRowKernel full_row_for(Eigen::Index b) {
+  switch (b) {
+    case 1: return full_row<1>;
+    case 2: return full_row<2>;
+    case 3: return full_row<3>;
+    case 4: return full_row<4>;
+    case 5: return full_row<5>;
+    case 6: return full_row<6>;
+    case 7: return full_row<7>;
+    case 8: return full_row<8>;
+    default: throw std::invalid_argument("block product: " + std::to_string(b) + " columns, expected 1 to 8");
+  }
+}
+
 using Kernel = void (*)(const float*, const double*, double*, double*, Eigen::Index, Eigen::Index);
 
 Kernel kernel_for(Eigen::Index b) {
@@ -218,6 +253,29 @@ void BlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y
       }
     }
   });
+  centre_columns(y);
+  y *= -0.5;
+}
+
+StreamedBlockDoubleCentredSquaredDistances::StreamedBlockDoubleCentredSquaredDistances(const GeodesicStore& store,
+                                                                                       Eigen::Index rows_per_read)
+    : store_(store), rows_per_read_(std::max<Eigen::Index>(1, rows_per_read)) {}
+
+void StreamedBlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y) const {
+  const Eigen::Index n = rows(), b = x_in.cols();
+  if (x_in.rows() != n) throw std::invalid_argument("block product: block has " + std::to_string(x_in.rows()) + " rows");
+  const FullRowKernel kernel = full_row_for(b);
+  RowBlock x = x_in;
+  centre_columns(x);
+  y.resize(n, b);
+  for (Eigen::Index begin = 0; begin < n; begin += rows_per_read_) {
+    const Eigen::Index count = std::min(rows_per_read_, n - begin);
+    buffer_.resize(count, n);
+    store_.read_block(begin, 0, buffer_);
+    mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, count, 8), [&](const tbb::blocked_range<Eigen::Index>& r) {
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i) kernel(buffer_.row(i).data(), x.data(), y.row(begin + i).data(), n);
+    });
+  }
   centre_columns(y);
   y *= -0.5;
 }

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "engine/manifold/geodesic_store.hpp"
 #include "engine/manifold/matrix_types.hpp"
 
 namespace mv::internal {
@@ -31,6 +32,22 @@ class BlockDoubleCentredSquaredDistances {
 
   Eigen::Ref<const GeodesicMatrix> distances_;
   mutable std::vector<double> scattered_;
+};
+
+/// The same product for S in a GeodesicStore, read `rows_per_read` rows at a time: whole
+/// rows (a block of rows is all a store gives), each row's sums in a fixed order, so the
+/// result is identical for any thread count (not bit-equal to the in-memory triangle's).
+class StreamedBlockDoubleCentredSquaredDistances {
+ public:
+  StreamedBlockDoubleCentredSquaredDistances(const GeodesicStore& store, Eigen::Index rows_per_read);
+
+  Eigen::Index rows() const { return store_.points(); }
+  void apply(const RowBlock& x, RowBlock& y) const;
+
+ private:
+  const GeodesicStore& store_;
+  Eigen::Index rows_per_read_;
+  mutable GeodesicMatrix buffer_;
 };
 
 }  // namespace mv::internal

@@ -127,6 +127,21 @@ TEST(WarmMds, AgreesWithTheColdSolveOnAnIndefiniteMatrix) {
   EXPECT_LT((warm.mds.eigenvalues - cold.eigenvalues).norm() / cold.eigenvalues.norm(), 1e-10);
 }
 
+TEST(WarmMds, StreamedFromAStoreEqualsInMemory) {
+  const Eigen::MatrixXd points = random_points(900, 3, 13);
+  const GeodesicMatrix d = euclidean(points);
+  MdsOptions options;
+  options.dims = 2;
+  const MdsResult old_mds = classical_mds(euclidean(points.topRows(870)), options);
+  MemoryGeodesicStore store(d.rows());
+  store.write_rows(0, d);
+  const WarmMdsResult in_memory = warm_classical_mds(d, options, old_mds.embedding);
+  const WarmMdsResult streamed = warm_streamed_classical_mds(store, options, old_mds.embedding);
+  ASSERT_FALSE(streamed.fell_back) << streamed.mds.summary.message;
+  EXPECT_LT(relative_difference(streamed.mds.embedding, in_memory.mds.embedding), 1e-9);
+  EXPECT_LT(relative_difference(streamed.mds.embedding, classical_mds(d, options).embedding), 1e-8);
+}
+
 TEST(WarmMds, FallsBackToTheColdSolveWhenPassesRunOut) {
   const GeodesicMatrix d = euclidean(random_points(200, 3, 4));
   MdsOptions options;
