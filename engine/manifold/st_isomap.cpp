@@ -13,6 +13,7 @@
 #include "engine/manifold/sequences.hpp"
 #include "engine/manifold/blockwise_geodesics.hpp"
 #include "engine/manifold/streamed_mds.hpp"
+#include "engine/manifold/warm_mds.hpp"
 #include <memory>
 
 namespace mv {
@@ -256,10 +257,14 @@ StIsomapResult finish_landmark(const NeighborhoodGraph& graph, const StIsomapOpt
 }  // namespace
 
 void internal::finish_from_store(const GeodesicStore& store, const StIsomapOptions& options, StIsomapResult& result,
-                                 const Eigen::VectorXd& start) {
+                                 const Eigen::MatrixXd* previous_embedding) {
   StIsomapSummary& summary = result.summary;
   Stopwatch phase;
-  const MdsResult mds = streamed_classical_mds(store, options.mds_options(), start);
+  const auto* memory = dynamic_cast<const MemoryGeodesicStore*>(&store);
+  const MdsResult mds = previous_embedding == nullptr ? streamed_classical_mds(store, options.mds_options())
+                        : memory != nullptr  // the in-memory kernel is the faster one
+                            ? warm_classical_mds(memory->matrix(), options.mds_options(), *previous_embedding).mds
+                            : warm_streamed_classical_mds(store, options.mds_options(), *previous_embedding).mds;
   summary.times.eigensolve_s = phase.lap();
   finish_eigensolve(mds, result);
   if (summary.status == StIsomapStatus::eigensolver_failed) return;

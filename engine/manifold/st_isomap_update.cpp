@@ -7,7 +7,6 @@
 #include "engine/manifold/blockwise_geodesics.hpp"
 #include "engine/manifold/incremental.hpp"
 #include "engine/manifold/internal/finish_from_store.hpp"
-#include "engine/manifold/streamed_mds.hpp"
 
 namespace mv {
 
@@ -91,7 +90,7 @@ StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Ind
       incremental_geodesic_distances(old_graph, *prior.distances, graph, geodesics, geodesic_options);
   result.summary.times.geodesics_s = seconds_since(phase);
   if (paths.status != GeodesicStatus::ok) return disconnected(std::move(result), paths.message);
-  internal::finish_from_store(geodesics, options, result, warm_start_vector(prior.embedding, n));
+  internal::finish_from_store(geodesics, options, result, &prior.embedding);
   result.summary.times.total_s = seconds_since(t0);
   return result;
 }

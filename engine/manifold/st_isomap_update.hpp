@@ -2,7 +2,7 @@
 // ST-Isomap that keeps its geodesics for a later run, and the later run itself: when
 // sequences are appended to the input (new sessions at the end of an archive), the
 // geodesics are updated from the earlier ones (incremental.hpp) instead of recomputed,
-// and the eigensolve starts from the earlier embedding. Both leave the geodesics of
+// and the eigensolve starts from the earlier embedding (warm_mds.hpp). Both leave the geodesics of
 // their input in the caller's store, so updates can follow one another.
 //
 // The result is st_isomap's (same graph, same eigenproblem) up to the float rounding of
