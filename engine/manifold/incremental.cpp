@@ -25,10 +25,12 @@ struct Edge {
   double weight;
 };
 
-/// Relative slack of the tightness test: stored distances are floats (each within 2^-24
-/// relative), so an edge within 2^-22 of a shortest path counts as on it (twice the worst
-/// rounding of the two ends; a false positive only costs a recompute).
-constexpr double kTight = 0x1.0p-22;
+/// Relative slack of the tightness test: an edge within it of a shortest path counts as on
+/// it (a false positive only costs a recompute; a false "not on it" keeps a distance that is
+/// now too short). Stored distances are floats, 2^-24 relative each, but 2^-22 was measured
+/// too tight: on 20 generated sessions (perf/global_append.sh) it missed lost vertices and
+/// left distances up to 7 % short. 1e-6 gives 9.9e-7 there, at the slack's own bound.
+constexpr double kTight = 1e-6;
 /// Improvements smaller than this (relative) are not propagated: a row restored from floats
 /// is up to 2^-24 above its double value everywhere, and chasing those roundings would
 /// settle most of the row again for nothing.
