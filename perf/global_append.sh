@@ -32,15 +32,16 @@ for ((i = 0; i < sessions; i++)); do
 done
 "$bin" --quiet segment --archive "$archive"
 
-seconds() { /usr/bin/time -f %e -o "$out/time" "$@" >/dev/null; cat "$out/time"; }
+# seconds LOG COMMAND...: wall seconds; the command's log (with the primitive pass's own time) in OUT_DIR/LOG.
+seconds() { local log=$1; shift; /usr/bin/time -f %e -o "$out/time" "$@" >"$out/$log" 2>&1; cat "$out/time"; }
 keep=(--set global.incremental=true)
-first=$(seconds "$bin" --quiet derive --archive "$archive" --global "${keep[@]}")
+first=$(seconds first.log "$bin" derive --archive "$archive" --global "${keep[@]}")
 last=${dirs[$sessions]}
 "$bin" --quiet ingest --archive "$archive" --session "$(basename "$last")" "$last"
 "$bin" --quiet segment --archive "$archive"
 cp "$archive" "$out/full.h5"
-append=$(seconds "$bin" derive --archive "$archive" --global "${keep[@]}")
-full=$(seconds "$bin" --quiet derive --archive "$out/full.h5" --global)
+append=$(seconds append.log "$bin" derive --archive "$archive" --global "${keep[@]}")
+full=$(seconds full.log "$bin" derive --archive "$out/full.h5" --global)
 
 /usr/bin/python3 - "$archive" "$out/full.h5" "$first" "$append" "$full" "$sessions" "$minutes" "$(nproc)" \
   "$(cut -d' ' -f1-3 /proc/loadavg)" > "$out/global_append.json" <<'PY'

@@ -29,7 +29,7 @@ StIsomapResult disconnected(StIsomapResult result, const std::string& message) {
 }  // namespace
 
 StIsomapResult st_isomap_keeping(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
-                                 const StIsomapOptions& options, GeodesicStore& geodesics) {
+                                 const StIsomapOptions& options, GeodesicStore& geodesics, NeighborhoodGraph* graph_out) {
   check_mode(options, "st_isomap_keeping");
   const auto t0 = std::chrono::steady_clock::now();
   StIsomapResult result;
@@ -47,12 +47,14 @@ StIsomapResult st_isomap_keeping(PointMatrix points, const std::vector<Eigen::In
   result.summary.times.geodesics_s = seconds_since(phase);
   if (paths.status != GeodesicStatus::ok) return disconnected(std::move(result), paths.message);
   internal::finish_from_store(geodesics, options, result);
+  if (graph_out != nullptr) *graph_out = graph;
   result.summary.times.total_s = seconds_since(t0);
   return result;
 }
 
 StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
-                                const StIsomapOptions& options, const StIsomapPrior& prior, GeodesicStore& geodesics) {
+                                const StIsomapOptions& options, const StIsomapPrior& prior, GeodesicStore& geodesics,
+                                NeighborhoodGraph* graph_out) {
   check_mode(options, "st_isomap_update");
   const auto t0 = std::chrono::steady_clock::now();
   if (prior.distances == nullptr) throw std::invalid_argument("st_isomap_update: the prior has no geodesics");
@@ -77,8 +79,16 @@ StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Ind
     throw std::invalid_argument("st_isomap_update: a sequence runs across point " + std::to_string(n_old) +
                                 ", the end of the prior's input; appended points must start new sequences");
   }
-  StIsomapResult old_parts;
-  const NeighborhoodGraph old_graph = st_isomap_graph(points.topRows(n_old), old_starts, options, old_parts);
+  if (prior.graph != nullptr && prior.graph->vertex_count() != n_old) {
+    throw std::invalid_argument("st_isomap_update: the prior's graph has " + std::to_string(prior.graph->vertex_count()) +
+                                " vertices, its geodesics " + std::to_string(n_old) + " points");
+  }
+  NeighborhoodGraph rebuilt;
+  if (prior.graph == nullptr) {
+    StIsomapResult old_parts;
+    rebuilt = st_isomap_graph(points.topRows(n_old), old_starts, options, old_parts);
+  }
+  const NeighborhoodGraph& old_graph = prior.graph != nullptr ? *prior.graph : rebuilt;
   StIsomapResult result;
   const NeighborhoodGraph graph = st_isomap_graph(std::move(points), sequence_starts, options, result);
   result.summary.geodesic_method = GeodesicMethod::blockwise;
@@ -91,6 +101,7 @@ StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Ind
   result.summary.times.geodesics_s = seconds_since(phase);
   if (paths.status != GeodesicStatus::ok) return disconnected(std::move(result), paths.message);
   internal::finish_from_store(geodesics, options, result, &prior.embedding);
+  if (graph_out != nullptr) *graph_out = graph;
   result.summary.times.total_s = seconds_since(t0);
   return result;
 }

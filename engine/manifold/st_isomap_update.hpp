@@ -23,18 +23,24 @@ struct StIsomapPrior {
   const GeodesicStore* distances = nullptr;
   /// Its embedding (N_old × dims).
   Eigen::MatrixXd embedding;
+  /// Its neighbourhood graph (`graph_out` of that run); nullptr = rebuilt from the first
+  /// N_old rows, which costs a second kNN search over the whole input.
+  const NeighborhoodGraph* graph = nullptr;
 };
 
 /// st_isomap (modes spatial and st) with the geodesics computed into `geodesics` (N × N)
-/// and left there; the eigensolve streams over that store.
+/// and left there; the eigensolve streams over that store. `graph_out`: receives the
+/// neighbourhood graph, for a later update's prior (optional).
 StIsomapResult st_isomap_keeping(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
-                                 const StIsomapOptions& options, GeodesicStore& geodesics);
+                                 const StIsomapOptions& options, GeodesicStore& geodesics,
+                                 NeighborhoodGraph* graph_out = nullptr);
 
 /// As st_isomap_keeping, for an input whose first N_old rows (and the sequence starts
 /// before N_old) are the prior run's input. The summary's `prior_points` says how many
 /// points were carried over. Throws std::invalid_argument when the prior does not fit
-/// (sizes, dimensions, a sequence that straddles N_old).
+/// (sizes, dimensions, a sequence that straddles N_old, a graph of another size).
 StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
-                                const StIsomapOptions& options, const StIsomapPrior& prior, GeodesicStore& geodesics);
+                                const StIsomapOptions& options, const StIsomapPrior& prior, GeodesicStore& geodesics,
+                                NeighborhoodGraph* graph_out = nullptr);
 
 }  // namespace mv

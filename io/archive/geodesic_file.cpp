@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
+#include <optional>
+#include <vector>
 #include <utility>
 #include <memory>
 
@@ -134,6 +137,73 @@ std::string Hdf5GeodesicStore::provenance() const {
   H5Aclose(attribute);
   text.resize(std::strlen(text.c_str()));  // fixed-length strings may be NUL-padded
   return text;
+}
+
+namespace {
+
+template <class T>
+bool write_vector(hid_t file, const char* path, hid_t type, const std::vector<T>& values) {
+  const hsize_t size[1] = {static_cast<hsize_t>(values.size())};
+  const hid_t space = H5Screate_simple(1, size, nullptr);
+  const hid_t dataset = H5Dcreate2(file, path, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const bool ok = dataset >= 0 && (values.empty() || H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
+  if (dataset >= 0) H5Dclose(dataset);
+  H5Sclose(space);
+  return ok;
+}
+
+// At most `limit` values: a damaged or foreign file must not make us allocate its claim.
+template <class T>
+std::optional<std::vector<T>> read_vector(hid_t file, const char* path, hid_t type, std::size_t limit) {
+  if (H5Lexists(file, path, H5P_DEFAULT) <= 0) return std::nullopt;
+  const hid_t dataset = H5Dopen2(file, path, H5P_DEFAULT);
+  if (dataset < 0) return std::nullopt;
+  const hid_t space = H5Dget_space(dataset);
+  hsize_t size[1] = {0};
+  std::optional<std::vector<T>> out;
+  if (H5Sget_simple_extent_ndims(space) == 1 && H5Sget_simple_extent_dims(space, size, nullptr) == 1 && size[0] <= limit) {
+    std::vector<T> values(static_cast<std::size_t>(size[0]));
+    if (values.empty() || H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0) out = std::move(values);
+  }
+  H5Sclose(space);
+  H5Dclose(dataset);
+  return out;
+}
+
+}  // namespace
+
+void Hdf5GeodesicStore::write_graph(const NeighborhoodGraph& graph) {
+  if (file_ < 0) fail(path_, "the store is closed");
+  if (graph.vertex_count() != points_) fail(path_, "a graph of " + std::to_string(graph.vertex_count()) + " vertices");
+  const hid_t group = H5Gcreate2(file_, "/graph", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (group < 0) fail(path_, "cannot create /graph");
+  H5Gclose(group);
+  static_assert(sizeof(Eigen::Index) == sizeof(std::int64_t));
+  if (!write_vector(file_, "/graph/row_offsets", H5T_NATIVE_INT64, graph.row_offsets) ||
+      !write_vector(file_, "/graph/columns", H5T_NATIVE_INT64, graph.columns) ||
+      !write_vector(file_, "/graph/weights", H5T_NATIVE_DOUBLE, graph.weights)) {
+    fail(path_, "cannot write the graph (disk full?)");
+  }
+}
+
+std::optional<NeighborhoodGraph> Hdf5GeodesicStore::read_graph() const {
+  if (file_ < 0) return std::nullopt;
+  // A neighbourhood graph has a few dozen edges per vertex at most; more is not ours.
+  const std::size_t edges_limit = static_cast<std::size_t>(points_) * 1024;
+  auto offsets = read_vector<Eigen::Index>(file_, "/graph/row_offsets", H5T_NATIVE_INT64, static_cast<std::size_t>(points_) + 1);
+  auto columns = read_vector<Eigen::Index>(file_, "/graph/columns", H5T_NATIVE_INT64, edges_limit);
+  auto weights = read_vector<double>(file_, "/graph/weights", H5T_NATIVE_DOUBLE, edges_limit);
+  if (!offsets || !columns || !weights || offsets->size() != static_cast<std::size_t>(points_) + 1 ||
+      columns->size() != weights->size() || offsets->front() != 0 ||
+      offsets->back() != static_cast<Eigen::Index>(columns->size()) || !std::is_sorted(offsets->begin(), offsets->end()) ||
+      std::any_of(columns->begin(), columns->end(), [&](Eigen::Index c) { return c < 0 || c >= points_; })) {
+    return std::nullopt;
+  }
+  NeighborhoodGraph graph;
+  graph.row_offsets = std::move(*offsets);
+  graph.columns = std::move(*columns);
+  graph.weights = std::move(*weights);
+  return graph;
 }
 
 }  // namespace mv::io

@@ -10,9 +10,11 @@
 // h5py (axes "source,target", units of the input).
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "engine/manifold/geodesic_store.hpp"
+#include "engine/manifold/neighborhood_graph.hpp"
 
 namespace mv::io {
 
@@ -37,6 +39,11 @@ class Hdf5GeodesicStore final : public GeodesicStore {
   void keep_with(const std::string& provenance);
   /// The "provenance" attribute ("" when there is none).
   std::string provenance() const;
+  /// Stores the graph the geodesics are of (/graph/row_offsets, columns, weights), so a
+  /// later update need not rebuild it; before keep_with. Throws ArchiveError on failure.
+  void write_graph(const NeighborhoodGraph& graph);
+  /// The stored graph; nullopt when there is none or it is not a graph of points() vertices.
+  std::optional<NeighborhoodGraph> read_graph() const;
   /// Bytes written and read so far (for benchmarks).
   double bytes_written() const { return written_; }
   double bytes_read() const { return read_; }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <string_view>
 #include <system_error>
 
@@ -25,6 +26,7 @@ constexpr Eigen::Index kTile = 256;
 struct Prior {
   std::unique_ptr<io::Hdf5GeodesicStore> store;
   Eigen::MatrixXd embedding;
+  std::optional<NeighborhoodGraph> graph;  // rebuilt by the update when absent
 };
 
 std::string temporary_path(const std::string& kept_path) { return kept_path + ".new"; }
@@ -94,6 +96,7 @@ StIsomapResult GlobalPrimitivePass::operator()(PointMatrix points, const std::ve
       return "the earlier sessions' segments are not the first " + std::to_string(old_n) + " of this input";
     }
     prior.embedding = stored.embedding;
+    prior.graph = prior.store->read_graph();
     return "";
   }();
 
@@ -112,11 +115,13 @@ StIsomapResult GlobalPrimitivePass::operator()(PointMatrix points, const std::ve
   StIsomapResult result;
   if (why_not.empty()) {
     const Eigen::Index old_n = prior.store->points();
-    result = st_isomap_update(std::move(points), starts, options, {prior.store.get(), prior.embedding}, *geodesics_);
+    result = st_isomap_update(std::move(points), starts, options,
+                              {prior.store.get(), prior.embedding, prior.graph ? &*prior.graph : nullptr}, *geodesics_, &graph_);
     prior_points_ = old_n;
-    update_ = "incremental: " + std::to_string(old_n) + " of " + std::to_string(n) + " segments from the kept geodesics";
+    update_ = "incremental: " + std::to_string(old_n) + " of " + std::to_string(n) + " segments from the kept geodesics" +
+              (prior.graph ? "" : " (their graph rebuilt)");
   } else {
-    result = st_isomap_keeping(std::move(points), starts, options, *geodesics_);
+    result = st_isomap_keeping(std::move(points), starts, options, *geodesics_, &graph_);
     update_ = "full: " + why_not;
   }
   spdlog::info("global primitive pass {} ({:.2f} s)", update_, result.summary.times.total_s);
@@ -133,6 +138,7 @@ void GlobalPrimitivePass::keep(const std::string& vocabulary_input_hash) {
   provenance["vocabulary_input_hash"] = vocabulary_input_hash;
   const std::string temporary = temporary_path(kept_path_);
   if (auto* file = dynamic_cast<io::Hdf5GeodesicStore*>(geodesics_.get())) {
+    file->write_graph(graph_);
     file->keep_with(provenance.dump());
   } else {
     const auto& memory = dynamic_cast<const MemoryGeodesicStore&>(*geodesics_);
@@ -143,6 +149,7 @@ void GlobalPrimitivePass::keep(const std::string& vocabulary_input_hash) {
       rows = memory.matrix().middleRows(first, std::min(kTile, n - first));
       copy.write_rows(first, rows);
     }
+    copy.write_graph(graph_);
     copy.keep_with(provenance.dump());
   }
   geodesics_.reset();

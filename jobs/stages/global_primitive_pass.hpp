@@ -4,7 +4,8 @@
 // appended updates them (engine/manifold/st_isomap_update.hpp: only the paths the new
 // segments change, the eigensolve from the stored embedding) instead of recomputing all
 // pairs. The kept file is <dir>/<archive>.global-geodesics.h5 (io/archive/geodesic_file.hpp)
-// with a provenance attribute; it is used only when it is provably the prior of this input:
+// with the pass's neighbourhood graph (so the update does not search the old neighbours
+// again) and a provenance attribute; it is used only when it is provably the prior of this input:
 // the same parameters, made by the vocabulary now stored, and the earlier segments (their
 // vectors and sequence breaks, by SHA-256) the first rows of the input now. Otherwise, and
 // the reason is logged and recorded, the pass runs in full and keeps its own geodesics.
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "engine/manifold/geodesic_store.hpp"
+#include "engine/manifold/neighborhood_graph.hpp"
 #include "engine/manifold/st_isomap.hpp"
 #include "io/archive/archive.hpp"
 
@@ -54,6 +56,7 @@ class GlobalPrimitivePass {
   std::string params_hash_;
   Eigen::Index in_memory_max_;
   std::unique_ptr<GeodesicStore> geodesics_;
+  NeighborhoodGraph graph_;  // of geodesics_, kept with them
   std::string provenance_;  // of geodesics_, without the vocabulary's input hash
   std::string update_ = "not run";
   Eigen::Index prior_points_ = 0;

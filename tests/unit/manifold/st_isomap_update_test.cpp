@@ -52,8 +52,15 @@ TEST(StIsomapUpdate, AppendedSequencesAgreeWithAFullRun) {
   StIsomapOptions o = perf::roll_options();
   o.residual_variance = true;
   MemoryGeodesicStore old_store(old.points.rows());
-  const StIsomapResult before = st_isomap_keeping(old.points, old.starts, o, old_store);
+  NeighborhoodGraph old_graph;
+  const StIsomapResult before = st_isomap_keeping(old.points, old.starts, o, old_store, &old_graph);
   ASSERT_EQ(before.summary.status, StIsomapStatus::ok) << before.summary.message;
+  EXPECT_EQ(old_graph.edge_count(), before.summary.graph_edges);
+
+  // With the kept graph as the prior's, the same result as with a rebuilt one.
+  MemoryGeodesicStore with_graph_store(all.points.rows());
+  const StIsomapResult with_graph =
+      st_isomap_update(all.points, all.starts, o, {&old_store, before.embedding, &old_graph}, with_graph_store);
 
   MemoryGeodesicStore updated_store(all.points.rows()), full_store(all.points.rows());
   const StIsomapResult updated = st_isomap_update(all.points, all.starts, o, {&old_store, before.embedding}, updated_store);
@@ -61,6 +68,8 @@ TEST(StIsomapUpdate, AppendedSequencesAgreeWithAFullRun) {
   ASSERT_EQ(updated.summary.status, StIsomapStatus::ok) << updated.summary.message;
   ASSERT_EQ(full.summary.status, StIsomapStatus::ok);
   EXPECT_EQ(updated.summary.prior_points, old.points.rows());
+  EXPECT_EQ((with_graph_store.matrix().array() != updated_store.matrix().array()).count(), 0);
+  EXPECT_EQ(with_graph.embedding, updated.embedding);
   EXPECT_EQ(updated.summary.graph_edges, full.summary.graph_edges);
   // Distances to within the incremental update's tightness slack (incremental.cpp, 1e-6
   // relative, plus float rounding); the embedding, what the user sees, within 1e-6.
