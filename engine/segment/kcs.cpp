@@ -31,6 +31,8 @@ std::string KcsOptions::Validate() const {
   else if (!(window_s >= 0)) why << "window_s = " << window_s << "; violated: window_s >= 0";
   else if (!(merge_gap_s >= 0)) why << "merge_gap_s = " << merge_gap_s << "; violated: merge_gap_s >= 0";
   else if (!(min_segment_s >= 0)) why << "min_segment_s = " << min_segment_s << "; violated: min_segment_s >= 0";
+  else if (!(tie_tolerance >= 0 && tie_tolerance < 1))
+    why << "tie_tolerance = " << tie_tolerance << "; violated: 0 <= tie_tolerance < 1";
   return why.str();
 }
 
@@ -119,7 +121,7 @@ std::vector<Eigen::MatrixX3d> substructure_centroids(const Motion& motion, const
   return centroids;
 }
 
-std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double threshold, int window) {
+std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double threshold, int window, double tolerance) {
   const int n = static_cast<int>(centroid.rows());
   std::vector<int> boundaries;
   std::vector<double> distance(n, 0.0);
@@ -138,6 +140,11 @@ std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double thresho
       const int lo = std::max(b + 1, t - window);
       const int hi = std::min(n - 1, t + window);
       distance_up_to(hi);
+      if (tolerance > 0) {
+        // Near-ties: no skipping ahead, as a later frame may be within tolerance too.
+        if (distance[t] + tolerance >= *std::max_element(distance.begin() + lo, distance.begin() + hi + 1)) next = t;
+        continue;
+      }
       const double before_max = *std::max_element(distance.begin() + lo, distance.begin() + t + 1);
       const auto after = std::max_element(distance.begin() + t + 1, distance.begin() + hi + 1);
       if (after == distance.begin() + hi + 1 || distance[t] >= *after) {

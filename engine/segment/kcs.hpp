@@ -42,6 +42,12 @@ struct KcsOptions {
   double merge_gap_s = 0.25;
   /// No segment is shorter than this, seconds (boundaries that would make one are dropped).
   double min_segment_s = 0.25;
+  /// Distances within this fraction of the threshold of the window's maximum count as the
+  /// maximum, and the earliest of them is the boundary; 0 = the strict maximum (method-notes).
+  /// The far end of a stroke is often a plateau whose strict maximum is placed by capture
+  /// jitter (on 86_01, wiggles of ~0.5 % of the threshold), which another frame rate samples
+  /// differently (issue #12); the earliest near-maximum is a continuous-time definition.
+  double tie_tolerance = 0.0;
 
   /// Empty when valid, else "field = value; violated: condition".
   std::string Validate() const;
@@ -56,8 +62,11 @@ std::vector<Eigen::MatrixX3d> substructure_centroids(const Motion& motion, const
                                                      int first_frame);
 
 /// Greedy KCS boundaries of one centroid trajectory (rows = frames, local indices).
-/// Returns the boundaries strictly inside (0, T), increasing.
-std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double threshold, int window);
+/// Returns the boundaries strictly inside (0, T), increasing. With `tolerance` > 0 (skeleton
+/// units) a frame is a boundary when its distance is above the threshold and within
+/// `tolerance` of its window's maximum.
+std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double threshold, int window,
+                                double tolerance = 0.0);
 
 /// A merged boundary and the substructures that contributed to it (bit i = substructure i).
 struct MergedBoundary {

@@ -127,7 +127,8 @@ std::vector<Segment> kcs_segments(const Motion& motion, const ResolvedProfile& p
   const std::vector<Eigen::MatrixX3d> centroids = substructure_centroids(motion, profile, first);
   std::vector<std::vector<int>> boundaries(centroids.size());
   mv::parallel_for(std::size_t{0}, centroids.size(),
-                    [&](std::size_t s) { boundaries[s] = kcs_boundaries(centroids[s], threshold_used, window); });
+                    [&](std::size_t s) { boundaries[s] = kcs_boundaries(centroids[s], threshold_used, window,
+                                                                  options.tie_tolerance * threshold_used); });
   const int n = motion.frame_count() - first;
   return segments_from_boundaries(first, motion.frame_count(), merge_boundaries(boundaries, gap, n), min_length);
 }

@@ -99,6 +99,39 @@ TEST(Kcs, CentroidIsInTheRootFrame) {
   EXPECT_NEAR(c[0](0, 1), 50.0, 1e-4);
 }
 
+// A stroke out to a plateau (0.5 s to 1 s) and back, sampled at `fps`: x = 2t up to 0.5 s,
+// then 1 + jitter whose amplitude grows from 0 to 0.001 (20 Hz), then down to 0 at 1.5 s and
+// still until 2 s. The far end of the stroke starts at 0.5 s; the return ends at 1.5 s.
+Eigen::MatrixX3d plateau_stroke(double fps) {
+  const int n = static_cast<int>(std::lround(2.0 * fps)) + 1;
+  Eigen::MatrixX3d c = Eigen::MatrixX3d::Zero(n, 3);
+  for (int f = 0; f < n; ++f) {
+    const double t = f / fps;
+    if (t <= 0.5) c(f, 0) = 2 * t;
+    else if (t <= 1.0) c(f, 0) = 1 + 0.001 * (t - 0.5) / 0.5 * std::sin(2 * std::numbers::pi * 20 * (t - 0.5));
+    else if (t <= 1.5) c(f, 0) = 1 - 2 * (t - 1);
+  }
+  return c;
+}
+
+TEST(Kcs, TieToleranceFindsAPlateauStartAtAnyFrameRate) {
+  // Threshold 0.5, tolerance 1 % of it (0.005, above the 0.002 jitter range), window 0.25 s.
+  // The first frame within 0.005 of its window's maximum (<= 1.0005) needs x >= 0.9955, so
+  // t = 0.5 s; the return reaches 0.995 of its distance 1 at 1.4975 s, so t = 1.5 s.
+  for (const double fps : {120.0, 30.0}) {
+    const int window = static_cast<int>(std::lround(0.25 * fps));
+    const std::vector<int> b = kcs_boundaries(plateau_stroke(fps), 0.5, window, 0.005);
+    ASSERT_EQ(b.size(), 2u) << fps << " Hz";
+    EXPECT_EQ(b[0], static_cast<int>(std::lround(0.5 * fps))) << fps << " Hz";
+    EXPECT_EQ(b[1], static_cast<int>(std::lround(1.5 * fps))) << fps << " Hz";
+  }
+  // The strict maximum (method-notes) follows the jitter: the highest wiggle is in the
+  // plateau's second half, where the amplitude is above 0.0005 and the first half's below.
+  const std::vector<int> strict = kcs_boundaries(plateau_stroke(120.0), 0.5, 30);
+  ASSERT_FALSE(strict.empty());
+  EXPECT_GT(strict[0], 90);
+}
+
 TEST(MergeBoundaries, GroupsWithinGapBecomeTheirRoundedMean) {
   // Substructure 0: 100, 300; substructure 1: 104, 500; substructure 2: 109, 302, 990.
   const std::vector<MergedBoundary> m = merge_boundaries({{100, 300}, {104, 500}, {109, 302, 990}}, 10, 1000);
@@ -128,6 +161,9 @@ TEST(KcsOptions, ValidateNamesTheField) {
   o = {};
   o.window_s = -1;
   EXPECT_NE(o.Validate().find("window_s = -1"), std::string::npos);
+  o = {};
+  o.tie_tolerance = 1;
+  EXPECT_EQ(o.Validate(), "tie_tolerance = 1; violated: 0 <= tie_tolerance < 1");
 }
 
 TEST(BodyHeight, IsTheRestPoseVerticalExtent) {
