@@ -1,6 +1,7 @@
 // Issue #12's diagnosis, not a check: where 86_01 at 120 Hz and decimated to 30 Hz part
 // ways. Prints numbers and asserts nothing, so it is disabled; run it with
 //   build/tests/test_vocab --gtest_filter='FrameRateAnalysis.*' --gtest_also_run_disabled_tests
+// (TIE=0.005 in the environment sets KcsOptions::tie_tolerance).
 // It separates three causes by feeding one rate's segments into the other rate's data
 // (manual segmentation, so the same DOFs and the same resampling code):
 //   boundaries  the 30 Hz boundaries that are not within one 30 Hz frame of a 120 Hz one,
@@ -14,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "engine/eval/clustering_metrics.hpp"
 #include "engine/eval/frame_labels.hpp"
@@ -122,9 +124,15 @@ void report_vectors(const char* what, const StreamSegmentation& a, double scale_
               n ? relative.back() : 0.0);
 }
 
+SegmentOptions options() {
+  SegmentOptions o;
+  if (const char* s = std::getenv("TIE")) o.kcs.tie_tolerance = std::atof(s);
+  return o;
+}
+
 TEST(FrameRateAnalysis, DISABLED_Boundaries) {
   const Take& t = take();
-  const SegmentOptions o;
+  const SegmentOptions o = options();
   const StreamSegmentation a = segment(t.full, o), b = segment(t.decimated, o);
   std::printf("[ boundaries ] 120 Hz %zu segments, 30 Hz %zu segments\n", a.segments.size(), b.segments.size());
   for (const Segment& s : b.segments) {
@@ -167,7 +175,7 @@ TEST(FrameRateAnalysis, DISABLED_Boundaries) {
 
 TEST(FrameRateAnalysis, DISABLED_VectorsAndDerivation) {
   const Take& t = take();
-  const SegmentOptions o;
+  const SegmentOptions o = options();
   const int frames_30 = t.decimated.frame_count();
   const StreamSegmentation a = segment(t.full, o), b = segment(t.decimated, o);
   // 120 Hz boundaries on the 30 Hz data, and 30 Hz boundaries on the 120 Hz data.
