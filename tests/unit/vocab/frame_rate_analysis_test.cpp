@@ -13,9 +13,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "engine/eval/clustering_metrics.hpp"
 #include "engine/eval/frame_labels.hpp"
@@ -198,6 +202,37 @@ TEST(FrameRateAnalysis, DISABLED_VectorsAndDerivation) {
   line("30 Hz, own boundaries", b.segments, vb, 1);
   line("30 Hz data, 120 Hz boundaries (derivation + sampling share)", c.segments, vc, 1);
   line("120 Hz data, 30 Hz boundaries (segmentation share)", d.segments, vd, kStep);
+}
+
+// The 120 Hz reading against the labelled actions (method-notes' table), for the options
+// in the environment: what a change of the segmentation costs at the take's own rate.
+TEST(FrameRateAnalysis, DISABLED_ReadingAt120Hz) {
+  const Take& t = take();
+  const StreamSegmentation a = segment(t.full, options());
+  const Vocabulary v = derive(a, t.full.frame_time_s);
+  std::vector<LabelledRange> actions, clusters;
+  std::vector<std::string> names;
+  // 86_01.labels.csv: a header, then session,start_frame,end_frame,label (half-open frames).
+  std::ifstream in(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream fields(line);
+    std::string session, label;
+    std::int64_t start = 0, end = 0;
+    fields >> session >> start >> end >> label;
+    if (std::find(names.begin(), names.end(), label) == names.end()) names.push_back(label);
+    actions.push_back({start, end, static_cast<int>(std::find(names.begin(), names.end(), label) - names.begin())});
+  }
+  for (std::size_t i = 0; i < a.segments.size(); ++i) clusters.push_back({a.segments[i].start, a.segments[i].end, v.behavior_of[i]});
+  const LabelledPairs p = labelled_pairs(frame_labels(actions, t.full.frame_count()), frame_labels(clusters, t.full.frame_count()));
+  const ClusteringAgreement agreement = compare_clusterings(p.reference, p.clusters);
+  std::printf("[ 120 Hz ] %zu segments | CTN pairs %ld / %ld | %d primitives / %d behaviors | behaviors vs actions "
+              "NMI %.3f ARI %.3f\n",
+              a.segments.size(), static_cast<long>(v.primitive_summary.ctn_pairs),
+              static_cast<long>(v.behavior_summary.ctn_pairs), v.primitive_count, v.behavior_count,
+              agreement.normalized_mutual_information, agreement.adjusted_rand_index);
 }
 
 }  // namespace

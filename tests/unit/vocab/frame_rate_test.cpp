@@ -15,7 +15,8 @@
 // segment vectors differ by a median 0.067 of the nearest-neighbour distance (0.039 at the
 // same instants, so about half is boundary rounding, half sampling).
 // With KcsOptions::tie_tolerance = 0.005 (the earliest near-maximum): 51 segments at both
-// rates, all 51 boundaries matched, but the derivation's fragility remains: 9 / 8 at 120 Hz,
+// rates, all 51 boundaries matched, but the derivation's fragility remains: 9 / 8 at 120 Hz
+// (behaviors vs actions NMI 0.639 / ARI 0.659 instead of 0.744 / 0.774, so it stays off),
 // 12 / 10 at 30 Hz, ARI 0.715 (and 0.710 for the 30 Hz data at the 120 Hz boundaries).
 // Centroid smoothing at 0.022-0.05 s did not help (4 or 3 boundaries still apart, ARI
 // 0.28-0.32). The segmentation half is asserted; the vocabulary half stays disabled.
