@@ -96,7 +96,7 @@ global:
   landmarks: 500  # landmarks of the landmark method, >= 3
   landmark_seed: 1  # seed of the first landmark
   scratch_dir: ""  # directory of the blockwise scratch file and the kept geodesics; empty = beside the archive
-  incremental: false  # keep the primitive pass's geodesics (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method
+  incremental: false  # keep the primitive pass's geodesics and graph (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method. Experimental: on generated capture the update measured slower than a full recompute (README)
 
 # motion synthesis from behaviors (paper 5)
 synth:

@@ -140,7 +140,7 @@ void visit(V& v, GlobalConfig& c) {
   v.field("landmark_seed", c.landmark_seed, "seed of the first landmark");
   v.field("scratch_dir", c.scratch_dir, "directory of the blockwise scratch file and the kept geodesics; empty = beside the archive");
   v.field("incremental", c.incremental,
-          "keep the primitive pass's geodesics (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method");
+          "keep the primitive pass's geodesics and graph (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method. Experimental: on generated capture the update measured slower than a full recompute (README)");
   v.validate(c.Validate());
 }
 
