@@ -11,6 +11,7 @@
 
 #include "engine/manifold/internal/format.hpp"
 #include "engine/manifold/internal/mds_solve.hpp"
+#include "engine/manifold/internal/triangle_parts.hpp"
 
 namespace mv {
 
@@ -68,13 +69,8 @@ void DoubleCentredSquaredDistances::perform_op(const double* x_in, double* y_out
   // and S_ij²·x_i to y_j. The rows are split into kParts fixed ranges of equal triangle
   // area; each range scatters into its own vector, and the vectors are added in range
   // order afterwards — the same sums in the same order for any thread count.
-  const Eigen::Index parts = std::min<Eigen::Index>(kParts, std::max<Eigen::Index>(1, n / 64));
-  std::vector<Eigen::Index> first(static_cast<size_t>(parts) + 1);
-  for (Eigen::Index p = 0; p <= parts; ++p) {
-    const double left = 1.0 - static_cast<double>(p) / static_cast<double>(parts);
-    first[static_cast<size_t>(p)] =
-        p == parts ? n : n - static_cast<Eigen::Index>(std::llround(static_cast<double>(n) * std::sqrt(left)));
-  }
+  const std::vector<Eigen::Index> first = internal::equal_triangle_parts(n, kParts);
+  const Eigen::Index parts = static_cast<Eigen::Index>(first.size()) - 1;
   scattered_.assign(static_cast<size_t>(parts * n), 0.0);
   auto part = [&](Eigen::Index p) {
     double* z = scattered_.data() + p * n;

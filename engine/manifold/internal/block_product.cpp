@@ -2,6 +2,7 @@
 
 #include <immintrin.h>
 
+#include "engine/manifold/internal/triangle_parts.hpp"
 #include "engine/manifold/internal/vector_unit.hpp"
 #include "engine/parallel/parallel_for.hpp"
 
@@ -224,13 +225,8 @@ void BlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y
   y.resize(n, b);
   // Row ranges of equal triangle area (as mds.cpp), each scattering into its own buffer;
   // the buffers are added in range order.
-  const Eigen::Index parts = std::min<Eigen::Index>(kParts, std::max<Eigen::Index>(1, n / 64));
-  std::vector<Eigen::Index> first(static_cast<size_t>(parts) + 1);
-  for (Eigen::Index p = 0; p <= parts; ++p) {
-    const double left = 1.0 - static_cast<double>(p) / static_cast<double>(parts);
-    first[static_cast<size_t>(p)] =
-        p == parts ? n : n - static_cast<Eigen::Index>(std::llround(static_cast<double>(n) * std::sqrt(left)));
-  }
+  const std::vector<Eigen::Index> first = internal::equal_triangle_parts(n, kParts);
+  const Eigen::Index parts = static_cast<Eigen::Index>(first.size()) - 1;
   const size_t stride = static_cast<size_t>(n * b);
   scattered_.assign(static_cast<size_t>(parts) * stride, 0.0);
   mv::parallel_for(Eigen::Index{0}, parts, [&](Eigen::Index p) {
