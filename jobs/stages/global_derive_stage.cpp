@@ -196,8 +196,15 @@ StageSummary run_global_derive_stage(io::ArchiveWriter& archive, const io::Confi
     write_global_extras(archive, g, v);
     archive.write_attribute<std::string>(root, "primitive_update", json["primitive_pass"]["update"].get<std::string>());
     archive.commit();
-    // Only now: kept geodesics that name this vocabulary must not exist without it.
-    if (kept) kept->keep(stamp.input_hash);
+    // Only now: kept geodesics that name this vocabulary must not exist without it. A failure
+    // here loses only the next derive's head start (it will recompute), not this result.
+    if (kept) {
+      try {
+        kept->keep(stamp.input_hash);
+      } catch (const io::ArchiveError& e) {
+        spdlog::warn("global vocabulary derived, but its geodesics were not kept (the next derive recomputes): {}", e.what());
+      }
+    }
     spdlog::info("global vocabulary: {} sessions, {} segments -> {} primitives, {} behaviors (methods {} / {})",
                  g.sessions.size(), v.primitive_of.size(), v.primitive_count, v.behavior_count,
                  to_string(v.primitive_summary.geodesic_method), to_string(v.behavior_summary.geodesic_method));
