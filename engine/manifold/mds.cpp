@@ -155,7 +155,7 @@ Eigen::VectorXd lanczos_start_vector(Eigen::Index n) {
 MdsResult classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances,
                         const MdsOptions& options) {
   DoubleCentredSquaredDistances op(distances);
-  return internal::solve_mds(op, options, Eigen::VectorXd());  // default start vector
+  return internal::solve_mds(op, options);
 }
 
 }  // namespace mv

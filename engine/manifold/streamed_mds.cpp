@@ -68,27 +68,9 @@ void StreamedDoubleCentredSquaredDistances::perform_op(const double* x_in, doubl
   for (Eigen::Index i = 0; i < n; ++i) y_out[i] = -0.5 * (y_out[i] - mean_y);
 }
 
-MdsResult streamed_classical_mds(const GeodesicStore& store, const MdsOptions& options, const Eigen::VectorXd& start) {
+MdsResult streamed_classical_mds(const GeodesicStore& store, const MdsOptions& options) {
   StreamedDoubleCentredSquaredDistances op(store, rows_for_bytes(store.points(), kReadBytes));
-  return internal::solve_mds(op, options, start);
-}
-
-MdsResult classical_mds_from(const Eigen::Ref<const GeodesicMatrix>& distances, const MdsOptions& options,
-                             const Eigen::VectorXd& start) {
-  DoubleCentredSquaredDistances op(distances);
-  return internal::solve_mds(op, options, start);
-}
-
-Eigen::VectorXd warm_start_vector(const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding, Eigen::Index n) {
-  Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
-  const Eigen::Index rows = std::min(n, previous_embedding.rows());
-  for (Eigen::Index m = 0; m < previous_embedding.cols(); ++m) {
-    const double norm = previous_embedding.col(m).head(rows).norm();
-    if (norm > 0) v.head(rows) += previous_embedding.col(m).head(rows) / norm;
-  }
-  v.array() -= v.mean();
-  if (v.norm() == 0) return internal::lanczos_start_vector(n);
-  return v;
+  return internal::solve_mds(op, options);
 }
 
 Eigen::VectorXd streamed_residual_variance(const GeodesicStore& store, const Eigen::Ref<const Eigen::MatrixXd>& embedding) {

@@ -1,9 +1,8 @@
 #pragma once
 // Classical MDS (mds.hpp) of a distance matrix held in a GeodesicStore: the Spectra
 // operator reads the matrix block of rows by block of rows for every product
-// y = −½·H·(S∘S)·H·x, so memory is O(rows_per_read · N) whatever N. Also the warm start
-// shared by the incremental update: Lanczos may begin from a given vector (the previous
-// solution) instead of the fixed one.
+// y = −½·H·(S∘S)·H·x, so memory is O(rows_per_read · N) whatever N. (The incremental
+// update's eigensolve from a previous embedding is warm_mds.hpp.)
 
 #include <Eigen/Core>
 #include <vector>
@@ -35,22 +34,12 @@ class StreamedDoubleCentredSquaredDistances {
 /// Rows per read so that one read holds about `bytes` of floats (at least 1 row).
 Eigen::Index rows_for_bytes(Eigen::Index points, double bytes);
 
-/// Classical MDS of the matrix in `store`. `start`: Lanczos start vector (size N; empty =
-/// the fixed one of classical_mds). Reads about 64 MiB at a time.
-MdsResult streamed_classical_mds(const GeodesicStore& store, const MdsOptions& options,
-                                 const Eigen::VectorXd& start = {});
+/// Classical MDS of the matrix in `store` (the fixed start vector of classical_mds). Reads
+/// about 64 MiB at a time.
+MdsResult streamed_classical_mds(const GeodesicStore& store, const MdsOptions& options);
 
 /// Residual variance per dimension (residual_variance.hpp) against the matrix in `store`,
 /// read block by block (its upper triangle).
 Eigen::VectorXd streamed_residual_variance(const GeodesicStore& store, const Eigen::Ref<const Eigen::MatrixXd>& embedding);
-
-/// A start vector for Lanczos from a previous embedding: the sum of its unit columns
-/// (extended by zeros to `n` rows, centred). It lies in the span of the old eigenvectors,
-/// so the Krylov space holds good approximations of the new ones after a few steps.
-Eigen::VectorXd warm_start_vector(const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding, Eigen::Index n);
-
-/// Classical MDS of the in-memory matrix (as classical_mds) from a given start vector.
-MdsResult classical_mds_from(const Eigen::Ref<const GeodesicMatrix>& distances, const MdsOptions& options,
-                             const Eigen::VectorXd& start);
 
 }  // namespace mv

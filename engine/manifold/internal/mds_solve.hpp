@@ -1,7 +1,7 @@
 #pragma once
 // The eigensolve of classical MDS for any Spectra operator (mds.cpp's steps: Spectra's
 // Lanczos for the largest algebraic eigenvalues, column signs fixed, Y = V·diag(√λ₊)),
-// shared by the streamed and warm-started variants.
+// shared by the in-memory and streamed operators.
 
 #include <Spectra/SymEigsSolver.h>
 
@@ -55,7 +55,7 @@ void dense_eigenpairs(Op& op, Eigen::Index nev, Eigen::VectorXd& values, Eigen::
 }
 
 template <class Op>
-MdsResult solve_mds(Op& op, const MdsOptions& options, const Eigen::VectorXd& start) {
+MdsResult solve_mds(Op& op, const MdsOptions& options) {
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("MdsOptions: " + why);
   const Eigen::Index n = op.rows();
   if (n < options.dims + 2) {
@@ -66,7 +66,7 @@ MdsResult solve_mds(Op& op, const MdsOptions& options, const Eigen::VectorXd& st
   const Eigen::Index ncv = options.lanczos_vectors > 0 ? std::min<Eigen::Index>(options.lanczos_vectors, n)
                                                        : std::min<Eigen::Index>(std::max<Eigen::Index>(2 * nev + 1, 20), n);
   Spectra::SymEigsSolver<Op> solver(op, nev, ncv);
-  const Eigen::VectorXd v0 = start.size() == n ? start : lanczos_start_vector(n);
+  const Eigen::VectorXd v0 = lanczos_start_vector(n);
   solver.init(v0.data());
   MdsResult result;
   result.summary.lanczos_vectors = ncv;

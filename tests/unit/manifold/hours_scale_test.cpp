@@ -361,15 +361,11 @@ TEST(IncrementalGeodesics, AppendedSequencesEqualAFullRecompute) {
   const Eigen::ArrayXXf scale = full.distances.array().max(1e-30f);
   EXPECT_LT((diff / scale).maxCoeff(), 1e-6);
 
-  // Eigenvectors: Lanczos warm-started from the old embedding, against a cold full solve.
+  // Eigenvectors from the old embedding, against a cold full solve.
   MdsOptions mds;
   mds.dims = 2;
   const MdsResult old_embedding = classical_mds(old_exact.distances, mds);
   const MdsResult cold = classical_mds(full.distances, mds);
-  const MdsResult warm = streamed_classical_mds(out, mds, warm_start_vector(old_embedding.embedding, new_graph.vertex_count()));
-  ASSERT_EQ(warm.summary.status, EigenSolverStatus::converged);
-  EXPECT_LT(relative_difference(warm.embedding, cold.embedding), 1e-6);
-  RecordProperty("warm_products", std::to_string(warm.summary.matrix_vector_products));
   RecordProperty("cold_products", std::to_string(cold.summary.matrix_vector_products));
   // The incremental path's solver: subspace iteration from the old embedding.
   const WarmMdsResult block = warm_classical_mds(out.matrix(), mds, old_embedding.embedding);
