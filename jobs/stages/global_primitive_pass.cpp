@@ -31,21 +31,35 @@ struct Prior {
 
 std::string temporary_path(const std::string& kept_path) { return kept_path + ".new"; }
 
+// SHA-256 (hex) of each row's doubles: computed once per derive and shared by the prior's
+// check (its first rows) and the new provenance (all rows).
+std::vector<std::string> row_digests(const PointMatrix& points) {
+  std::vector<std::string> digests(static_cast<size_t>(points.rows()));
+  Eigen::RowVectorXd row(points.cols());
+  for (Eigen::Index r = 0; r < points.rows(); ++r) {
+    row = points.row(r);
+    digests[static_cast<size_t>(r)] =
+        io::sha256_hex(std::string_view(reinterpret_cast<const char*>(row.data()), sizeof(double) * row.size()));
+  }
+  return digests;
+}
+
+std::string prefix_sha256(const std::vector<std::string>& digests, Eigen::Index cols,
+                          const std::vector<Eigen::Index>& starts, Eigen::Index rows) {
+  std::string all;
+  for (Eigen::Index r = 0; r < rows; ++r) all += digests[static_cast<size_t>(r)];
+  // append, not operator+: GCC 12's -Wrestrict misfires on "|" + std::to_string(...)
+  for (const Eigen::Index s : starts) {
+    if (s < rows) all.append("|").append(std::to_string(s));
+  }
+  all.append("|").append(std::to_string(rows)).append("x").append(std::to_string(cols));
+  return io::sha256_hex(all);
+}
+
 }  // namespace
 
 std::string prefix_sha256(const PointMatrix& points, const std::vector<Eigen::Index>& starts, Eigen::Index rows) {
-  std::string digests;
-  Eigen::RowVectorXd row(points.cols());
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    row = points.row(r);
-    digests += io::sha256_hex(std::string_view(reinterpret_cast<const char*>(row.data()), sizeof(double) * row.size()));
-  }
-  // append, not operator+: GCC 12's -Wrestrict misfires on "|" + std::to_string(...)
-  for (const Eigen::Index s : starts) {
-    if (s < rows) digests.append("|").append(std::to_string(s));
-  }
-  digests.append("|").append(std::to_string(rows)).append("x").append(std::to_string(points.cols()));
-  return io::sha256_hex(digests);
+  return prefix_sha256(row_digests(points.topRows(rows)), points.cols(), starts, rows);
 }
 
 GlobalPrimitivePass::GlobalPrimitivePass(const io::ArchiveReader& archive, std::string kept_path, std::string params_hash,
@@ -63,6 +77,7 @@ StIsomapResult GlobalPrimitivePass::operator()(PointMatrix points, const std::ve
     update_ = "full: the landmark method (or PCA) has no N x N geodesics to keep";
     return st_isomap(std::move(points), starts, options);
   }
+  const std::vector<std::string> digests = row_digests(points);
   Prior prior;
   const std::string why_not = [&]() -> std::string {
     std::error_code error;
@@ -92,7 +107,7 @@ StIsomapResult GlobalPrimitivePass::operator()(PointMatrix points, const std::ve
     }
     if (old_n >= n) return "no segments were appended (" + std::to_string(old_n) + " kept, " + std::to_string(n) + " now)";
     const bool starts_there = std::find(starts.begin(), starts.end(), old_n) != starts.end();
-    if (!starts_there || prefix_sha256(points, starts, old_n) != p.value("input_sha256", "")) {
+    if (!starts_there || prefix_sha256(digests, points.cols(), starts, old_n) != p.value("input_sha256", "")) {
       return "the earlier sessions' segments are not the first " + std::to_string(old_n) + " of this input";
     }
     prior.embedding = stored.embedding;
@@ -102,7 +117,7 @@ StIsomapResult GlobalPrimitivePass::operator()(PointMatrix points, const std::ve
 
   nlohmann::json provenance = {{"what", "geodesics of the global vocabulary's primitive pass (motionvocab)"},
                                {"points", n},
-                               {"input_sha256", prefix_sha256(points, starts, n)},
+                               {"input_sha256", prefix_sha256(digests, points.cols(), starts, n)},
                                {"params_hash", params_hash_},
                                {"k", options.k},
                                {"dims", options.dims}};
