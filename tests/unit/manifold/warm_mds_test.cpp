@@ -127,12 +127,24 @@ TEST(WarmMds, AgreesWithTheColdSolveOnAnIndefiniteMatrix) {
   EXPECT_LT((warm.mds.eigenvalues - cold.eigenvalues).norm() / cold.eigenvalues.norm(), 1e-10);
 }
 
-TEST(WarmMds, StreamedFromAStoreEqualsInMemory) {
-  const Eigen::MatrixXd points = random_points(900, 3, 13);
-  const GeodesicMatrix d = euclidean(points);
+/// n random 3-D points, the first n_old of them embedded earlier in 2 dimensions: the
+/// distances of all, the options, and that earlier solution.
+struct Appended {
+  GeodesicMatrix distances;
   MdsOptions options;
-  options.dims = 2;
-  const MdsResult old_mds = classical_mds(euclidean(points.topRows(870)), options);
+  MdsResult old_mds;
+};
+Appended appended_points(Eigen::Index n, Eigen::Index n_old, unsigned seed) {
+  const Eigen::MatrixXd points = random_points(n, 3, seed);
+  Appended a;
+  a.distances = euclidean(points);
+  a.options.dims = 2;
+  a.old_mds = classical_mds(euclidean(points.topRows(n_old)), a.options);
+  return a;
+}
+
+TEST(WarmMds, StreamedFromAStoreEqualsInMemory) {
+  const auto [d, options, old_mds] = appended_points(900, 870, 13);
   MemoryGeodesicStore store(d.rows());
   store.write_rows(0, d);
   const WarmMdsResult in_memory = warm_classical_mds(d, options, old_mds.embedding);
@@ -157,11 +169,7 @@ TEST(WarmMds, FallsBackToTheColdSolveWhenPassesRunOut) {
 }
 
 TEST(WarmMds, IdenticalBytesForOneAndTwoThreads) {
-  const Eigen::MatrixXd points = random_points(1200, 3, 11);
-  const GeodesicMatrix d = euclidean(points);
-  MdsOptions options;
-  options.dims = 2;
-  const MdsResult old_mds = classical_mds(euclidean(points.topRows(1150)), options);
+  const auto [d, options, old_mds] = appended_points(1200, 1150, 11);
   WarmMdsResult one, two;
   {
     const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
