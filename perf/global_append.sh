@@ -43,11 +43,14 @@ cp "$archive" "$out/full.h5"
 append=$(seconds append.log "$bin" derive --archive "$archive" --global "${keep[@]}")
 full=$(seconds full.log "$bin" derive --archive "$out/full.h5" --global)
 
+# The primitive pass's own time, from the line the derive logs for it ("... (2.02 s)").
+pass_seconds() { sed -n 's/.*global primitive pass .*(\([0-9.]*\) s)$/\1/p' "$out/$1" | tail -1; }
 /usr/bin/python3 - "$archive" "$out/full.h5" "$first" "$append" "$full" "$sessions" "$minutes" "$(nproc)" \
-  "$(cut -d' ' -f1-3 /proc/loadavg)" > "$out/global_append.json" <<'PY'
+  "$(cut -d' ' -f1-3 /proc/loadavg)" "$(pass_seconds first.log)" "$(pass_seconds append.log)" \
+  > "$out/global_append.json" <<'PY'
 import json, sys, h5py, numpy as np
 from sklearn.metrics import adjusted_rand_score
-path, full_path, first, append, full, sessions, minutes, cores, load = sys.argv[1:]
+path, full_path, first, append, full, sessions, minutes, cores, load, first_pass, append_pass = sys.argv[1:]
 def text(v): return v.decode() if isinstance(v, bytes) else str(v)
 with h5py.File(path, "r") as a, h5py.File(full_path, "r") as b:
     ga, gb = a["vocab/_global"], b["vocab/_global"]
@@ -57,6 +60,7 @@ with h5py.File(path, "r") as a, h5py.File(full_path, "r") as b:
         "sessions_before": int(sessions), "sessions_appended": 1, "minutes_per_session": float(minutes),
         "segments": int(ya.shape[0]), "update": text(ga.attrs["primitive_update"]),
         "first_derive_s": float(first), "append_derive_s": float(append), "full_recompute_s": float(full),
+        "first_primitive_pass_s": float(first_pass), "append_primitive_pass_s": float(append_pass),
         "append_fraction_of_full": float(append) / float(full),
         "embedding_relative_difference": float(np.linalg.norm(ya - yb) / np.linalg.norm(yb)),
         "primitive_labels_ari": float(adjusted_rand_score(gb["primitive_of"][()], ga["primitive_of"][()])),
