@@ -1,0 +1,26 @@
+#include "engine/eval/sequence_modularity.hpp"
+
+#include <map>
+#include <stdexcept>
+
+namespace mv {
+
+double sequence_modularity(std::span<const int> label, std::span<const int> stream_of) {
+  if (label.size() != stream_of.size()) throw std::invalid_argument("sequence_modularity: sizes differ");
+  double links = 0;
+  double inside = 0;
+  std::map<int, double> degree;  // link ends per cluster
+  for (size_t i = 0; i + 1 < label.size(); ++i) {
+    if (stream_of[i] != stream_of[i + 1]) continue;
+    links += 1;
+    inside += label[i] == label[i + 1];
+    degree[label[i]] += 1;
+    degree[label[i + 1]] += 1;
+  }
+  if (links == 0) return 0;
+  double expected = 0;
+  for (const auto& [cluster, ends] : degree) expected += (ends / (2 * links)) * (ends / (2 * links));
+  return inside / links - expected;
+}
+
+}  // namespace mv
