@@ -6,7 +6,7 @@ mv_add_room(mv_engine_segment engine/segment mv_engine_skeleton mv_engine_parall
 mv_add_room(mv_engine_manifold engine/manifold mv_engine_numeric mv_engine_parallel Eigen3::Eigen Spectra::Spectra)
 mv_add_room(mv_engine_cluster engine/cluster Eigen3::Eigen)
 mv_add_room(mv_engine_eval engine/eval Eigen3::Eigen)
-mv_add_room(mv_engine_vocab engine/vocab mv_engine_manifold mv_engine_cluster mv_engine_parallel)
+mv_add_room(mv_engine_vocab engine/vocab mv_engine_manifold mv_engine_cluster mv_engine_eval mv_engine_parallel)
 mv_add_room(mv_engine_synth engine/synth mv_engine_vocab mv_engine_segment mv_engine_skeleton)
 mv_add_room(mv_engine_generator engine/generator mv_engine_skeleton mv_engine_parallel)
 

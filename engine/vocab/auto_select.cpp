@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <stdexcept>
 
 #include "engine/cluster/sweep_and_prune.hpp"
 #include "engine/manifold/geodesics.hpp"
+#include "engine/eval/clustering_metrics.hpp"
+#include "engine/eval/sequence_modularity.hpp"
+#include "engine/manifold/neighbors.hpp"
 #include "engine/manifold/st_isomap.hpp"
+#include "engine/vocab/random.hpp"
 
 namespace mv {
 
@@ -26,21 +31,13 @@ std::string AutoSelectOptions::Validate() const {
   if (separation_steps < 2) return "separation_steps: violated: separation_steps >= 2";
   if (!(geodesic_stability > -1 && geodesic_stability <= 1)) return "geodesic_stability: violated: -1 < value <= 1";
   if (stability_sources < 1) return "stability_sources: violated: stability_sources >= 1";
-  return "";
-}
-
-std::pair<int, int> widest_plateau(const std::vector<int>& counts, int all) {
-  std::pair<int, int> best{-1, -1};
-  for (size_t first = 0; first < counts.size();) {
-    size_t last = first;
-    while (last + 1 < counts.size() && counts[last + 1] == counts[first]) ++last;
-    const bool informative = counts[first] != 1 && counts[first] != all;
-    if (informative && (best.first < 0 || last - first > static_cast<size_t>(best.second - best.first))) {
-      best = {static_cast<int>(first), static_cast<int>(last)};
-    }
-    first = last + 1;
+  if (!(perturbation >= 0)) return "perturbation: violated: perturbation >= 0";
+  if (perturbed_copies < 1) return "perturbed_copies: violated: perturbed_copies >= 1";
+  if (!(nesting > 0 && nesting <= 1)) return "nesting: violated: 0 < nesting <= 1";
+  if (min_behavior_dims < 1 || min_behavior_dims > max_dims) {
+    return "min_behavior_dims: violated: 1 <= min_behavior_dims <= max_dims";
   }
-  return best;
+  return "";
 }
 
 namespace {
@@ -55,10 +52,11 @@ double correlation(const GeodesicMatrix& a, const GeodesicMatrix& b) {
   return denominator > 0 ? (dx * dy).sum() / denominator : 1.0;
 }
 
-/// Chooses `pass` and `clustering`'s k, dims and relative separation for `points`; returns
-/// the evidence and, in `embedding`, the chosen embedding.
-PassSelection select_pass(const PointMatrix& points, const std::vector<Eigen::Index>& starts, StIsomapOptions& pass,
-                          SweepAndPruneOptions& clustering, const AutoSelectOptions& o, Eigen::MatrixXd& embedding) {
+/// Chooses `pass`'s k and dims for `points`; returns the evidence and, in `embedding`, the
+/// embedding in every dimension tried (the first chosen_dims columns are the chosen one:
+/// MDS coordinates are nested). The separation is chosen afterwards, from both passes.
+PassSelection select_embedding(const PointMatrix& points, const std::vector<Eigen::Index>& starts, StIsomapOptions& pass,
+                               const AutoSelectOptions& o, Eigen::MatrixXd& embedding) {
   PassSelection s;
   const Eigen::Index n = points.rows();
   if (n < 4) throw std::invalid_argument("auto selection needs at least 4 segments; got " + std::to_string(n));
@@ -106,44 +104,207 @@ PassSelection select_pass(const PointMatrix& points, const std::vector<Eigen::In
   const StIsomapResult r = st_isomap(points, starts, t);
   if (r.summary.status != StIsomapStatus::ok) throw std::runtime_error("auto selection: " + r.summary.message);
   s.residual_variance = r.residual_variance;
+  const double scale = s.residual_variance.size() > 0 ? s.residual_variance[0] : 0.0;
   int d = 1;
-  while (d < s.residual_variance.size() && s.residual_variance[d - 1] - s.residual_variance[d] >= o.elbow_drop) ++d;
+  while (d < s.residual_variance.size() && s.residual_variance[d - 1] - s.residual_variance[d] >= o.elbow_drop * scale) {
+    ++d;
+  }
   s.chosen_dims = d;
   pass.dims = d;
-  embedding = r.embedding.leftCols(d);
+  embedding = r.embedding;
+  return s;
+}
 
+Eigen::MatrixXd embed(const PointMatrix& points, const std::vector<Eigen::Index>& starts, const StIsomapOptions& pass) {
+  StIsomapResult r = st_isomap(points, starts, pass);
+  if (r.summary.status != StIsomapStatus::ok) throw std::runtime_error("auto selection: " + r.summary.message);
+  return std::move(r.embedding);
+}
+
+/// The behavior embedding of `copies` perturbed copies of the segments (both passes rerun
+/// with the chosen options): what sampling noise does to the behavior clusters.
+std::vector<Eigen::MatrixXd> perturbed_behavior_embeddings(const PointMatrix& points,
+                                                           const std::vector<Eigen::Index>& starts,
+                                                           const VocabularyOptions& chosen, int behavior_dims,
+                                                           const AutoSelectOptions& o) {
+  NeighborhoodOptions nearest_one;
+  nearest_one.k = 1;
+  const Neighborhoods nearest = find_neighborhoods(points, SequenceLayout(points.rows(), starts), nearest_one);
+  std::vector<double> d = nearest.distances;
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  const double sigma = o.perturbation * d[d.size() / 2] / std::sqrt(static_cast<double>(points.cols()));
+  StIsomapOptions behavior_pass = chosen.behavior_embedding;
+  behavior_pass.dims = behavior_dims;
+  std::vector<Eigen::MatrixXd> out;
+  for (int c = 0; c < o.perturbed_copies; ++c) {
+    std::mt19937_64 rng(derived_seed(o.seed, static_cast<std::uint64_t>(c)));
+    PointMatrix q = points;
+    for (Eigen::Index i = 0; i < q.size(); ++i) q.data()[i] += sigma * standard_normal(rng);
+    out.push_back(embed(PointMatrix(embed(q, starts, chosen.primitive_embedding)), starts, behavior_pass));
+  }
+  return out;
+}
+
+std::vector<double> separation_grid(const AutoSelectOptions& o) {
+  std::vector<double> out;
   for (int i = 0; i < o.separation_steps; ++i) {
     const double u = static_cast<double>(i) / (o.separation_steps - 1);
-    const double sep = o.min_separation * std::pow(o.max_separation / o.min_separation, u);
-    SweepAndPruneOptions c = clustering;
-    c.relative_separation = sep;
-    s.separations.push_back(sep);
-    s.clusters.push_back(cluster_sweep_and_prune(embedding, c).cluster_count);
+    out.push_back(o.min_separation * std::pow(o.max_separation / o.min_separation, u));
   }
-  const auto [first, last] = widest_plateau(s.clusters, static_cast<int>(n));
+  return out;
+}
+
+/// Sets `s`'s chosen separation to the geometric middle of the run of separations around
+/// `at` with the same cluster count (nested clusterings: the same clusters).
+void choose_run(PassSelection& s, int at, double& separation) {
+  if (at < 0) {
+    s.chosen_separation = separation;
+    return;
+  }
+  int first = at, last = at;
+  while (first > 0 && s.clusters[static_cast<size_t>(first - 1)] == s.clusters[static_cast<size_t>(at)]) --first;
+  while (last + 1 < static_cast<int>(s.clusters.size()) && s.clusters[static_cast<size_t>(last + 1)] == s.clusters[static_cast<size_t>(at)]) ++last;
   s.plateau_first = first;
   s.plateau_last = last;
-  if (first >= 0) {
-    clustering.relative_separation = std::sqrt(s.separations[static_cast<size_t>(first)] * s.separations[static_cast<size_t>(last)]);
+  separation = std::sqrt(s.separations[static_cast<size_t>(first)] * s.separations[static_cast<size_t>(last)]);
+  s.chosen_separation = separation;
+}
+
+struct BehaviorScores {
+  std::vector<int> clusters;
+  std::vector<double> modularity, stability;
+};
+
+/// Sequence modularity and stability of the behavior clusters at every separation, in the
+/// first `dims` coordinates.
+BehaviorScores score_behaviors(const Eigen::MatrixXd& embedding, const std::vector<Eigen::MatrixXd>& perturbed, int dims,
+                               const std::vector<int>& stream_of, const std::vector<double>& separations,
+                               const SweepAndPruneOptions& clustering) {
+  BehaviorScores out;
+  for (const double sep : separations) {
+    SweepAndPruneOptions c = clustering;
+    c.relative_separation = sep;
+    const Clustering clusters = cluster_sweep_and_prune(embedding.leftCols(dims), c);
+    double stability = 0;
+    for (const Eigen::MatrixXd& q : perturbed) {
+      stability += adjusted_rand_index(contingency_table(clusters.label, cluster_sweep_and_prune(q.leftCols(dims), c).label));
+    }
+    out.clusters.push_back(clusters.cluster_count);
+    out.modularity.push_back(sequence_modularity(clusters.label, stream_of));
+    out.stability.push_back(stability / static_cast<double>(std::max<size_t>(1, perturbed.size())));
   }
-  s.chosen_separation = clustering.relative_separation;
-  return s;
+  return out;
+}
+
+/// The behavior dimensions and separation maximising sequence modularity × stability (the
+/// fewest dimensions and smallest separation on ties). When no clustering follows the order
+/// better than chance (every product ≤ 0), every primitive is performed in sequence with the
+/// others: one behavior, at the smallest doubling of the largest separation that gives it.
+/// The curves kept are the chosen dimension's.
+void choose_behavior_separation(const Eigen::MatrixXd& embedding, const std::vector<Eigen::MatrixXd>& perturbed,
+                                const std::vector<int>& stream_of, const AutoSelectOptions& o, StIsomapOptions& pass,
+                                SweepAndPruneOptions& clustering, PassSelection& s) {
+  const std::vector<double> separations = separation_grid(o);
+  const int lowest = std::min<int>(o.min_behavior_dims, static_cast<int>(embedding.cols()));
+  double best_score = -std::numeric_limits<double>::infinity();
+  int best = -1;
+  pass.dims = lowest;
+  std::vector<BehaviorScores> scores;
+  for (int d = lowest; d <= embedding.cols(); ++d) {
+    scores.push_back(score_behaviors(embedding, perturbed, d, stream_of, separations, clustering));
+    double dims_best = -std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < separations.size(); ++i) {
+      const double score = scores.back().modularity[i] * scores.back().stability[i];
+      dims_best = std::max(dims_best, score);
+      if (score > best_score) {
+        best_score = score;
+        best = static_cast<int>(i);
+        pass.dims = d;
+      }
+    }
+    s.dims_score.push_back(dims_best);
+  }
+  if (best_score <= 0) pass.dims = lowest;
+  BehaviorScores& kept = scores[static_cast<size_t>(pass.dims - lowest)];
+  s.chosen_dims = pass.dims;
+  s.separations = separations;
+  s.clusters = kept.clusters;
+  s.modularity = kept.modularity;
+  s.stability = kept.stability;
+  if (best_score <= 0) {
+    SweepAndPruneOptions c = clustering;
+    c.relative_separation = separations.back();
+    for (int doubling = 0; doubling < 64 && s.clusters.back() > 1; ++doubling) {
+      c.relative_separation *= 2;
+      s.separations.push_back(c.relative_separation);
+      s.clusters.push_back(cluster_sweep_and_prune(embedding.leftCols(pass.dims), c).cluster_count);
+      s.modularity.push_back(0.0);
+      s.stability.push_back(std::numeric_limits<double>::quiet_NaN());  // not measured
+    }
+    best = static_cast<int>(s.separations.size()) - 1;
+  }
+  choose_run(s, best, clustering.relative_separation);
+}
+
+/// The primitive separation from the widest run of equal cluster counts (the most stable
+/// structure; the finer on ties) among those whose primitives nest in `behavior_of` and are
+/// finer than the behaviors (more of them: a behavior is made of primitives performed in
+/// sequence).
+void choose_primitive_separation(const Eigen::MatrixXd& embedding, const std::vector<int>& behavior_of,
+                                 const AutoSelectOptions& o, SweepAndPruneOptions& clustering, PassSelection& s) {
+  const int behaviors = 1 + *std::max_element(behavior_of.begin(), behavior_of.end());
+  std::vector<bool> admissible;
+  for (const double sep : separation_grid(o)) {
+    SweepAndPruneOptions c = clustering;
+    c.relative_separation = sep;
+    const Clustering clusters = cluster_sweep_and_prune(embedding, c);
+    const double nesting = purity(contingency_table(behavior_of, clusters.label));
+    s.separations.push_back(sep);
+    s.clusters.push_back(clusters.cluster_count);
+    s.nesting.push_back(nesting);
+    admissible.push_back(nesting >= o.nesting && clusters.cluster_count > std::max(1, behaviors));
+  }
+  int chosen = -1, widest = 0;
+  for (size_t first = 0; first < admissible.size();) {
+    size_t last = first;
+    while (last + 1 < admissible.size() && admissible[last + 1] == admissible[first] &&
+           s.clusters[last + 1] == s.clusters[first]) {
+      ++last;
+    }
+    if (admissible[first] && static_cast<int>(last - first) + 1 > widest) {
+      widest = static_cast<int>(last - first) + 1;
+      chosen = static_cast<int>(first);
+    }
+    first = last + 1;
+  }
+  choose_run(s, chosen, clustering.relative_separation);
 }
 
 }  // namespace
 
 AutoSelection select_parameters(const SegmentSet& segments, const VocabularyOptions& base) {
   if (const std::string why = base.auto_options.Validate(); !why.empty()) throw std::invalid_argument("auto_options." + why);
+  const AutoSelectOptions& o = base.auto_options;
   AutoSelection out;
   out.options = base;
   out.options.auto_select = false;
+  VocabularyOptions& chosen = out.options;
   const std::vector<Eigen::Index> starts = sequence_starts(segments.stream_of);
+  const PointMatrix points = segments.vectors.cast<double>();
   Eigen::MatrixXd first;
-  out.evidence.primitives = select_pass(segments.vectors.cast<double>(), starts, out.options.primitive_embedding,
-                                        out.options.primitive_clustering, base.auto_options, first);
+  out.evidence.primitives = select_embedding(points, starts, chosen.primitive_embedding, o, first);
+  first = first.leftCols(chosen.primitive_embedding.dims).eval();
   Eigen::MatrixXd second;
-  out.evidence.behaviors = select_pass(PointMatrix(first), starts, out.options.behavior_embedding,
-                                       out.options.behavior_clustering, base.auto_options, second);
+  out.evidence.behaviors = select_embedding(PointMatrix(first), starts, chosen.behavior_embedding, o, second);
+  // Behaviors first (the primitive separation does not change the second pass's input), their
+  // dimensions with their separation.
+  const std::vector<Eigen::MatrixXd> perturbed =
+      perturbed_behavior_embeddings(points, starts, chosen, static_cast<int>(second.cols()), o);
+  choose_behavior_separation(second, perturbed, segments.stream_of, o, chosen.behavior_embedding,
+                             chosen.behavior_clustering, out.evidence.behaviors);
+  const std::vector<int> behavior_of =
+      cluster_sweep_and_prune(second.leftCols(chosen.behavior_embedding.dims), chosen.behavior_clustering).label;
+  choose_primitive_separation(first, behavior_of, o, chosen.primitive_clustering, out.evidence.primitives);
   return out;
 }
 

@@ -4,14 +4,15 @@
 //   k           the smallest candidate whose neighbourhood graph is connected without
 //               joining (geodesics are undefined across components);
 //   dimensions  the residual-variance elbow: the smallest d after which one more dimension
-//               lowers the residual variance by less than `elbow_drop`;
-//   separation  the geometric middle of the widest plateau of cluster count against the
-//               relative separation on a log grid (counts of 1 and of N excluded): the
-//               cluster structure most stable against the size of the boxes.
-// The behavior pass is chosen the same way on the chosen primitive embedding.
-
-#include <utility>
-#include <vector>
+//               lowers the residual variance by less than `elbow_drop` × its value at d = 1;
+// the behavior pass's k and dimensions likewise, on the chosen primitive embedding. Then the
+// separations (relative, on a log grid; the chosen one is the geometric middle of the run of
+// separations giving the same clusters):
+//   behaviors   the largest product of sequence modularity (consecutive segments share a
+//               behavior more than chance) and stability (ARI against the same separation
+//               on perturbed copies of the segments, both passes rerun);
+//   primitives  the widest run of equal cluster counts (the most stable structure) among
+//               the separations whose primitives nest in those behaviors and outnumber them.
 
 #include "engine/vocab/selection.hpp"
 #include "engine/vocab/vocabulary.hpp"
@@ -27,9 +28,5 @@ struct AutoSelection {
 /// Deterministic. Throws std::invalid_argument on bad options or input, std::runtime_error
 /// when an embedding fails.
 AutoSelection select_parameters(const SegmentSet& segments, const VocabularyOptions& base);
-
-/// The widest run of equal values in `counts` that are neither 1 nor `all` ([first, last],
-/// first on ties); {-1, -1} when there is none.
-std::pair<int, int> widest_plateau(const std::vector<int>& counts, int all);
 
 }  // namespace mv

@@ -3,6 +3,7 @@
 // specified bit-for-bit across standard libraries; these are, so a seed gives the same
 // vocabulary and the same synthesised motion everywhere.
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -17,6 +18,13 @@ inline std::uint64_t uniform_index(std::mt19937_64& rng, std::uint64_t n) {
   std::uint64_t x = rng();
   while (x >= limit) x = rng();
   return x % n;
+}
+
+/// Standard normal deviate (Box-Muller on two uniform01 draws; the first is kept off 0).
+inline double standard_normal(std::mt19937_64& rng) {
+  const double u = 1.0 - uniform01(rng);
+  const double v = uniform01(rng);
+  return std::sqrt(-2.0 * std::log(u)) * std::cos(6.283185307179586 * v);
 }
 
 /// A seed for stream `index` derived from `seed` (splitmix64), so parallel work items get

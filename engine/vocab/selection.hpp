@@ -3,6 +3,7 @@
 // kept with a vocabulary so that the choice is recorded with its evidence.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,13 +17,30 @@ struct AutoSelectOptions {
   double geodesic_stability = 0.99;
   int stability_sources = 200;
   /// Dimensions of the residual-variance curve; the elbow is where one more dimension lowers
-  /// the residual variance by less than `elbow_drop` (absolute, in [0, 1]).
+  /// the residual variance by less than `elbow_drop` × its value at one dimension (relative,
+  /// so that a curve that starts low, as CTN's collapsed embeddings do, still has an elbow).
   int max_dims = 6;
-  double elbow_drop = 0.02;
+  double elbow_drop = 0.01;
   /// Relative separations tried: `separation_steps` values from min to max, evenly in log.
   double min_separation = 0.004;
   double max_separation = 0.3;
   int separation_steps = 28;
+  /// Behavior separation: the one whose clusters best follow the order of performance
+  /// (sequence modularity) and survive sampling noise (stability: mean ARI against the same
+  /// separation on `perturbed_copies` copies of the segments, each vector moved by Gaussian
+  /// noise of `perturbation` × the median nearest-neighbour distance, both passes rerun;
+  /// about what capturing at another frame rate moves a segment vector).
+  /// The behavior dimension is tried from `min_behavior_dims` up to max_dims. 1-D second
+  /// embeddings score high by merging nearly everything (CMU 86_01 at 30 Hz: 4 behaviors, 2
+  /// of them singletons, NMI 0.58 against the actions), so the default starts at 2.
+  int min_behavior_dims = 2;
+  double perturbation = 0.2;
+  int perturbed_copies = 4;
+  std::uint64_t seed = 1;
+  /// Primitive separation: from the widest run of equal cluster counts among those whose
+  /// primitives nest in the chosen behaviors (at least this share of segments sit in a
+  /// primitive whose majority behavior is theirs) and outnumber them.
+  double nesting = 0.95;
 
   std::string Validate() const;
 };
@@ -36,12 +54,20 @@ struct PassSelection {
   std::vector<double> geodesic_correlation;
   int chosen_k = 0;
   Eigen::VectorXd residual_variance;  // at 1 .. max_dims dimensions
+  /// Behaviors: the best sequence modularity × stability at min_behavior_dims, ... max_dims
+  /// dimensions (the dimension is chosen with the separation); empty for primitives (the elbow).
+  std::vector<double> dims_score;
   int chosen_dims = 0;
   std::vector<double> separations;  // relative separations tried
   std::vector<int> clusters;        // cluster count at each
+  /// Behaviors: sequence modularity and stability at each separation. Primitives: nesting in
+  /// the chosen behaviors at each separation. Empty for the other pass.
+  std::vector<double> modularity;
+  std::vector<double> stability;
+  std::vector<double> nesting;
   double chosen_separation = 0.0;
-  /// The plateau the separation came from, [first, last] into `separations`; -1 when none
-  /// (the base separation is kept).
+  /// The run of separations with the chosen clusters, [first, last] into `separations` (the
+  /// separation is its geometric middle); -1 when none (the base separation is kept).
   int plateau_first = -1;
   int plateau_last = -1;
 };

@@ -101,9 +101,13 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
                             {"chosen_k", s.chosen_k},
                             {"residual_variance", std::vector<double>(s.residual_variance.data(),
                                                                       s.residual_variance.data() + s.residual_variance.size())},
+                            {"modularity_x_stability_by_dims", s.dims_score},
                             {"chosen_dims", s.chosen_dims},
                             {"separations", s.separations},
                             {"clusters", s.clusters},
+                            {"sequence_modularity", s.modularity},
+                            {"stability", s.stability},
+                            {"nesting_in_behaviors", s.nesting},
                             {"plateau", {s.plateau_first, s.plateau_last}},
                             {"chosen_separation", s.chosen_separation}};
     };

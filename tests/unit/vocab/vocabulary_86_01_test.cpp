@@ -147,5 +147,66 @@ TEST(Vocabulary86_01, Invariants) {
   }
 }
 
+/// 86_01 at 120 Hz / step and `options`, against the action labels: behaviors per frame
+/// and the segments' majority action.
+struct Reading {
+  Vocabulary vocabulary;
+  ClusteringAgreement behaviors;
+  ClusteringAgreement primitives;
+};
+
+Reading read_86_01(int step, const VocabularyOptions& options) {
+  const Motion full = io::read_motion_file(kSample + "/86_01.amc");
+  Motion m = full;
+  const Eigen::Index frames = (full.frames.rows() + step - 1) / step;
+  m.frames.resize(frames, full.frames.cols());
+  for (Eigen::Index i = 0; i < frames; ++i) m.frames.row(i) = full.frames.row(i * step);
+  m.frame_time_s = full.frame_time_s * step;
+  const SessionSegmentation segmentation =
+      segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()), SegmentOptions{});
+  const StreamSegmentation& stream = segmentation.streams[0];
+  SegmentSet set;
+  set.vectors = stream.normalized;
+  set.stream_of.assign(stream.segments.size(), 0);
+  for (const Segment& seg : stream.segments) set.durations_s.push_back(seg.length() * m.frame_time_s);
+  Reading r;
+  r.vocabulary = derive_vocabulary(set, options);
+  std::map<std::string, int> ids;
+  std::vector<LabelledRange> actions = read_action_labels(kSample + "/86_01.labels.csv", ids);
+  for (LabelledRange& a : actions) a = {a.start / step, a.end / step, a.label};
+  const std::vector<int> action_of_frame = frame_labels(actions, frames);
+  std::vector<LabelledRange> behaviors;
+  std::vector<FrameRange> segments;
+  for (size_t i = 0; i < stream.segments.size(); ++i) {
+    behaviors.push_back({stream.segments[i].start, stream.segments[i].end, r.vocabulary.behavior_of[i]});
+    segments.push_back({stream.segments[i].start, stream.segments[i].end});
+  }
+  const LabelledPairs pairs = labelled_pairs(action_of_frame, frame_labels(behaviors, frames));
+  r.behaviors = compare_clusterings(pairs.reference, pairs.clusters);
+  r.primitives = compare_clusterings(majority_labels(segments, actions), r.vocabulary.primitive_of);
+  return r;
+}
+
+// Issue #12's check: label-free selection (derive.auto) reaches the tuned reading (NMI 0.744,
+// ARI 0.773, the best of ~37,000 settings on this take) within 0.05, at 120 Hz and at 30 Hz.
+TEST(Vocabulary86_01, AutoReachesTheTunedReadingAtBothFrameRates) {
+  VocabularyOptions automatic;
+  automatic.auto_select = true;
+  automatic.sampling.samples = 3;
+  for (const int step : {1, 4}) {
+    const Reading r = read_86_01(step, automatic);
+    const Vocabulary& v = r.vocabulary;
+    std::printf("[ 86_01 auto, %d Hz ] primitives k %d dims %d sep %.4f -> %d (%d singletons), purity %.3f (chance "
+                "%.3f) | behaviors k %d dims %d sep %.4f -> %d (%d singletons) | behaviors vs actions NMI %.3f ARI %.3f\n",
+                120 / step, v.primitive_k, v.primitive_dims, v.primitive_separation, v.primitive_count,
+                v.primitive_clustering.singleton_count(), r.primitives.purity, r.primitives.chance_purity, v.behavior_k,
+                v.behavior_dims, v.behavior_separation, v.behavior_count, v.behavior_clustering.singleton_count(),
+                r.behaviors.normalized_mutual_information, r.behaviors.adjusted_rand_index);
+    EXPECT_GE(r.behaviors.normalized_mutual_information, 0.744 - 0.05) << step;
+    EXPECT_GE(r.behaviors.adjusted_rand_index, 0.773 - 0.05) << step;
+    EXPECT_GT(r.primitives.purity, r.primitives.chance_purity + 0.2) << step;
+  }
+}
+
 }  // namespace
 }  // namespace mv
