@@ -161,9 +161,13 @@ void choose_run(PassSelection& s, int at, double& separation) {
     s.chosen_separation = separation;
     return;
   }
+  const auto same = [&](int i) {
+    return i >= 0 && i < static_cast<int>(s.clusters.size()) &&
+           s.clusters[static_cast<size_t>(i)] == s.clusters[static_cast<size_t>(at)];
+  };
   int first = at, last = at;
-  while (first > 0 && s.clusters[static_cast<size_t>(first - 1)] == s.clusters[static_cast<size_t>(at)]) --first;
-  while (last + 1 < static_cast<int>(s.clusters.size()) && s.clusters[static_cast<size_t>(last + 1)] == s.clusters[static_cast<size_t>(at)]) ++last;
+  while (same(first - 1)) --first;
+  while (same(last + 1)) ++last;
   s.plateau_first = first;
   s.plateau_last = last;
   separation = std::sqrt(s.separations[static_cast<size_t>(first)] * s.separations[static_cast<size_t>(last)]);
@@ -187,7 +191,8 @@ BehaviorScores score_behaviors(const Eigen::MatrixXd& embedding, const std::vect
     const Clustering clusters = cluster_sweep_and_prune(embedding.leftCols(dims), c);
     double stability = 0;
     for (const Eigen::MatrixXd& q : perturbed) {
-      stability += adjusted_rand_index(contingency_table(clusters.label, cluster_sweep_and_prune(q.leftCols(dims), c).label));
+      const Clustering moved = cluster_sweep_and_prune(q.leftCols(dims), c);
+      stability += adjusted_rand_index(contingency_table(clusters.label, moved.label));
     }
     out.clusters.push_back(clusters.cluster_count);
     out.modularity.push_back(sequence_modularity(clusters.label, stream_of));

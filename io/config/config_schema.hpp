@@ -66,10 +66,11 @@ void visit(V& v, VocabularyOptions& o) {
     s.field("threshold_deg", o.hop.threshold_deg, "largest RMS-over-DOFs posture jump at a seam, degrees, >= 0");
   });
   v.field("auto", o.auto_select,
-          "choose both passes' k (smallest connected), dims (residual-variance elbow) and relative separation (widest "
-          "plateau of cluster count) from the data instead of the values above; the choice and its evidence are in the "
-          "vocabulary's summary. Experimental: measured worse than the defaults on 86_01 and on generated sessions "
-          "(README)");
+          "choose both passes' k (smallest connected and stable), the primitive dims (residual-variance elbow), the "
+          "behavior dims and separation (sequence modularity x stability under perturbation) and the primitive "
+          "separation (nesting in the behaviors) from the data instead of the values above; the choice and its "
+          "evidence are in the vocabulary's summary. On 86_01 within 0.05 of the tuned reading at 120 and 30 Hz; "
+          "on generated sessions near the defaults (README)");
   v.validate(o.Validate());
 }
 
