@@ -153,6 +153,7 @@ struct Reading {
   Vocabulary vocabulary;
   ClusteringAgreement behaviors;
   ClusteringAgreement primitives;
+  std::vector<int> behavior_of_frame;  // at the take's rate
 };
 
 Reading read_86_01(int step, const VocabularyOptions& options) {
@@ -181,7 +182,8 @@ Reading read_86_01(int step, const VocabularyOptions& options) {
     behaviors.push_back({stream.segments[i].start, stream.segments[i].end, r.vocabulary.behavior_of[i]});
     segments.push_back({stream.segments[i].start, stream.segments[i].end});
   }
-  const LabelledPairs pairs = labelled_pairs(action_of_frame, frame_labels(behaviors, frames));
+  r.behavior_of_frame = frame_labels(behaviors, frames);
+  const LabelledPairs pairs = labelled_pairs(action_of_frame, r.behavior_of_frame);
   r.behaviors = compare_clusterings(pairs.reference, pairs.clusters);
   r.primitives = compare_clusterings(majority_labels(segments, actions), r.vocabulary.primitive_of);
   return r;
@@ -193,8 +195,10 @@ TEST(Vocabulary86_01, AutoReachesTheTunedReadingAtBothFrameRates) {
   VocabularyOptions automatic;
   automatic.auto_select = true;
   automatic.sampling.samples = 3;
+  std::vector<Reading> readings;
   for (const int step : {1, 4}) {
-    const Reading r = read_86_01(step, automatic);
+    readings.push_back(read_86_01(step, automatic));
+    const Reading& r = readings.back();
     const Vocabulary& v = r.vocabulary;
     std::printf("[ 86_01 auto, %d Hz ] primitives k %d dims %d sep %.4f -> %d (%d singletons), purity %.3f (chance "
                 "%.3f) | behaviors k %d dims %d sep %.4f -> %d (%d singletons) | behaviors vs actions NMI %.3f ARI %.3f\n",
@@ -206,6 +210,16 @@ TEST(Vocabulary86_01, AutoReachesTheTunedReadingAtBothFrameRates) {
     EXPECT_GE(r.behaviors.adjusted_rand_index, 0.773 - 0.05) << step;
     EXPECT_GT(r.primitives.purity, r.primitives.chance_purity + 0.2) << step;
   }
+  // The two rates' behaviors per 30 Hz frame (120 Hz frame 4i stands for 30 Hz frame i):
+  // measured 0.891 (the defaults: 0.675, FrameRate); issue #12's target is 0.9. The 4 KCS
+  // boundaries that differ between the rates (FrameRate) are the rest.
+  std::vector<int> at_120;
+  for (size_t f = 0; f < readings[1].behavior_of_frame.size(); ++f) at_120.push_back(readings[0].behavior_of_frame[4 * f]);
+  const LabelledPairs pairs = labelled_pairs(at_120, readings[1].behavior_of_frame);
+  const ClusteringAgreement rates = compare_clusterings(pairs.reference, pairs.clusters);
+  std::printf("[ 86_01 auto ] 120 Hz against 30 Hz behaviors per frame: ARI %.3f NMI %.3f\n", rates.adjusted_rand_index,
+              rates.normalized_mutual_information);
+  EXPECT_GE(rates.adjusted_rand_index, 0.85);
 }
 
 }  // namespace
