@@ -84,7 +84,7 @@ derive:
   # joint-space continuity at seams
   hop:
     threshold_deg: 5  # largest RMS-over-DOFs posture jump at a seam, degrees, >= 0
-  auto: false  # choose both passes' k (smallest connected and stable), the primitive dims (residual-variance elbow), the behavior dims and separation (sequence modularity x stability under perturbation) and the primitive separation (nesting in the behaviors) from the data instead of the values above; the choice and its evidence are in the vocabulary's summary. On 86_01 within 0.05 of the tuned reading at 120 and 30 Hz; on generated sessions near the defaults (README)
+  auto: false  # choose both passes' k (smallest connected and stable), the primitive dims (residual-variance elbow), the behavior dims and separation (sequence modularity x stability under perturbation) and the primitive separation (primitives of consecutive segments predict their successors') from the data instead of the values above; the choice and its evidence are in the vocabulary's summary. On 86_01 within 0.05 of the tuned reading at 120 and 30 Hz; on generated sessions (README)
 
 # one vocabulary across all sessions of an archive (derive --global)
 global:

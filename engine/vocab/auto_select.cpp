@@ -33,7 +33,6 @@ std::string AutoSelectOptions::Validate() const {
   if (stability_sources < 1) return "stability_sources: violated: stability_sources >= 1";
   if (!(perturbation >= 0)) return "perturbation: violated: perturbation >= 0";
   if (perturbed_copies < 1) return "perturbed_copies: violated: perturbed_copies >= 1";
-  if (!(nesting > 0 && nesting <= 1)) return "nesting: violated: 0 < nesting <= 1";
   if (min_behavior_dims < 1 || min_behavior_dims > max_dims) {
     return "min_behavior_dims: violated: 1 <= min_behavior_dims <= max_dims";
   }
@@ -251,38 +250,36 @@ void choose_behavior_separation(const Eigen::MatrixXd& embedding, const std::vec
   choose_run(s, best, clustering.relative_separation);
 }
 
-/// The primitive separation from the widest run of equal cluster counts (the most stable
-/// structure; the finer on ties) among those whose primitives nest in `behavior_of` and are
-/// finer than the behaviors (more of them: a behavior is made of primitives performed in
-/// sequence).
+/// The primitive separation whose primitives make the order of performance most predictable:
+/// the largest agreement (ARI) between the primitives of consecutive segments and those of
+/// their successors (CTN's idea: segments of one primitive are followed by segments of one
+/// primitive), among those finer than the behaviors (more primitives: a behavior is made of
+/// primitives performed in sequence). The smallest separation on ties.
 void choose_primitive_separation(const Eigen::MatrixXd& embedding, const std::vector<int>& behavior_of,
-                                 const AutoSelectOptions& o, SweepAndPruneOptions& clustering, PassSelection& s) {
+                                 const std::vector<int>& stream_of, const AutoSelectOptions& o,
+                                 SweepAndPruneOptions& clustering, PassSelection& s) {
   const int behaviors = 1 + *std::max_element(behavior_of.begin(), behavior_of.end());
-  std::vector<bool> admissible;
+  int best = -1;
   for (const double sep : separation_grid(o)) {
     SweepAndPruneOptions c = clustering;
     c.relative_separation = sep;
     const Clustering clusters = cluster_sweep_and_prune(embedding, c);
-    const double nesting = purity(contingency_table(behavior_of, clusters.label));
+    std::vector<int> now, next;
+    for (size_t i = 0; i + 1 < clusters.label.size(); ++i) {
+      if (stream_of[i] != stream_of[i + 1]) continue;
+      now.push_back(clusters.label[i]);
+      next.push_back(clusters.label[i + 1]);
+    }
+    const double agreement = now.empty() ? 0.0 : adjusted_rand_index(contingency_table(now, next));
     s.separations.push_back(sep);
     s.clusters.push_back(clusters.cluster_count);
-    s.nesting.push_back(nesting);
-    admissible.push_back(nesting >= o.nesting && clusters.cluster_count > std::max(1, behaviors));
-  }
-  int chosen = -1, widest = 0;
-  for (size_t first = 0; first < admissible.size();) {
-    size_t last = first;
-    while (last + 1 < admissible.size() && admissible[last + 1] == admissible[first] &&
-           s.clusters[last + 1] == s.clusters[first]) {
-      ++last;
+    s.successor_agreement.push_back(agreement);
+    if (clusters.cluster_count > std::max(1, behaviors) &&
+        (best < 0 || agreement > s.successor_agreement[static_cast<size_t>(best)])) {
+      best = static_cast<int>(s.separations.size()) - 1;
     }
-    if (admissible[first] && static_cast<int>(last - first) + 1 > widest) {
-      widest = static_cast<int>(last - first) + 1;
-      chosen = static_cast<int>(first);
-    }
-    first = last + 1;
   }
-  choose_run(s, chosen, clustering.relative_separation);
+  choose_run(s, best, clustering.relative_separation);
 }
 
 }  // namespace
@@ -309,7 +306,7 @@ AutoSelection select_parameters(const SegmentSet& segments, const VocabularyOpti
                              chosen.behavior_clustering, out.evidence.behaviors);
   const std::vector<int> behavior_of =
       cluster_sweep_and_prune(second.leftCols(chosen.behavior_embedding.dims), chosen.behavior_clustering).label;
-  choose_primitive_separation(first, behavior_of, o, chosen.primitive_clustering, out.evidence.primitives);
+  choose_primitive_separation(first, behavior_of, segments.stream_of, o, chosen.primitive_clustering, out.evidence.primitives);
   return out;
 }
 

@@ -11,8 +11,9 @@
 //   behaviors   the largest product of sequence modularity (consecutive segments share a
 //               behavior more than chance) and stability (ARI against the same separation
 //               on perturbed copies of the segments, both passes rerun);
-//   primitives  the widest run of equal cluster counts (the most stable structure) among
-//               the separations whose primitives nest in those behaviors and outnumber them.
+//   primitives  the largest agreement (ARI) between consecutive segments' primitives and
+//               their successors' (the order of performance most predictable), among the
+//               separations giving more primitives than behaviors.
 
 #include "engine/vocab/selection.hpp"
 #include "engine/vocab/vocabulary.hpp"

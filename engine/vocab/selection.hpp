@@ -37,10 +37,6 @@ struct AutoSelectOptions {
   double perturbation = 0.2;
   int perturbed_copies = 4;
   std::uint64_t seed = 1;
-  /// Primitive separation: from the widest run of equal cluster counts among those whose
-  /// primitives nest in the chosen behaviors (at least this share of segments sit in a
-  /// primitive whose majority behavior is theirs) and outnumber them.
-  double nesting = 0.95;
 
   std::string Validate() const;
 };
@@ -60,11 +56,12 @@ struct PassSelection {
   int chosen_dims = 0;
   std::vector<double> separations;  // relative separations tried
   std::vector<int> clusters;        // cluster count at each
-  /// Behaviors: sequence modularity and stability at each separation. Primitives: nesting in
-  /// the chosen behaviors at each separation. Empty for the other pass.
+  /// Behaviors: sequence modularity and stability at each separation. Primitives: agreement
+  /// (ARI) of consecutive segments' primitives with their successors' at each separation.
+  /// Empty for the other pass.
   std::vector<double> modularity;
   std::vector<double> stability;
-  std::vector<double> nesting;
+  std::vector<double> successor_agreement;
   double chosen_separation = 0.0;
   /// The run of separations with the chosen clusters, [first, last] into `separations` (the
   /// separation is its geometric middle); -1 when none (the base separation is kept).

@@ -68,9 +68,9 @@ void visit(V& v, VocabularyOptions& o) {
   v.field("auto", o.auto_select,
           "choose both passes' k (smallest connected and stable), the primitive dims (residual-variance elbow), the "
           "behavior dims and separation (sequence modularity x stability under perturbation) and the primitive "
-          "separation (nesting in the behaviors) from the data instead of the values above; the choice and its "
+          "separation (primitives of consecutive segments predict their successors') from the data instead of the values above; the choice and its "
           "evidence are in the vocabulary's summary. On 86_01 within 0.05 of the tuned reading at 120 and 30 Hz; "
-          "on generated sessions near the defaults (README)");
+          "on generated sessions (README)");
   v.validate(o.Validate());
 }
 

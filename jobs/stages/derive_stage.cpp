@@ -107,7 +107,7 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
                             {"clusters", s.clusters},
                             {"sequence_modularity", s.modularity},
                             {"stability", s.stability},
-                            {"nesting_in_behaviors", s.nesting},
+                            {"successor_agreement", s.successor_agreement},
                             {"plateau", {s.plateau_first, s.plateau_last}},
                             {"chosen_separation", s.chosen_separation}};
     };

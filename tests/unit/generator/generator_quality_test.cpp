@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <tuple>
 #include <set>
 
 #include "engine/eval/boundary_metrics.hpp"
@@ -51,14 +52,17 @@ struct Derived {
   Vocabulary vocabulary;
 };
 
-const Derived& derived_mixed(std::uint64_t seed, double fps = 120.0) {
-  static std::map<std::pair<std::uint64_t, double>, Derived> cache;
-  auto it = cache.find({seed, fps});
+/// A mixed session derived with the defaults or with label-free selection (derive.auto).
+const Derived& derived_mixed(std::uint64_t seed, double fps = 120.0, bool automatic = false) {
+  static std::map<std::tuple<std::uint64_t, double, bool>, Derived> cache;
+  auto it = cache.find({seed, fps, automatic});
   if (it == cache.end()) {
     Derived d;
     d.session = test::segment_generated(mixed_options(seed, fps), SegmenterKind::kManual);
-    d.vocabulary = derive_vocabulary(d.session.set, vocabulary_options());
-    it = cache.emplace(std::make_pair(seed, fps), std::move(d)).first;
+    VocabularyOptions options = vocabulary_options();
+    options.auto_select = automatic;
+    d.vocabulary = derive_vocabulary(d.session.set, options);
+    it = cache.emplace(std::make_tuple(seed, fps, automatic), std::move(d)).first;
   }
   return it->second;
 }
@@ -69,48 +73,93 @@ int majority(const std::vector<int>& truth, const std::vector<int>& members) {
   return std::max_element(count.begin(), count.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
 }
 
+/// Primitives against the ground truth, printed; returns the agreement.
+ClusteringAgreement primitive_agreement(std::uint64_t seed, double fps, bool automatic) {
+  const Derived& d = derived_mixed(seed, fps, automatic);
+  const ClusteringAgreement a = compare_clusterings(d.session.primitive, d.vocabulary.primitive_of);
+  const LabelledPairs frames =
+      labelled_pairs(test::true_frame_ids(d.session, true), test::frame_ids(d.session, d.vocabulary.primitive_of));
+  const test::InformationAgreement f = test::information_agreement(frames.reference, frames.clusters);
+  std::printf(
+      "[ mixed seed %llu, %.0f Hz%s ] %ld segments, %d true primitives -> %d derived (%d singletons) | "
+      "purity %.3f (chance %.3f) NMI %.3f ARI %.3f | frames NMI %.3f ARI %.3f\n",
+      static_cast<unsigned long long>(seed), fps, automatic ? ", auto" : "", static_cast<long>(a.item_count),
+      a.class_count, a.cluster_count, a.singleton_clusters, a.purity, a.chance_purity, a.normalized_mutual_information,
+      a.adjusted_rand_index, f.normalized_mutual_information, f.adjusted_rand_index);
+  return a;
+}
+
 TEST(GeneratorQuality, PrimitivesMatchTheGroundTruth) {
   for (auto [seed, fps] : {std::pair{1ULL, 120.0}, {2ULL, 120.0}, {3ULL, 120.0}, {1ULL, 30.0}}) {
-    const Derived& d = derived_mixed(seed, fps);
-    const ClusteringAgreement a = compare_clusterings(d.session.primitive, d.vocabulary.primitive_of);
-    const LabelledPairs frames =
-        labelled_pairs(test::true_frame_ids(d.session, true), test::frame_ids(d.session, d.vocabulary.primitive_of));
-    const test::InformationAgreement f = test::information_agreement(frames.reference, frames.clusters);
-    std::printf(
-        "[ mixed seed %llu, %.0f Hz ] %ld segments, %d true primitives -> %d derived (%d singletons) | "
-        "purity %.3f (chance %.3f) NMI %.3f ARI %.3f | frames NMI %.3f ARI %.3f\n",
-        static_cast<unsigned long long>(seed), fps, static_cast<long>(a.item_count), a.class_count, a.cluster_count,
-        a.singleton_clusters, a.purity, a.chance_purity, a.normalized_mutual_information, a.adjusted_rand_index,
-        f.normalized_mutual_information, f.adjusted_rand_index);
+    const ClusteringAgreement a = primitive_agreement(seed, fps, false);
     EXPECT_GE(a.purity, 0.9);
     EXPECT_GE(a.normalized_mutual_information, 0.8);
   }
 }
 
+// Label-free selection on the same sessions: fewer primitives, closer to the generator's 14
+// (measured 14 / 16 / 18 / 14 against the defaults' 58 / 65 / 62 / 57), NMI 1.000 / 0.982 /
+// 0.829 / 1.000; seed 3 merges primitives (purity 0.711), so purity is not asserted.
+TEST(GeneratorQuality, AutoPrimitivesMatchTheGroundTruth) {
+  for (auto [seed, fps] : {std::pair{1ULL, 120.0}, {2ULL, 120.0}, {3ULL, 120.0}, {1ULL, 30.0}}) {
+    const ClusteringAgreement a = primitive_agreement(seed, fps, true);
+    EXPECT_GE(a.normalized_mutual_information, 0.8);
+    EXPECT_LE(a.cluster_count, 2 * a.class_count);
+  }
+}
+
+struct BehaviorReading {
+  ClusteringAgreement behaviors;
+  double chance_nmi = 0;
+};
+
+/// Behaviors against the ground truth, printed.
+BehaviorReading behavior_agreement(std::uint64_t seed, bool automatic) {
+  const Derived& d = derived_mixed(seed, 120.0, automatic);
+  const Vocabulary& v = d.vocabulary;
+  const ClusteringAgreement b = compare_clusterings(d.session.behavior, v.behavior_of);
+  // Baseline: the primitives themselves taken as behaviors (no second pass).
+  const ClusteringAgreement p = compare_clusterings(d.session.behavior, v.primitive_of);
+  const LabelledPairs frames =
+      labelled_pairs(test::true_frame_ids(d.session, false), test::frame_ids(d.session, v.behavior_of));
+  const test::InformationAgreement f = test::information_agreement(frames.reference, frames.clusters);
+  const double chance = test::chance_nmi(d.session.behavior, v.behavior_of, 20, seed);
+  std::printf(
+      "[ mixed seed %llu%s ] %d true behaviors -> %d derived (%d singletons) from %d primitives | purity %.3f "
+      "NMI %.3f (chance %.3f) ARI %.3f | frames NMI %.3f ARI %.3f | primitives as behaviors NMI %.3f "
+      "ARI %.3f\n",
+      static_cast<unsigned long long>(seed), automatic ? ", auto" : "", b.class_count, b.cluster_count,
+      b.singleton_clusters, v.primitive_count, b.purity, b.normalized_mutual_information, chance,
+      b.adjusted_rand_index, f.normalized_mutual_information, f.adjusted_rand_index, p.normalized_mutual_information,
+      p.adjusted_rand_index);
+  return {b, chance};
+}
+
 TEST(GeneratorQuality, BehaviorsAgainstTheGroundTruth) {
   for (std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
-    const Derived& d = derived_mixed(seed);
-    const Vocabulary& v = d.vocabulary;
-    const ClusteringAgreement b = compare_clusterings(d.session.behavior, v.behavior_of);
-    // Baseline: the primitives themselves taken as behaviors (no second pass).
-    const ClusteringAgreement p = compare_clusterings(d.session.behavior, v.primitive_of);
-    const LabelledPairs frames =
-        labelled_pairs(test::true_frame_ids(d.session, false), test::frame_ids(d.session, v.behavior_of));
-    const test::InformationAgreement f = test::information_agreement(frames.reference, frames.clusters);
-    const double chance = test::chance_nmi(d.session.behavior, v.behavior_of, 20, seed);
-    std::printf(
-        "[ mixed seed %llu ] %d true behaviors -> %d derived (%d singletons) from %d primitives | purity %.3f "
-        "NMI %.3f (chance %.3f) ARI %.3f | frames NMI %.3f ARI %.3f | primitives as behaviors NMI %.3f "
-        "ARI %.3f\n",
-        static_cast<unsigned long long>(seed), b.class_count, b.cluster_count, b.singleton_clusters, v.primitive_count,
-        b.purity, b.normalized_mutual_information, chance, b.adjusted_rand_index, f.normalized_mutual_information,
-        f.adjusted_rand_index, p.normalized_mutual_information, p.adjusted_rand_index);
+    const Vocabulary& v = derived_mixed(seed).vocabulary;
+    const auto [b, chance] = behavior_agreement(seed, false);
     // What the reference reading achieves here, and why no more (see docs/generator.md): the
     // second pass collapses primitives (fewer behaviors than primitives) without mixing the
     // generator's behaviors (purity), far above chance, but it does not gather each behavior
     // into one group: behaviors NMI stays near the primitives-as-behaviors baseline.
     EXPECT_LT(v.behavior_count, v.primitive_count);
     EXPECT_GE(b.purity, 0.9);
+    EXPECT_GE(b.normalized_mutual_information, chance + 0.3);
+    EXPECT_GE(b.normalized_mutual_information, 0.5);
+  }
+}
+
+// With label-free selection: about as far (NMI 0.626 / 0.547 / 0.604 against the defaults'
+// 0.605 / 0.583 / 0.625; ARI 0.432 / 0.342 / 0.411 against 0.347 / 0.251 / 0.347) with far
+// fewer behaviors (11 / 14 / 16 against 44 / 52 / 42), but they mix the generator's
+// behaviors (purity 0.68-0.75), and the auto primitives taken as behaviors score higher
+// (NMI 0.757 / 0.735 / 0.655): here the second pass does not help.
+TEST(GeneratorQuality, AutoBehaviorsAgainstTheGroundTruth) {
+  for (std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
+    const Vocabulary& v = derived_mixed(seed, 120.0, true).vocabulary;
+    const auto [b, chance] = behavior_agreement(seed, true);
+    EXPECT_LT(v.behavior_count, v.primitive_count);
     EXPECT_GE(b.normalized_mutual_information, chance + 0.3);
     EXPECT_GE(b.normalized_mutual_information, 0.5);
   }
@@ -209,9 +258,40 @@ TEST(GeneratorQuality, ReachingStreamReachOutIsOnePrimitive) {
   EXPECT_EQ(back_returns.size(), 1u);
 }
 
+/// The paper's reading of its second stream: two groups hold (nearly) every segment, one per
+/// ground-truth primitive, and one behavior holds (nearly) every segment.
+void expect_two_primitives_one_behavior(const GeneratedSession& g, const Vocabulary& v) {
+  std::vector<int> sizes = v.primitive_clustering.cluster_sizes;
+  std::sort(sizes.rbegin(), sizes.rend());
+  // Two groups hold (nearly) every segment, one per ground-truth primitive...
+  ASSERT_GE(sizes.size(), 2u);
+  EXPECT_GE(sizes[0] + sizes[1], static_cast<int>(0.95 * static_cast<double>(g.primitive.size())));
+  EXPECT_GE(compare_clusterings(g.primitive, v.primitive_of).normalized_mutual_information, 0.9);
+  // ...and one behavior holds (nearly) every segment.
+  std::vector<int> behavior_sizes = v.behavior_clustering.cluster_sizes;
+  std::sort(behavior_sizes.rbegin(), behavior_sizes.rend());
+  EXPECT_GE(behavior_sizes[0], static_cast<int>(0.95 * static_cast<double>(g.primitive.size())));
+}
+
+// The paper's second stream with label-free selection: 3 primitives (65, 64 and 1 segments:
+// reach out, return, one transient) and 1 behavior, as the paper reports.
+TEST(GeneratorQuality, ReachingStreamGivesTwoPrimitivesAndOneBehaviorWithAuto) {
+  const GeneratedSession g = test::segment_generated(reaching_options(1), SegmenterKind::kManual);
+  VocabularyOptions automatic = vocabulary_options();
+  automatic.auto_select = true;
+  const Vocabulary v = derive_vocabulary(g.set, automatic);
+  std::vector<int> sizes = v.primitive_clustering.cluster_sizes;
+  std::sort(sizes.rbegin(), sizes.rend());
+  std::printf("[ reaching, auto ] %zu segments -> %d primitives (%d singletons; largest %d, %d), %d behaviors\n",
+              g.primitive.size(), v.primitive_count, v.primitive_clustering.singleton_count(), sizes[0],
+              sizes.size() > 1 ? sizes[1] : 0, v.behavior_count);
+  expect_two_primitives_one_behavior(g, v);
+}
+
 // What the paper reports for its second stream: two primitives, "reach out" and "return to
-// idle", forming one reaching behavior. Not reached by the reference reading; kept, disabled,
-// as the target: run with --gtest_also_run_disabled_tests. Measured (seed 1, manual segments):
+// idle", forming one reaching behavior. The reference reading (the defaults) does not reach
+// it, so this stays disabled; label-free selection (derive.auto) does (the test above). With
+// the defaults, measured (seed 1, manual segments):
 // - Primitives (2 min: 21 groups, NMI 0.525; 5 min: 118 groups, 86 singletons, NMI 0.375).
 //   The test above shows the successor side. It is not the reach targets' spread: with
 //   amplitude_variation 0 (every reach identical up to noise and speed) the returns still
@@ -231,17 +311,7 @@ TEST(GeneratorQuality, ReachingStreamReachOutIsOnePrimitive) {
 //   primitive too.
 TEST(GeneratorQuality, DISABLED_ReachingStreamGivesTwoPrimitivesAndOneBehavior) {
   const GeneratedSession g = test::segment_generated(reaching_options(1), SegmenterKind::kManual);
-  const Vocabulary v = derive_vocabulary(g.set, vocabulary_options());
-  // Two groups hold (nearly) every segment, one per ground-truth primitive...
-  std::vector<int> sizes = v.primitive_clustering.cluster_sizes;
-  std::sort(sizes.rbegin(), sizes.rend());
-  ASSERT_GE(sizes.size(), 2u);
-  EXPECT_GE(sizes[0] + sizes[1], static_cast<int>(0.95 * static_cast<double>(g.primitive.size())));
-  EXPECT_GE(compare_clusterings(g.primitive, v.primitive_of).normalized_mutual_information, 0.9);
-  // ...and one behavior holds (nearly) every segment.
-  std::vector<int> behavior_sizes = v.behavior_clustering.cluster_sizes;
-  std::sort(behavior_sizes.rbegin(), behavior_sizes.rend());
-  EXPECT_GE(behavior_sizes[0], static_cast<int>(0.95 * static_cast<double>(g.primitive.size())));
+  expect_two_primitives_one_behavior(g, derive_vocabulary(g.set, vocabulary_options()));
 }
 
 // KCS (default options) on a generated session against the ground-truth primitive

@@ -110,7 +110,7 @@ TEST(AutoSelect, ChoicesFollowDesignedDataAndAreRecorded) {
 // Two behaviors, each a pair of nearby primitives performed in alternation (a b a b ...,
 // then c d c d ..., then a b again, ...): the selection takes the separation where each pair
 // merges and the pairs stay apart, not the primitives (alternation: below chance) nor one
-// behavior. (With the four groups equally far apart the second pass cannot tell the pairs:
+// behavior; the primitives, chosen after, are finer than the behaviors and fall within them. (With the four groups equally far apart the second pass cannot tell the pairs:
 // every temporal neighbour, frequent or once per block, is the same WTN edge; issue #5.)
 TEST(AutoSelect, AlternatingPairsAreOneBehaviorEach) {
   std::vector<int> order;
@@ -128,9 +128,9 @@ TEST(AutoSelect, AlternatingPairsAreOneBehaviorEach) {
   for (size_t i = 0; i < order.size(); ++i) {
     EXPECT_EQ(v.behavior_of[i], v.behavior_of[order[i] < 2 ? 0 : 16]) << i;
   }
-  // Primitives nest in the behaviors (every primitive's segments share one behavior) and
-  // outnumber them. (Not the four groups: in the first embedding one pair's two groups fall
-  // together, and two segments at a block change form a primitive of their own.)
+  // Every primitive's segments share one behavior, and primitives outnumber behaviors. (Not
+  // the four groups: in the first embedding one pair's two groups fall together, and two
+  // segments at a block change form a primitive of their own.)
   EXPECT_GT(v.primitive_count, v.behavior_count);
   std::vector<int> behavior_of_primitive(static_cast<size_t>(v.primitive_count), -1);
   for (size_t i = 0; i < order.size(); ++i) {
