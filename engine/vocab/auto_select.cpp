@@ -33,10 +33,15 @@ std::string AutoSelectOptions::Validate() const {
   if (stability_sources < 1) return "stability_sources: violated: stability_sources >= 1";
   if (!(perturbation >= 0)) return "perturbation: violated: perturbation >= 0";
   if (perturbed_copies < 1) return "perturbed_copies: violated: perturbed_copies >= 1";
+  if (!(stability_weight >= 0)) return "stability_weight: violated: stability_weight >= 0";
   if (min_behavior_dims < 1 || min_behavior_dims > max_dims) {
     return "min_behavior_dims: violated: 1 <= min_behavior_dims <= max_dims";
   }
   return "";
+}
+
+double behavior_score(double modularity, double stability, const AutoSelectOptions& options) {
+  return modularity * std::pow(stability, options.stability_weight);
 }
 
 namespace {
@@ -200,7 +205,7 @@ BehaviorScores score_behaviors(const Eigen::MatrixXd& embedding, const std::vect
   return out;
 }
 
-/// The behavior dimensions and separation maximising sequence modularity × stability (the
+/// The behavior dimensions and separation maximising sequence modularity × stability^w (the
 /// fewest dimensions and smallest separation on ties). When no clustering follows the order
 /// better than chance (every product ≤ 0), every primitive is performed in sequence with the
 /// others: one behavior, at the smallest doubling of the largest separation that gives it.
@@ -218,7 +223,7 @@ void choose_behavior_separation(const Eigen::MatrixXd& embedding, const std::vec
     scores.push_back(score_behaviors(embedding, perturbed, d, stream_of, separations, clustering));
     double dims_best = -std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < separations.size(); ++i) {
-      const double score = scores.back().modularity[i] * scores.back().stability[i];
+      const double score = behavior_score(scores.back().modularity[i], scores.back().stability[i], o);
       dims_best = std::max(dims_best, score);
       if (score > best_score) {
         best_score = score;

@@ -9,7 +9,7 @@
 // separations (relative, on a log grid; the chosen one is the geometric middle of the run of
 // separations giving the same clusters):
 //   behaviors   the largest product of sequence modularity (consecutive segments share a
-//               behavior more than chance) and stability (ARI against the same separation
+//               behavior more than chance) and stability^w (ARI against the same separation
 //               on perturbed copies of the segments, both passes rerun);
 //   primitives  the largest agreement (ARI) between consecutive segments' primitives and
 //               their successors' (the order of performance most predictable), among the
@@ -25,6 +25,9 @@ struct AutoSelection {
   VocabularyOptions options;
   ParameterSelection evidence;
 };
+
+/// What the behavior choice maximises: sequence modularity × stability^stability_weight.
+double behavior_score(double modularity, double stability, const AutoSelectOptions& options);
 
 /// Deterministic. Throws std::invalid_argument on bad options or input, std::runtime_error
 /// when an embedding fails.

@@ -29,13 +29,19 @@ struct AutoSelectOptions {
   /// (sequence modularity) and survive sampling noise (stability: mean ARI against the same
   /// separation on `perturbed_copies` copies of the segments, each vector moved by Gaussian
   /// noise of `perturbation` × the median nearest-neighbour distance, both passes rerun;
-  /// about what capturing at another frame rate moves a segment vector).
+  /// about what capturing at another frame rate moves a segment vector): the largest
+  /// modularity × stability^stability_weight. Modularity alone grows with coarser clusters;
+  /// the weight keeps a coarse level that only some perturbations reproduce from winning (on
+  /// 86_01 at 120 Hz, weight 1 chose it under 1 of 6 noise seeds with 4 copies and 3 of 6
+  /// with 8; weight 3 with 8 copies under none).
+  ///
   /// The behavior dimension is tried from `min_behavior_dims` up to max_dims. 1-D second
   /// embeddings score high by merging nearly everything (CMU 86_01 at 30 Hz: 4 behaviors, 2
   /// of them singletons, NMI 0.58 against the actions), so the default starts at 2.
   int min_behavior_dims = 2;
   double perturbation = 0.2;
-  int perturbed_copies = 4;
+  int perturbed_copies = 8;
+  double stability_weight = 3.0;
   std::uint64_t seed = 1;
 
   std::string Validate() const;
@@ -50,7 +56,7 @@ struct PassSelection {
   std::vector<double> geodesic_correlation;
   int chosen_k = 0;
   Eigen::VectorXd residual_variance;  // at 1 .. max_dims dimensions
-  /// Behaviors: the best sequence modularity × stability at min_behavior_dims, ... max_dims
+  /// Behaviors: the best behavior_score at min_behavior_dims, ... max_dims
   /// dimensions (the dimension is chosen with the separation); empty for primitives (the elbow).
   std::vector<double> dims_score;
   int chosen_dims = 0;

@@ -141,11 +141,14 @@ TEST(AutoSelect, AlternatingPairsAreOneBehaviorEach) {
   EXPECT_NE(v.behavior_of[0], v.behavior_of[16]);
   ASSERT_TRUE(v.selection.has_value());
   const PassSelection& b = v.selection->behaviors;
-  // The chosen separation maximises the recorded product.
-  const auto at = static_cast<size_t>(b.plateau_first);
-  for (size_t i = 0; i < b.modularity.size(); ++i) {
-    EXPECT_LE(b.modularity[i] * b.stability[i], b.modularity[at] * b.stability[at] + 1e-12) << i;
+  // The recorded scores peak inside the run of separations the choice came from.
+  size_t peak = 0;
+  const auto score = [&](size_t i) { return behavior_score(b.modularity[i], b.stability[i], automatic.auto_options); };
+  for (size_t i = 1; i < b.modularity.size(); ++i) {
+    if (score(i) > score(peak)) peak = i;
   }
+  EXPECT_GE(static_cast<int>(peak), b.plateau_first);
+  EXPECT_LE(static_cast<int>(peak), b.plateau_last);
 }
 
 }  // namespace
