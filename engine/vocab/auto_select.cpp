@@ -103,7 +103,11 @@ PassSelection select_embedding(const PointMatrix& points, const std::vector<Eige
     pass.k = s.chosen_k;
   }
   StIsomapOptions t = pass;
-  t.dims = static_cast<int>(std::min<Eigen::Index>(o.max_dims, n - 2));
+  // PCA has no more dimensions than its input (the behavior pass's input is the first
+  // embedding); Isomap's MDS up to n - 2.
+  Eigen::Index most = std::min<Eigen::Index>(o.max_dims, n - 2);
+  if (pass.mode == EmbeddingMode::pca) most = std::min(most, points.cols());
+  t.dims = static_cast<int>(most);
   t.residual_variance = true;
   const StIsomapResult r = st_isomap(points, starts, t);
   if (r.summary.status != StIsomapStatus::ok) throw std::runtime_error("auto selection: " + r.summary.message);
@@ -275,7 +279,9 @@ void choose_primitive_separation(const Eigen::MatrixXd& embedding, const std::ve
       now.push_back(clusters.label[i]);
       next.push_back(clusters.label[i + 1]);
     }
-    const double agreement = now.empty() ? 0.0 : adjusted_rand_index(contingency_table(now, next));
+    // All singletons predict nothing (yet agree perfectly with their successors' singletons).
+    const bool informative = !now.empty() && clusters.cluster_count < static_cast<int>(clusters.label.size());
+    const double agreement = informative ? adjusted_rand_index(contingency_table(now, next)) : 0.0;
     s.separations.push_back(sep);
     s.clusters.push_back(clusters.cluster_count);
     s.successor_agreement.push_back(agreement);

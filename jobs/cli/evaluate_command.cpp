@@ -17,7 +17,6 @@ void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action)
     std::vector<std::string> sessions;
     bool json = false;
     jobs::EvaluateOptions evaluate;
-    ConfigOptions config;
   };
   auto o = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("evaluate", "Score derived primitives and behaviors against labels");
@@ -26,15 +25,14 @@ void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action)
       ->required();
   command->add_option("--session", o->sessions, "Only these sessions (default: every session the labels cover)");
   command->add_flag("--json", o->json, "Print JSON");
-  command->add_flag("--baselines", o->evaluate.baselines, "Also score spatial Isomap and PCA with the same clustering");
+  command->add_flag("--baselines", o->evaluate.baselines,
+                    "Also score spatial Isomap and PCA with the vocabulary's parameters and selection (derive.auto)");
   command->add_flag("--sensitivity", o->evaluate.sensitivity,
                     "Also derive again with each derive parameter one step either side of the value used "
                     "(k +-1, c_ctn and c_atn x/÷ 2, separations x/÷ 1.5): scores and stability (ARI against the stored labels)");
-  add_config_options(*command, o->config);
   add_threads_option(*command, globals);
   command->callback([o, &action] {
     action = [o]() -> int {
-      const io::Config config = load_command_config(o->config);
       const io::ArchiveReader archive(o->archive);
       const io::LabelsFile labels = io::read_labels_csv(o->labels);
       nlohmann::json all = nlohmann::json::array();
@@ -42,7 +40,7 @@ void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action)
       for (const std::string& session : jobs::select_sessions(archive, o->sessions)) {
         if (o->sessions.empty() && !io::has_vocabulary(archive, session)) continue;
         try {
-          const jobs::SessionEvaluation e = jobs::evaluate_session(archive, session, labels, config, o->evaluate);
+          const jobs::SessionEvaluation e = jobs::evaluate_session(archive, session, labels, o->evaluate);
           all.push_back(jobs::to_json(e));
           if (o->json) continue;
           fmt::print("{}\n  {:<8} {:>10} {:>8} {:>7} {:>10} {:>8} {:>7} {:>7}\n", session, "method", "primitives", "purity",
@@ -66,11 +64,14 @@ void add_evaluate_command(CLI::App& app, GlobalOptions& globals, Action& action)
                          s.primitive_stability, s.behavior_stability);
             }
           }
-        } catch (const std::invalid_argument& e) {
+        } catch (const jobs::NoLabelsError& e) {
           if (!o->sessions.empty()) {
             spdlog::error("{}: {}", session, e.what());
             ++rejected;
           }
+        } catch (const std::invalid_argument& e) {  // e.g. a stored parameter a baseline cannot use
+          spdlog::error("{}: {}", session, e.what());
+          ++rejected;
         }
       }
       if (o->json) fmt::print("{}\n", all.dump(2));

@@ -15,13 +15,16 @@ double stability(const std::vector<int>& a, const std::vector<int>& b) {
   return compare_clusterings(a, b).adjusted_rand_index;
 }
 
+/// The derive parameters the vocabulary of `session` was derived with (derive.auto as it was).
+VocabularyOptions derived_with(const io::StoredVocabulary& stored, const std::string& session) {
+  const std::string root = io::layout::vocab_path(session);
+  return io::parse_config(stored.stamp.params, root + " parameters").derive;
+}
+
 std::vector<SensitivityScore> sensitivity(const io::ArchiveReader& archive, const io::StoredVocabulary& stored,
                                           const DeriveInput& input, const SessionTruth& truth, const std::string& session) {
-  // The parameters the vocabulary was derived with (and the values auto chose), not the
-  // command's config.
-  const std::string root = io::layout::vocab_path(session);
-  const VocabularyOptions base =
-      options_chosen(archive, root, io::parse_config(stored.stamp.params, root + " parameters").derive);
+  // The parameters the vocabulary was derived with (and the values auto chose).
+  const VocabularyOptions base = options_chosen(archive, io::layout::vocab_path(session), derived_with(stored, session));
   std::vector<SensitivityScore> out;
   for (const DeriveKnob& knob : derive_knobs()) {
     const double value = knob.get(base);
@@ -52,7 +55,7 @@ std::vector<SensitivityScore> sensitivity(const io::ArchiveReader& archive, cons
 }  // namespace
 
 SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::string& session,
-                                   const io::LabelsFile& labels, const io::Config& config, const EvaluateOptions& evaluate) {
+                                   const io::LabelsFile& labels, const EvaluateOptions& evaluate) {
   const io::StoredVocabulary stored = io::read_vocabulary(archive, session);
   const SessionTruth truth = session_truth(archive, session, labels, stored.origin);
   SessionEvaluation out;
@@ -62,8 +65,10 @@ SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::
   const DeriveInput input = derive_input(archive, session);  // read once for both
   if (evaluate.sensitivity) out.sensitivity = sensitivity(archive, stored, input, truth, session);
   if (evaluate.baselines) {
+    // Under the same rules: the vocabulary's parameters, and with derive.auto the baseline's
+    // own k, dimensions and separations chosen the same way from its own embeddings.
     for (EmbeddingMode mode : {EmbeddingMode::spatial, EmbeddingMode::pca}) {
-      VocabularyOptions options = config.derive;
+      VocabularyOptions options = derived_with(stored, session);
       options.primitive_embedding.mode = mode;
       options.behavior_embedding.mode = mode;
       options.sampling.samples = 1;  // samples do not enter the scores

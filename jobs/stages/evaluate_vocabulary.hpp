@@ -32,7 +32,8 @@ struct SessionEvaluation {
 
 struct EvaluateOptions {
   /// Also the same derivation with spatial Isomap and with PCA in place of ST-Isomap (both
-  /// passes), same clustering.
+  /// passes), with the vocabulary's parameters and, if it was derived with derive.auto, the
+  /// same label-free selection.
   bool baselines = false;
   /// Also each derive parameter one step either side of its stored value (k ± 1; c_ctn,
   /// c_atn × or ÷ 2; relative separations × or ÷ 1.5), both passes.
@@ -40,9 +41,9 @@ struct EvaluateOptions {
 };
 
 /// Scores the stored vocabulary of `session` (and what `options` asks for). Throws
-/// std::invalid_argument when no labels cover the session.
+/// NoLabelsError when no labels cover the session.
 SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::string& session,
-                                   const io::LabelsFile& labels, const io::Config& config, const EvaluateOptions& options);
+                                   const io::LabelsFile& labels, const EvaluateOptions& options);
 
 nlohmann::json to_json(const SessionEvaluation& evaluation);
 

@@ -36,7 +36,7 @@ SessionTruth session_truth(const io::ArchiveReader& archive, const std::string& 
     t.frame_behavior.insert(t.frame_behavior.end(), frames.begin(), frames.end());
     offset += info.streams[s].n_frames;
   }
-  if (!any) throw std::invalid_argument("no labels for session '" + session + "'");
+  if (!any) throw NoLabelsError("no labels for session '" + session + "'");
   for (std::size_t i = 0; i < origin.stream_of.size(); ++i) {
     const FrameRange segment{origin.start[i], origin.end[i]};
     t.segment_primitive.push_back(majority_labels(std::span(&segment, 1), primitive_ranges[origin.stream_of[i]])[0]);

@@ -4,6 +4,7 @@
 // most of its frames), behaviors at frame level (each frame takes its segment's behavior).
 // Labels are actions (`label`) or the generator's `primitive,behavior` ground truth.
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,12 @@ struct SessionTruth {
   std::vector<std::int64_t> stream_offset;
 };
 
-/// Throws std::invalid_argument when no labels cover the session.
+/// No label row covers the session (a session to skip, not a damaged input).
+struct NoLabelsError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Throws NoLabelsError when no labels cover the session.
 SessionTruth session_truth(const io::ArchiveReader& archive, const std::string& session,
                            const io::LabelsFile& labels, const io::SegmentOrigin& origin);
 

@@ -46,9 +46,8 @@ TEST(EvaluateSensitivity, EachDeriveParameterOneStepEitherSide) {
   config.derive.primitive_embedding.k = 9;  // not the default: the stamp must be what is read
   const io::ArchiveReader archive(derived_86_01("evaluate_sensitivity", config));
   const io::LabelsFile labels = io::read_labels_csv(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv");
-  // The command's config says k = 8; the vocabulary was derived with 9.
-  const io::Config command_config;  // named: a temporary trips GCC 12's -Wmaybe-uninitialized
-  const jobs::SessionEvaluation e = jobs::evaluate_session(archive, "86_01", labels, command_config, {.sensitivity = true});
+  // The defaults say k = 8; the vocabulary was derived with 9.
+  const jobs::SessionEvaluation e = jobs::evaluate_session(archive, "86_01", labels, {.sensitivity = true});
   ASSERT_EQ(e.sensitivity.size(), 14u);
   const jobs::VocabularyScore& stored = e.scores.front();
   std::set<std::string> parameters;
@@ -95,6 +94,39 @@ TEST(OptionsChosen, AutoChoicesReadFromTheSummaryEqualChoosingAgain) {
   EXPECT_EQ(read.behavior_embedding.k, again.behavior_embedding.k);
   EXPECT_EQ(read.behavior_embedding.dims, again.behavior_embedding.dims);
   EXPECT_EQ(read.behavior_clustering.relative_separation, again.behavior_clustering.relative_separation);
+}
+
+// evaluate --baselines under the same rules: a vocabulary derived with derive.auto gets
+// baselines whose own k, dimensions and separations are chosen the same way, not the
+// defaults'; the command's config plays no part.
+TEST(EvaluateBaselines, FollowTheVocabularysSelection) {
+  io::Config config;
+  config.derive.sampling.samples = 5;
+  config.derive.auto_select = true;
+  const io::ArchiveReader archive(derived_86_01("evaluate_baselines", config));
+  const io::LabelsFile labels = io::read_labels_csv(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv");
+  const jobs::SessionEvaluation e = jobs::evaluate_session(archive, "86_01", labels, {.baselines = true});
+  ASSERT_EQ(e.scores.size(), 3u);
+  const SegmentSet segments = jobs::derive_input(archive, "86_01").segments;
+  for (const EmbeddingMode mode : {EmbeddingMode::spatial, EmbeddingMode::pca}) {
+    const jobs::VocabularyScore& baseline = e.scores[mode == EmbeddingMode::spatial ? 1 : 2];
+    SCOPED_TRACE(baseline.method);
+    EXPECT_EQ(baseline.method, std::string(to_string(mode)));
+    VocabularyOptions automatic = config.derive;
+    automatic.primitive_embedding.mode = mode;
+    automatic.behavior_embedding.mode = mode;
+    VocabularyOptions fixed = automatic;
+    fixed.auto_select = false;
+    const Vocabulary chosen = derive_vocabulary(segments, automatic);
+    const Vocabulary defaults = derive_vocabulary(segments, fixed);
+    std::printf("[ baselines, auto ] %s: %d primitives, %d behaviors, NMI %.3f ARI %.3f (defaults: %d, %d)\n",
+                baseline.method.c_str(), baseline.primitives.cluster_count, baseline.behaviors.cluster_count,
+                baseline.behaviors.normalized_mutual_information, baseline.behaviors.adjusted_rand_index,
+                defaults.primitive_count, defaults.behavior_count);
+    EXPECT_EQ(baseline.primitives.cluster_count, chosen.primitive_count);
+    EXPECT_EQ(baseline.behaviors.cluster_count, chosen.behavior_count);
+    EXPECT_TRUE(chosen.primitive_count != defaults.primitive_count || chosen.behavior_count != defaults.behavior_count);
+  }
 }
 
 }  // namespace

@@ -151,5 +151,16 @@ TEST(AutoSelect, AlternatingPairsAreOneBehaviorEach) {
   EXPECT_LE(static_cast<int>(peak), b.plateau_last);
 }
 
+// The PCA baseline under auto: the behavior pass's input (the first embedding) has fewer
+// columns than max_dims, and PCA cannot give more dimensions than its input.
+TEST(AutoSelect, PcaChoosesNoMoreDimensionsThanItsInput) {
+  VocabularyOptions pca;
+  pca.primitive_embedding.mode = EmbeddingMode::pca;
+  pca.behavior_embedding.mode = EmbeddingMode::pca;
+  const AutoSelection a = select_parameters(four_groups(20), pca);
+  EXPECT_LE(a.evidence.behaviors.residual_variance.size(), a.options.primitive_embedding.dims);
+  EXPECT_LE(a.options.behavior_embedding.dims, a.options.primitive_embedding.dims);
+}
+
 }  // namespace
 }  // namespace mv
