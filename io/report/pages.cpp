@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/report/plots.hpp"
+#include "io/report/selection_plots.hpp"
 #include "io/report/svg.hpp"
 
 namespace mv::io::report {
@@ -146,7 +147,8 @@ std::string session_html(const Report& report, const SessionReport& s) {
     out += "</ul>\n";
   }
   out += "<nav class=\"toc\"><a href=\"#player-section\">player</a> · <a href=\"#timeline\">timeline</a> · "
-         "<a href=\"#embedding\">embedding</a> · <a href=\"#primitives\">primitives</a> · <a href=\"#behaviors\">behaviors</a></nav>\n";
+         "<a href=\"#embedding\">embedding</a> · <a href=\"#primitives\">primitives</a> · <a href=\"#behaviors\">behaviors</a>" +
+         std::string(s.selection ? " · <a href=\"#selection\">selection</a>" : "") + "</nav>\n";
   out += player_section(report, s);
 
   out += "<section id=\"timeline\"><h2>Segment timeline</h2>\n";
@@ -164,6 +166,17 @@ std::string session_html(const Report& report, const SessionReport& s) {
   out += figure(behavior_hierarchy_svg(s),
                 "Behaviors (second embedding's clusters) above the primitives they are made of (cf. Fig. 4 bottom left).");
   out += "</section>\n";
+  if (s.selection) {
+    out += "<section id=\"selection\"><h2>Label-free selection (derive.auto)</h2>\n";
+    out += figure(selection_svg(s, false),
+                  "Primitive pass: k (smallest connected, geodesics stable against the next k), dimensions (residual-"
+                  "variance elbow), relative separation (largest agreement of consecutive segments' primitives with "
+                  "their successors'; hover for cluster counts).");
+    out += figure(selection_svg(s, true),
+                  "Behavior pass: k and the residual variance as above; dimensions and relative separation together, "
+                  "by the largest score = sequence modularity × stability³ (stability: ARI against perturbed copies).");
+    out += "</section>\n";
+  }
 
   out += "<section id=\"primitives\"><h2>Primitives</h2>\n";
   if (!s.left_hand.empty()) {

@@ -95,6 +95,22 @@ json report_json(const Report& report) {
     j["transition_counts"] = matrix_json(s.transition_counts);
     j["transitions"] = matrix_json(s.transitions);
     j["valid"] = matrix_json(s.valid);
+    if (s.selection) {
+      const auto pass = [](const PassEvidence& e) {
+        json scores = json::object();
+        for (const auto& [name, values] : e.scores) scores[name] = values;
+        return json{{"k_tried", e.k},
+                    {"geodesic_correlation_with_next_k", e.geodesic_correlation},
+                    {"chosen_k", e.chosen_k},
+                    {"residual_variance", e.residual_variance},
+                    {"chosen_dims", e.chosen_dims},
+                    {"separations", e.separations},
+                    {"clusters", e.clusters},
+                    {"scores", scores},
+                    {"chosen_separation", e.chosen_separation}};
+      };
+      j["selection"] = {{"primitives", pass(s.selection->primitives)}, {"behaviors", pass(s.selection->behaviors)}};
+    }
     j["hands"] = {{"left", s.left_hand}, {"right", s.right_hand}};
     json player = json::array();
     for (const PlayerSource& p : s.player) {

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -88,6 +89,25 @@ struct PlayerSource {
   std::string bvh_file;
 };
 
+/// One pass's label-free choice (derive.auto) as the vocabulary's summary records it.
+struct PassEvidence {
+  std::vector<int> k;                        // candidates tried
+  std::vector<double> geodesic_correlation;  // with the next candidate's geodesics (NaN: none)
+  int chosen_k = 0;
+  std::vector<double> residual_variance;  // at 1, 2, ... dimensions
+  int chosen_dims = 0;
+  std::vector<double> separations;  // relative separations tried
+  std::vector<int> clusters;        // cluster count at each
+  /// The label-free scores the separation was chosen by, over `separations` (name, values).
+  std::vector<std::pair<std::string, std::vector<double>>> scores;
+  double chosen_separation = 0.0;
+};
+
+struct SelectionEvidence {
+  PassEvidence primitives;
+  PassEvidence behaviors;
+};
+
 struct SessionReport {
   std::string name;
   /// File name of the session page, relative to the report directory.
@@ -108,6 +128,8 @@ struct SessionReport {
   Eigen::MatrixXi transition_counts;
   Eigen::MatrixXd transitions;
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid;
+  /// With derive.auto: what was chosen and the curves it was chosen from.
+  std::optional<SelectionEvidence> selection;
   /// Joints whose paths are drawn (from the skeleton profile's arms); empty when unknown.
   std::string left_hand;
   std::string right_hand;

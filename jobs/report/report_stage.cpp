@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "engine/skeleton/forward_kinematics.hpp"
 #include "engine/synth/synthesized_motion.hpp"
+#include "io/archive/archive_layout.hpp"
 #include "io/archive/run_store.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "io/archive/vocabulary_store.hpp"
@@ -133,6 +135,43 @@ struct SessionInputs {
   std::vector<io::StoredSegmentation> segmentations;  // one per stream when segmented
 };
 
+/// The label-free choice recorded in the vocabulary's summary (derive.auto), if any. Keys
+/// an earlier version did not write come back empty.
+std::optional<rp::SelectionEvidence> selection_evidence(const io::ArchiveReader& archive, const std::string& session) {
+  const nlohmann::json summary =
+      nlohmann::json::parse(archive.read_attribute<std::string>(io::layout::vocab_path(session), "summary"));
+  if (!summary.contains("selection")) return std::nullopt;
+  const auto numbers = [](const nlohmann::json& pass, const char* key) {
+    std::vector<double> out;
+    if (!pass.contains(key)) return out;
+    for (const nlohmann::json& v : pass.at(key)) {
+      out.push_back(v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN());  // NaN is stored as null
+    }
+    return out;
+  };
+  const auto pass = [&](const nlohmann::json& j, bool behaviors) {
+    rp::PassEvidence e;
+    e.k = j.value("k_tried", std::vector<int>{});
+    e.geodesic_correlation = numbers(j, "geodesic_correlation_with_next_k");
+    e.chosen_k = j.value("chosen_k", 0);
+    e.residual_variance = numbers(j, "residual_variance");
+    e.chosen_dims = j.value("chosen_dims", 0);
+    e.separations = numbers(j, "separations");
+    e.clusters = j.value("clusters", std::vector<int>{});
+    if (behaviors) {
+      e.scores = {{"score (maximised)", numbers(j, "behavior_score")},
+                  {"sequence modularity", numbers(j, "sequence_modularity")},
+                  {"stability", numbers(j, "stability")}};
+    } else {
+      e.scores = {{"successor agreement (maximised)", numbers(j, "successor_agreement")}};
+    }
+    e.chosen_separation = j.value("chosen_separation", 0.0);
+    return e;
+  };
+  const nlohmann::json& selection = summary.at("selection");
+  return rp::SelectionEvidence{pass(selection.at("primitives"), false), pass(selection.at("behaviors"), true)};
+}
+
 rp::SessionReport session_report(const io::ArchiveReader& archive, const io::SessionInfo& info, const std::string& page,
                                  const std::string& data_dir, const std::string& data_rel, const std::string& synth_dir,
                                  bool player, const std::vector<SkeletonProfile>& profiles, const ReportOptions& options) {
@@ -175,6 +214,7 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
     s.transition_counts = v.transition_counts;
     s.transitions = v.transitions;
     s.valid = v.valid;
+    s.selection = selection_evidence(archive, info.name);
     for (const Behavior& b : v.behaviors) s.behaviors.push_back({b.components, static_cast<int>(b.segments.size())});
     for (const PrimitiveModule& m : v.primitives) {
       rp::PrimitiveEntry e;
