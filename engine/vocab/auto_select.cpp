@@ -41,7 +41,8 @@ std::string AutoSelectOptions::Validate() const {
 }
 
 double behavior_score(double modularity, double stability, const AutoSelectOptions& options) {
-  return modularity * std::pow(stability, options.stability_weight);
+  // ARI can fall below 0; a clustering less stable than chance counts as not stable at all.
+  return modularity * std::pow(std::max(0.0, stability), options.stability_weight);
 }
 
 namespace {
