@@ -1,7 +1,10 @@
 // Analysis, not a check (disabled; run with --gtest_also_run_disabled_tests): the derivation of
 // CMU 86_01 at 120 Hz and decimated to 30 Hz over a grid of both passes' k and dimensions and
 // the behavior separation, with label-free scores of each result beside its behavior scores
-// against the action labels. Writes one CSV row per setting to $MV_ANALYSIS_CSV.
+// against the action labels. Writes one CSV row per setting to $MV_ANALYSIS_CSV (and the
+// primitive pass's rows to $MV_ANALYSIS_CSV.primitives). The stability column uses 4 noisy
+// copies at $MV_ANALYSIS_ALPHA (default 0.2) × the median nearest-neighbour distance; it is
+// how the behavior rule of auto_select.hpp was found (README, "Label-free selection").
 
 #include <gtest/gtest.h>
 
@@ -121,7 +124,7 @@ void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstre
   }
   // Perturbed copies: Gaussian noise of `alpha` × the median nearest-neighbour distance per
   // segment vector (about what sampling at another frame rate moves a vector).
-  const double alpha = std::getenv("MV_ANALYSIS_ALPHA") ? std::atof(std::getenv("MV_ANALYSIS_ALPHA")) : 0.05;
+  const double alpha = std::getenv("MV_ANALYSIS_ALPHA") ? std::atof(std::getenv("MV_ANALYSIS_ALPHA")) : 0.2;
   const int copies = 4;
   std::vector<double> nearest;
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
