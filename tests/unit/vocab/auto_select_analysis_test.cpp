@@ -12,75 +12,37 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <map>
 #include <random>
-#include <sstream>
 
+#include "cmu_86_01.hpp"
 #include "engine/cluster/sweep_and_prune.hpp"
 #include "engine/eval/clustering_metrics.hpp"
 #include "engine/eval/frame_labels.hpp"
+#include "engine/eval/sequence_modularity.hpp"
 #include "engine/segment/segmentation.hpp"
 #include "engine/vocab/auto_select.hpp"
 #include "engine/vocab/vocabulary.hpp"
 #include "io/config/profiles.hpp"
-#include "io/motion/motion_file.hpp"
 
 namespace mv {
 namespace {
 
-std::vector<LabelledRange> read_actions(const std::string& path, int step) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::map<std::string, int> ids;
-  std::vector<LabelledRange> ranges;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string session, start, end, label;
-    std::getline(row, session, ',');
-    std::getline(row, start, ',');
-    std::getline(row, end, ',');
-    std::getline(row, label, ',');
-    const int id = ids.emplace(label, static_cast<int>(ids.size())).first->second;
-    ranges.push_back({std::stoll(start) / step, std::stoll(end) / step, id});
-  }
-  return ranges;
-}
-
-/// Modularity of `label` on the chain of consecutive segments: the share of consecutive
-/// pairs in one cluster less what the same cluster sizes give at random.
-double chain_modularity(const std::vector<int>& label) {
-  const size_t n = label.size();
-  if (n < 2) return 0;
-  const double m = static_cast<double>(n - 1);
-  double inside = 0;
-  std::map<int, double> degree;
-  for (size_t i = 0; i + 1 < n; ++i) {
-    inside += label[i] == label[i + 1];
-    degree[label[i]] += 1;
-    degree[label[i + 1]] += 1;
-  }
-  double expected = 0;
-  for (const auto& [c, d] : degree) expected += (d / (2 * m)) * (d / (2 * m));
-  return inside / m - expected;
-}
-
 std::vector<int> as_int(const std::vector<Eigen::Index>& v) { return std::vector<int>(v.begin(), v.end()); }
 
 void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstream& primitives_csv) {
-  const Motion full = io::read_motion_file(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.amc");
-  Motion m = full;
-  const Eigen::Index frames = (full.frames.rows() + step - 1) / step;
-  m.frames.resize(frames, full.frames.cols());
-  for (Eigen::Index i = 0; i < frames; ++i) m.frames.row(i) = full.frames.row(i * step);
-  m.frame_time_s = full.frame_time_s * step;
+  const Motion m = test::take_86_01(step);
+  const Eigen::Index frames = m.frames.rows();
   const SessionSegmentation s =
       segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()), SegmentOptions{});
   const StreamSegmentation& stream = s.streams[0];
   const std::vector<int> actions =
-      frame_labels(read_actions(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv", step), static_cast<int>(frames));
+      frame_labels(test::actions_86_01(step), static_cast<int>(frames));
   const PointMatrix points = stream.normalized.cast<double>();
   const std::vector<Eigen::Index> starts = {0};
+  const std::vector<int> stream_of(stream.segments.size(), 0);
+  std::vector<FrameRange> segment_ranges;
+  for (const Segment& seg : stream.segments) segment_ranges.push_back({seg.start, seg.end});
+  const std::vector<int> action_of_segment = majority_labels(segment_ranges, test::actions_86_01(step));
   const VocabularyOptions base;
   {
     SegmentSet set;
@@ -96,9 +58,8 @@ void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstre
     for (size_t j = 0; j < stream.segments.size(); ++j) {
       ranges.push_back({stream.segments[j].start, stream.segments[j].end, v.behavior_of[j]});
     }
-    const ContingencyTable behaviors =
-        contingency_table(labelled_pairs(actions, frame_labels(ranges, static_cast<int>(frames))).reference,
-                          labelled_pairs(actions, frame_labels(ranges, static_cast<int>(frames))).clusters);
+    const LabelledPairs pairs = labelled_pairs(actions, frame_labels(ranges, static_cast<int>(frames)));
+    const ContingencyTable behaviors = contingency_table(pairs.reference, pairs.clusters);
     std::printf("[ auto %s ] %d primitives (%d singletons), %d behaviors (%d singletons): behaviors vs actions NMI %.3f ARI %.3f\n",
                 name.c_str(), v.primitive_count, v.primitive_clustering.singleton_count(), v.behavior_count,
                 v.behavior_clustering.singleton_count(), normalized_mutual_information(behaviors),
@@ -152,16 +113,6 @@ void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstre
       const StIsomapResult first = st_isomap(points, starts, p);
       std::vector<StIsomapResult> first_noisy;
       for (const PointMatrix& q : noisy) first_noisy.push_back(st_isomap(q, starts, p));
-      std::vector<int> action_of_segment;
-      for (const Segment& seg : stream.segments) {
-        std::map<int, int> votes;
-        for (Eigen::Index f = seg.start; f < seg.end; ++f) votes[actions[static_cast<size_t>(f)]]++;
-        int best = -1, most = -1;
-        for (const auto& [label, count] : votes) {
-          if (count > most) best = label, most = count;
-        }
-        action_of_segment.push_back(best);
-      }
       for (int i = 0; i < 24; ++i) {
         SweepAndPruneOptions c;
         c.relative_separation = 0.002 * std::pow(0.2 / 0.002, i / 23.0);
@@ -171,7 +122,7 @@ void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstre
         primitives_csv << name << ',' << pk << ',' << pd << ',' << c.relative_separation << ','
                        << clusters.cluster_count << ',' << clusters.singleton_count() << ',' << a.purity << ','
                        << a.chance_purity << ',' << ctn.adjusted_rand_index << ','
-                       << ctn.normalized_mutual_information << ',' << chain_modularity(clusters.label) << '\n';
+                       << ctn.normalized_mutual_information << ',' << sequence_modularity(clusters.label, stream_of) << '\n';
       }
       for (const int bk : {3, 4, 5, 6, 8}) {
         for (const int bd : {2, 3}) {
@@ -204,7 +155,7 @@ void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstre
               csv << name << ',' << pk << ',' << pd << ',' << bk << ',' << bd << ',' << batn << ','
                   << c.relative_separation << ',' << clusters.cluster_count << ',' << clusters.singleton_count()
                   << ',' << normalized_mutual_information(table) << ',' << adjusted_rand_index(table) << ','
-                  << chain_modularity(clusters.label) << ',' << adjusted_rand_index(ctn) << ','
+                  << sequence_modularity(clusters.label, stream_of) << ',' << adjusted_rand_index(ctn) << ','
                   << second.ctn_pairs.size() << ',' << first.ctn_pairs.size() << ','
                   << (first.residual_variance.size() >= pd ? first.residual_variance[pd - 1] : -1.0) << ','
                   << (second.residual_variance.size() >= bd ? second.residual_variance[bd - 1] : -1.0) << ',' << stability

@@ -17,17 +17,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 
+#include "cmu_86_01.hpp"
 #include "engine/eval/clustering_metrics.hpp"
 #include "engine/eval/frame_labels.hpp"
 #include "engine/segment/kcs.hpp"
 #include "engine/segment/segmentation.hpp"
 #include "engine/vocab/vocabulary.hpp"
 #include "io/config/profiles.hpp"
-#include "io/motion/motion_file.hpp"
 
 namespace mv {
 namespace {
@@ -42,12 +40,8 @@ struct Take {
 const Take& take() {
   static const Take t = [] {
     Take out;
-    out.full = io::read_motion_file(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.amc");
-    out.decimated = out.full;
-    const Eigen::Index n = (out.full.frames.rows() + kStep - 1) / kStep;
-    out.decimated.frames.resize(n, out.full.frames.cols());
-    for (Eigen::Index i = 0; i < n; ++i) out.decimated.frames.row(i) = out.full.frames.row(i * kStep);
-    out.decimated.frame_time_s = out.full.frame_time_s * kStep;
+    out.full = test::take_86_01();
+    out.decimated = test::take_86_01(kStep);
     out.profile = resolve_profile(out.full.skeleton, io::builtin_profiles());
     return out;
   }();
@@ -210,21 +204,8 @@ TEST(FrameRateAnalysis, DISABLED_ReadingAt120Hz) {
   const Take& t = take();
   const StreamSegmentation a = segment(t.full, options());
   const Vocabulary v = derive(a, t.full.frame_time_s);
-  std::vector<LabelledRange> actions, clusters;
-  std::vector<std::string> names;
-  // 86_01.labels.csv: a header, then session,start_frame,end_frame,label (half-open frames).
-  std::ifstream in(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv");
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream fields(line);
-    std::string session, label;
-    std::int64_t start = 0, end = 0;
-    fields >> session >> start >> end >> label;
-    if (std::find(names.begin(), names.end(), label) == names.end()) names.push_back(label);
-    actions.push_back({start, end, static_cast<int>(std::find(names.begin(), names.end(), label) - names.begin())});
-  }
+  const std::vector<LabelledRange> actions = test::actions_86_01();
+  std::vector<LabelledRange> clusters;
   for (std::size_t i = 0; i < a.segments.size(); ++i) clusters.push_back({a.segments[i].start, a.segments[i].end, v.behavior_of[i]});
   const LabelledPairs p = labelled_pairs(frame_labels(actions, t.full.frame_count()), frame_labels(clusters, t.full.frame_count()));
   const ClusteringAgreement agreement = compare_clusterings(p.reference, p.clusters);

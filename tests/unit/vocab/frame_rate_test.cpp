@@ -25,12 +25,12 @@
 
 #include <cstdio>
 
+#include "cmu_86_01.hpp"
 #include "engine/eval/clustering_metrics.hpp"
 #include "engine/eval/frame_labels.hpp"
 #include "engine/segment/segmentation.hpp"
 #include "engine/vocab/vocabulary.hpp"
 #include "io/config/profiles.hpp"
-#include "io/motion/motion_file.hpp"
 
 namespace mv {
 namespace {
@@ -75,13 +75,10 @@ struct Comparison {
 
 Comparison compare(const SegmentOptions& options) {
   Comparison out;
-  const Motion full = io::read_motion_file(std::string(MV_SAMPLE_DATA_DIR) + "/86_01.amc");
-  Motion decimated = full;
   const int step = 4;
-  const Eigen::Index frames_30 = (full.frames.rows() + step - 1) / step;
-  decimated.frames.resize(frames_30, full.frames.cols());
-  for (Eigen::Index i = 0; i < frames_30; ++i) decimated.frames.row(i) = full.frames.row(i * step);
-  decimated.frame_time_s = full.frame_time_s * step;
+  const Motion full = test::take_86_01();
+  const Motion decimated = test::take_86_01(step);
+  const Eigen::Index frames_30 = decimated.frames.rows();
   out.a = derive(full, options);
   out.b = derive(decimated, options);
   const Derived& a = out.a;

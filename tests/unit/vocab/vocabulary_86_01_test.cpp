@@ -4,39 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <sstream>
 
+#include "cmu_86_01.hpp"
 #include "engine/eval/clustering_metrics.hpp"
 #include "engine/eval/frame_labels.hpp"
 #include "engine/segment/segmentation.hpp"
 #include "engine/vocab/vocabulary.hpp"
 #include "io/config/profiles.hpp"
-#include "io/motion/motion_file.hpp"
 
 namespace mv {
 namespace {
-
-const std::string kSample = MV_SAMPLE_DATA_DIR;
-
-std::vector<LabelledRange> read_action_labels(const std::string& path, std::map<std::string, int>& ids) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<LabelledRange> ranges;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string session, start, end, label;
-    std::getline(row, session, ',');
-    std::getline(row, start, ',');
-    std::getline(row, end, ',');
-    std::getline(row, label, ',');
-    const int id = ids.emplace(label, static_cast<int>(ids.size())).first->second;
-    ranges.push_back({std::stoll(start), std::stoll(end), id});
-  }
-  return ranges;
-}
 
 struct Derived {
   SessionSegmentation segmentation;
@@ -47,7 +24,7 @@ struct Derived {
 const Derived& derived_86_01() {
   static const Derived d = [] {
     Derived out;
-    const Motion m = io::read_motion_file(kSample + "/86_01.amc");
+    const Motion m = test::take_86_01();
     out.frames = m.frame_count();
     out.segmentation = segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()),
                                        SegmentOptions{});
@@ -72,8 +49,7 @@ std::vector<int> frame_ids(const Derived& d, const std::vector<int>& segment_lab
 TEST(Vocabulary86_01, ReproducesTheReferenceReading) {
   const Derived& d = derived_86_01();
   const Vocabulary& v = d.vocabulary;
-  std::map<std::string, int> ids;
-  const std::vector<LabelledRange> actions = read_action_labels(kSample + "/86_01.labels.csv", ids);
+  const std::vector<LabelledRange> actions = test::actions_86_01();
   const std::vector<int> action_of_frame = frame_labels(actions, d.frames);
   const LabelledPairs behaviors = labelled_pairs(action_of_frame, frame_ids(d, v.behavior_of));
   const ClusteringAgreement behavior_agreement = compare_clusterings(behaviors.reference, behaviors.clusters);
@@ -157,12 +133,8 @@ struct Reading {
 };
 
 Reading read_86_01(int step, const VocabularyOptions& options) {
-  const Motion full = io::read_motion_file(kSample + "/86_01.amc");
-  Motion m = full;
-  const Eigen::Index frames = (full.frames.rows() + step - 1) / step;
-  m.frames.resize(frames, full.frames.cols());
-  for (Eigen::Index i = 0; i < frames; ++i) m.frames.row(i) = full.frames.row(i * step);
-  m.frame_time_s = full.frame_time_s * step;
+  const Motion m = test::take_86_01(step);
+  const Eigen::Index frames = m.frames.rows();
   const SessionSegmentation segmentation =
       segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()), SegmentOptions{});
   const StreamSegmentation& stream = segmentation.streams[0];
@@ -172,9 +144,7 @@ Reading read_86_01(int step, const VocabularyOptions& options) {
   for (const Segment& seg : stream.segments) set.durations_s.push_back(seg.length() * m.frame_time_s);
   Reading r;
   r.vocabulary = derive_vocabulary(set, options);
-  std::map<std::string, int> ids;
-  std::vector<LabelledRange> actions = read_action_labels(kSample + "/86_01.labels.csv", ids);
-  for (LabelledRange& a : actions) a = {a.start / step, a.end / step, a.label};
+  const std::vector<LabelledRange> actions = test::actions_86_01(step);
   const std::vector<int> action_of_frame = frame_labels(actions, frames);
   std::vector<LabelledRange> behaviors;
   std::vector<FrameRange> segments;
