@@ -1,7 +1,11 @@
 #include "engine/eval/sequence_modularity.hpp"
 
 #include <map>
+#include <set>
 #include <stdexcept>
+#include <vector>
+
+#include "engine/eval/clustering_metrics.hpp"
 
 namespace mv {
 
@@ -21,6 +25,19 @@ double sequence_modularity(std::span<const int> label, std::span<const int> stre
   double expected = 0;
   for (const auto& [cluster, ends] : degree) expected += (ends / (2 * links)) * (ends / (2 * links));
   return inside / links - expected;
+}
+
+double successor_agreement(std::span<const int> label, std::span<const int> stream_of) {
+  if (label.size() != stream_of.size()) throw std::invalid_argument("successor_agreement: sizes differ");
+  std::vector<int> now, next;
+  for (size_t i = 0; i + 1 < label.size(); ++i) {
+    if (stream_of[i] != stream_of[i + 1]) continue;
+    now.push_back(label[i]);
+    next.push_back(label[i + 1]);
+  }
+  const bool singletons = std::set<int>(label.begin(), label.end()).size() == label.size();
+  if (now.empty() || singletons) return 0.0;
+  return adjusted_rand_index(contingency_table(now, next));
 }
 
 }  // namespace mv

@@ -185,14 +185,14 @@ void choose_run(PassSelection& s, int at, double& separation) {
 
 struct BehaviorScores {
   std::vector<int> clusters;
-  std::vector<double> modularity, stability;
+  std::vector<double> modularity, stability, score;
 };
 
 /// Sequence modularity and stability of the behavior clusters at every separation, in the
 /// first `dims` coordinates.
 BehaviorScores score_behaviors(const Eigen::MatrixXd& embedding, const std::vector<Eigen::MatrixXd>& perturbed, int dims,
                                const std::vector<int>& stream_of, const std::vector<double>& separations,
-                               const SweepAndPruneOptions& clustering) {
+                               const SweepAndPruneOptions& clustering, const AutoSelectOptions& o) {
   BehaviorScores out;
   for (const double sep : separations) {
     SweepAndPruneOptions c = clustering;
@@ -206,6 +206,7 @@ BehaviorScores score_behaviors(const Eigen::MatrixXd& embedding, const std::vect
     out.clusters.push_back(clusters.cluster_count);
     out.modularity.push_back(sequence_modularity(clusters.label, stream_of));
     out.stability.push_back(stability / static_cast<double>(std::max<size_t>(1, perturbed.size())));
+    out.score.push_back(behavior_score(out.modularity.back(), out.stability.back(), o));
   }
   return out;
 }
@@ -225,10 +226,10 @@ void choose_behavior_separation(const Eigen::MatrixXd& embedding, const std::vec
   pass.dims = lowest;
   std::vector<BehaviorScores> scores;
   for (int d = lowest; d <= embedding.cols(); ++d) {
-    scores.push_back(score_behaviors(embedding, perturbed, d, stream_of, separations, clustering));
+    scores.push_back(score_behaviors(embedding, perturbed, d, stream_of, separations, clustering, o));
     double dims_best = -std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < separations.size(); ++i) {
-      const double score = behavior_score(scores.back().modularity[i], scores.back().stability[i], o);
+      const double score = scores.back().score[i];
       dims_best = std::max(dims_best, score);
       if (score > best_score) {
         best_score = score;
@@ -245,6 +246,7 @@ void choose_behavior_separation(const Eigen::MatrixXd& embedding, const std::vec
   s.clusters = kept.clusters;
   s.modularity = kept.modularity;
   s.stability = kept.stability;
+  s.score = kept.score;
   if (best_score <= 0) {
     SweepAndPruneOptions c = clustering;
     c.relative_separation = separations.back();
@@ -254,6 +256,7 @@ void choose_behavior_separation(const Eigen::MatrixXd& embedding, const std::vec
       s.clusters.push_back(cluster_sweep_and_prune(embedding.leftCols(pass.dims), c).cluster_count);
       s.modularity.push_back(0.0);
       s.stability.push_back(std::numeric_limits<double>::quiet_NaN());  // not measured
+      s.score.push_back(std::numeric_limits<double>::quiet_NaN());
     }
     best = static_cast<int>(s.separations.size()) - 1;
   }
@@ -274,15 +277,7 @@ void choose_primitive_separation(const Eigen::MatrixXd& embedding, const std::ve
     SweepAndPruneOptions c = clustering;
     c.relative_separation = sep;
     const Clustering clusters = cluster_sweep_and_prune(embedding, c);
-    std::vector<int> now, next;
-    for (size_t i = 0; i + 1 < clusters.label.size(); ++i) {
-      if (stream_of[i] != stream_of[i + 1]) continue;
-      now.push_back(clusters.label[i]);
-      next.push_back(clusters.label[i + 1]);
-    }
-    // All singletons predict nothing (yet agree perfectly with their successors' singletons).
-    const bool informative = !now.empty() && clusters.cluster_count < static_cast<int>(clusters.label.size());
-    const double agreement = informative ? adjusted_rand_index(contingency_table(now, next)) : 0.0;
+    const double agreement = successor_agreement(clusters.label, stream_of);
     s.separations.push_back(sep);
     s.clusters.push_back(clusters.cluster_count);
     s.successor_agreement.push_back(agreement);

@@ -67,6 +67,7 @@ struct PassSelection {
   /// Empty for the other pass.
   std::vector<double> modularity;
   std::vector<double> stability;
+  std::vector<double> score;  // behaviors: behavior_score of the two, what was maximised
   std::vector<double> successor_agreement;
   double chosen_separation = 0.0;
   /// The run of separations with the chosen clusters, [first, last] into `separations` (the

@@ -2,7 +2,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "engine/vocab/auto_select.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "jobs/signals/stop_request.hpp"
 #include "jobs/stages/stage_stamp.hpp"
@@ -95,11 +94,7 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
   j["behavior_pass"] = pass(v.behavior_summary, v.behavior_clustering, v.behavior_k, v.behavior_dims, v.behavior_separation);
   if (v.selection) {
     // The evidence of the label-free choice (derive.auto), for the report and for people.
-    auto evidence = [&config](const PassSelection& s) {
-      std::vector<double> score;  // what the behavior choice maximised
-      for (size_t i = 0; i < s.modularity.size() && i < s.stability.size(); ++i) {
-        score.push_back(behavior_score(s.modularity[i], s.stability[i], config.derive.auto_options));
-      }
+    auto evidence = [](const PassSelection& s) {
       return nlohmann::json{{"k_tried", s.k},
                             {"graph_components", s.components},
                             {"geodesic_correlation_with_next_k", s.geodesic_correlation},
@@ -112,7 +107,7 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
                             {"clusters", s.clusters},
                             {"sequence_modularity", s.modularity},
                             {"stability", s.stability},
-                            {"behavior_score", score},
+                            {"behavior_score", s.score},
                             {"successor_agreement", s.successor_agreement},
                             {"plateau", {s.plateau_first, s.plateau_last}},
                             {"chosen_separation", s.chosen_separation}};

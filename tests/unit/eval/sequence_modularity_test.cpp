@@ -1,4 +1,4 @@
-// Sequence modularity on designed label sequences, computed by hand.
+// Sequence modularity and successor agreement on designed label sequences, computed by hand.
 
 #include <gtest/gtest.h>
 
@@ -28,6 +28,21 @@ TEST(SequenceModularity, DesignedSequences) {
 }
 
 TEST(SequenceModularity, SizesMustAgree) { EXPECT_THROW(q({0, 1}, {0}), std::invalid_argument); }
+
+TEST(SuccessorAgreement, DesignedSequences) {
+  // Alternation: a is always followed by b and b by a, so the successors' clusters are the
+  // clusters themselves, renamed.
+  EXPECT_DOUBLE_EQ(successor_agreement(std::vector<int>{0, 1, 0, 1, 0}, std::vector<int>{0, 0, 0, 0, 0}), 1.0);
+  // a a b b a: pairs (a, a) (a, b) (b, b) (b, a); every cell of the 2 x 2 table holds one
+  // pair: ARI (0 - 2 * 2 / 6) / (2 - 2 * 2 / 6) = -1/2.
+  EXPECT_DOUBLE_EQ(successor_agreement(std::vector<int>{0, 0, 1, 1, 0}, std::vector<int>{0, 0, 0, 0, 0}), -0.5);
+  // Links stop at a stream break: a b | a b links a to b twice, nothing else.
+  EXPECT_DOUBLE_EQ(successor_agreement(std::vector<int>{0, 1, 0, 1}, std::vector<int>{0, 0, 1, 1}), 1.0);
+  // All singletons predict nothing; no link, nothing either.
+  EXPECT_DOUBLE_EQ(successor_agreement(std::vector<int>{0, 1, 2, 3}, std::vector<int>{0, 0, 0, 0}), 0.0);
+  EXPECT_DOUBLE_EQ(successor_agreement(std::vector<int>{0, 0}, std::vector<int>{0, 1}), 0.0);
+  EXPECT_THROW(successor_agreement(std::vector<int>{0, 1}, std::vector<int>{0}), std::invalid_argument);
+}
 
 }  // namespace
 }  // namespace mv
