@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
+#include <limits>
+#include <string>
 
 #include "cmu_86_01.hpp"
 #include "engine/eval/clustering_metrics.hpp"
@@ -130,13 +133,14 @@ struct Reading {
   ClusteringAgreement behaviors;
   ClusteringAgreement primitives;
   std::vector<int> behavior_of_frame;  // at the take's rate
+  std::vector<std::int64_t> boundaries;  // segment starts, at the take's rate
 };
 
-Reading read_86_01(int step, const VocabularyOptions& options) {
+Reading read_86_01(int step, const VocabularyOptions& options, const SegmentOptions& segment_options = {}) {
   const Motion m = test::take_86_01(step);
   const Eigen::Index frames = m.frames.rows();
   const SessionSegmentation segmentation =
-      segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()), SegmentOptions{});
+      segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()), segment_options);
   const StreamSegmentation& stream = segmentation.streams[0];
   SegmentSet set;
   set.vectors = stream.normalized;
@@ -151,12 +155,34 @@ Reading read_86_01(int step, const VocabularyOptions& options) {
   for (size_t i = 0; i < stream.segments.size(); ++i) {
     behaviors.push_back({stream.segments[i].start, stream.segments[i].end, r.vocabulary.behavior_of[i]});
     segments.push_back({stream.segments[i].start, stream.segments[i].end});
+    r.boundaries.push_back(stream.segments[i].start);
   }
   r.behavior_of_frame = frame_labels(behaviors, frames);
   const LabelledPairs pairs = labelled_pairs(action_of_frame, r.behavior_of_frame);
   r.behaviors = compare_clusterings(pairs.reference, pairs.clusters);
   r.primitives = compare_clusterings(majority_labels(segments, actions), r.vocabulary.primitive_of);
   return r;
+}
+
+/// 86_01 at 120 Hz against 30 Hz: behaviors per 30 Hz frame (120 Hz frame 4i stands for
+/// 30 Hz frame i), and the 30 Hz boundaries within one 30 Hz frame of a 120 Hz one.
+struct RateAgreement {
+  ClusteringAgreement behaviors;
+  int matched_boundaries = 0;
+};
+
+RateAgreement compare_rates(const Reading& at_120, const Reading& at_30) {
+  RateAgreement out;
+  std::vector<int> sampled;
+  for (size_t f = 0; f < at_30.behavior_of_frame.size(); ++f) sampled.push_back(at_120.behavior_of_frame[4 * f]);
+  const LabelledPairs pairs = labelled_pairs(sampled, at_30.behavior_of_frame);
+  out.behaviors = compare_clusterings(pairs.reference, pairs.clusters);
+  for (const std::int64_t b : at_30.boundaries) {
+    std::int64_t nearest = std::numeric_limits<std::int64_t>::max();
+    for (const std::int64_t a : at_120.boundaries) nearest = std::min(nearest, std::abs(a - 4 * b));
+    out.matched_boundaries += nearest <= 4;
+  }
+  return out;
 }
 
 // Issue #12's check: label-free selection (derive.auto) reaches the tuned reading (NMI 0.744,
@@ -183,13 +209,64 @@ TEST(Vocabulary86_01, AutoReachesTheTunedReadingAtBothFrameRates) {
   // The two rates' behaviors per 30 Hz frame (120 Hz frame 4i stands for 30 Hz frame i):
   // measured 0.891 (the defaults: 0.675, FrameRate); issue #12's target is 0.9. The 4 KCS
   // boundaries that differ between the rates (FrameRate) are the rest.
-  std::vector<int> at_120;
-  for (size_t f = 0; f < readings[1].behavior_of_frame.size(); ++f) at_120.push_back(readings[0].behavior_of_frame[4 * f]);
-  const LabelledPairs pairs = labelled_pairs(at_120, readings[1].behavior_of_frame);
-  const ClusteringAgreement rates = compare_clusterings(pairs.reference, pairs.clusters);
+  const ClusteringAgreement rates = compare_rates(readings[0], readings[1]).behaviors;
   std::printf("[ 86_01 auto ] 120 Hz against 30 Hz behaviors per frame: ARI %.3f NMI %.3f\n", rates.adjusted_rand_index,
               rates.normalized_mutual_information);
   EXPECT_GE(rates.adjusted_rand_index, 0.85);
+}
+
+// Analysis behind the README's robustness figures for auto (disabled; run with
+// --gtest_also_run_disabled_tests): 86_01 at both rates under variants of the selection's
+// options and of the KCS tie tolerance, each reading against the actions and the two rates'
+// agreement.
+TEST(Vocabulary86_01, DISABLED_AutoRobustness) {
+  struct Variant {
+    std::string name;
+    VocabularyOptions options;
+    SegmentOptions segment;
+  };
+  std::vector<Variant> variants;
+  const auto automatic = [] {
+    VocabularyOptions o;
+    o.auto_select = true;
+    o.sampling.samples = 1;
+    return o;
+  };
+  variants.push_back({"as shipped", automatic(), {}});
+  for (const auto& [weight, copies] : {std::pair{1.0, 4}, std::pair{1.0, 8}, std::pair{3.0, 8}}) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      char name[96];
+      std::snprintf(name, sizeof name, "stability weight %g, %d copies, noise seed %d", weight, copies,
+                    static_cast<int>(seed));
+      Variant v{name, automatic(), {}};
+      v.options.auto_options.stability_weight = weight;
+      v.options.auto_options.perturbed_copies = copies;
+      v.options.auto_options.seed = seed;
+      variants.push_back(v);
+    }
+  }
+  Variant one_dim{"min_behavior_dims 1", automatic(), {}};
+  one_dim.options.auto_options.min_behavior_dims = 1;
+  variants.push_back(one_dim);
+  Variant wide{"separations 0.004-1.0 in 36 steps", automatic(), {}};
+  wide.options.auto_options.max_separation = 1.0;
+  wide.options.auto_options.separation_steps = 36;
+  variants.push_back(wide);
+  for (const double tie : {0.002, 0.005}) {
+    Variant v{"KCS tie_tolerance " + std::to_string(tie), automatic(), {}};
+    v.segment.kcs.tie_tolerance = tie;
+    variants.push_back(v);
+  }
+  for (const Variant& v : variants) {
+    const Reading a = read_86_01(1, v.options, v.segment), b = read_86_01(4, v.options, v.segment);
+    const RateAgreement rates = compare_rates(a, b);
+    std::printf("[ %s ] 120 Hz: %d behaviors, NMI %.3f ARI %.3f | 30 Hz: %d behaviors, NMI %.3f ARI %.3f | rates: ARI "
+                "%.3f, %d of %zu boundaries\n",
+                v.name.c_str(), a.vocabulary.behavior_count, a.behaviors.normalized_mutual_information,
+                a.behaviors.adjusted_rand_index, b.vocabulary.behavior_count, b.behaviors.normalized_mutual_information,
+                b.behaviors.adjusted_rand_index, rates.behaviors.adjusted_rand_index, rates.matched_boundaries,
+                b.boundaries.size());
+  }
 }
 
 }  // namespace
