@@ -23,6 +23,7 @@ segment:
     window_s: 0.25  # half-width of the window a boundary must be the maximum of, seconds, >= 0
     merge_gap_s: 0.25  # substructure boundaries closer than this merge, seconds, >= 0
     min_segment_s: 0.25  # no segment is shorter, seconds, >= 0
+    tie_tolerance: 0  # distances within this fraction of the threshold of a window's maximum tie, the earliest is the boundary; 0 = the strict maximum, in [0, 1)
   # uniform windows
   fixed:
     length_s: 0.75  # window length, seconds, > 0

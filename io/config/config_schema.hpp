@@ -93,6 +93,9 @@ void visit(V& v, SegmentConfig& c) {
     s.field("window_s", o.kcs.window_s, "half-width of the window a boundary must be the maximum of, seconds, >= 0");
     s.field("merge_gap_s", o.kcs.merge_gap_s, "substructure boundaries closer than this merge, seconds, >= 0");
     s.field("min_segment_s", o.kcs.min_segment_s, "no segment is shorter, seconds, >= 0");
+    s.field("tie_tolerance", o.kcs.tie_tolerance,
+            "distances within this fraction of the threshold of a window's maximum tie, the earliest is the boundary; "
+            "0 = the strict maximum, in [0, 1)");
   });
   v.section("fixed", "uniform windows", [&](V& s) {
     s.field("length_s", o.fixed.length_s, "window length, seconds, > 0");

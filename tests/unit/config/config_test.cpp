@@ -59,6 +59,18 @@ synth: {frames: 120}
   EXPECT_EQ(c.derive.behavior_embedding.k, 4);  // untouched keys keep their defaults
 }
 
+// The shipped label-free config (configs/auto.yaml) turns on selection and the KCS tie
+// tolerance and leaves every other key at its default.
+TEST(Config, TheAutoConfigIsTheDefaultsWithSelectionAndTies) {
+  const Config c = load_config(std::string(MV_CONFIGS_DIR) + "/auto.yaml");
+  EXPECT_TRUE(c.derive.auto_select);
+  EXPECT_DOUBLE_EQ(c.segment.options.kcs.tie_tolerance, 0.005);
+  Config expected;
+  expected.derive.auto_select = true;
+  expected.segment.options.kcs.tie_tolerance = 0.005;
+  EXPECT_EQ(config_yaml(c), config_yaml(expected));
+}
+
 TEST(Config, UnknownKeysAreRejectedWithTheirPath) {
   const std::string e = error_of("derive:\n  primitive_embedding:\n    kk: 3\n");
   EXPECT_NE(e.find("test.yaml: key derive.primitive_embedding.kk: unknown key"), std::string::npos) << e;
@@ -82,6 +94,8 @@ TEST(Config, OutOfRangeValuesNameTheKeyAndTheViolatedBound) {
   EXPECT_NE(e.find("key segment.kcs.threshold: invalid value: kcs.threshold = -0.5; violated: threshold > 0"), std::string::npos)
       << e;
   EXPECT_NE(error_of("derive: {sampling: {samples: 0}}").find("key derive.sampling.samples"), std::string::npos);
+  EXPECT_NE(error_of("segment: {kcs: {tie_tolerance: 1}}").find("key segment.kcs.tie_tolerance: invalid value"),
+            std::string::npos);
   EXPECT_NE(error_of("max_sessions_in_flight: 0").find("violated: max_sessions_in_flight >= 1"), std::string::npos);
 }
 

@@ -13,6 +13,7 @@
 #include "engine/eval/frame_labels.hpp"
 #include "engine/segment/segmentation.hpp"
 #include "engine/vocab/vocabulary.hpp"
+#include "io/config/config.hpp"
 #include "io/config/profiles.hpp"
 
 namespace mv {
@@ -213,6 +214,34 @@ TEST(Vocabulary86_01, AutoReachesTheTunedReadingAtBothFrameRates) {
   std::printf("[ 86_01 auto ] 120 Hz against 30 Hz behaviors per frame: ARI %.3f NMI %.3f\n", rates.adjusted_rand_index,
               rates.normalized_mutual_information);
   EXPECT_GE(rates.adjusted_rand_index, 0.85);
+}
+
+// Issue #12's whole frame-rate check, under the shipped label-free config (configs/auto.yaml:
+// derive.auto and the KCS tie tolerance): the same boundaries within one 30 Hz frame, the two
+// rates' behaviors per frame at ARI >= 0.9, and both readings within 0.05 of the tuned one.
+TEST(Vocabulary86_01, AutoConfigMeetsTheFrameRateCheck) {
+  const io::Config config = io::load_config(std::string(MV_CONFIGS_DIR) + "/auto.yaml");
+  ASSERT_TRUE(config.derive.auto_select);
+  VocabularyOptions options = config.derive;
+  options.sampling.samples = 3;
+  const Reading at_120 = read_86_01(1, options, config.segment.options);
+  const Reading at_30 = read_86_01(4, options, config.segment.options);
+  const RateAgreement rates = compare_rates(at_120, at_30);
+  std::printf("[ 86_01 configs/auto.yaml ] 120 Hz: %zu segments, %d primitives, %d behaviors, NMI %.3f ARI %.3f | "
+              "30 Hz: %zu segments, %d primitives, %d behaviors, NMI %.3f ARI %.3f | boundaries matched %d of %zu | "
+              "rates ARI %.3f\n",
+              at_120.boundaries.size(), at_120.vocabulary.primitive_count, at_120.vocabulary.behavior_count,
+              at_120.behaviors.normalized_mutual_information, at_120.behaviors.adjusted_rand_index,
+              at_30.boundaries.size(), at_30.vocabulary.primitive_count, at_30.vocabulary.behavior_count,
+              at_30.behaviors.normalized_mutual_information, at_30.behaviors.adjusted_rand_index,
+              rates.matched_boundaries, at_30.boundaries.size(), rates.behaviors.adjusted_rand_index);
+  EXPECT_EQ(static_cast<size_t>(rates.matched_boundaries), at_30.boundaries.size());
+  EXPECT_EQ(at_120.boundaries.size(), at_30.boundaries.size());
+  EXPECT_GE(rates.behaviors.adjusted_rand_index, 0.9);
+  for (const Reading* r : {&at_120, &at_30}) {
+    EXPECT_GE(r->behaviors.normalized_mutual_information, 0.744 - 0.05);
+    EXPECT_GE(r->behaviors.adjusted_rand_index, 0.773 - 0.05);
+  }
 }
 
 // Analysis behind the README's robustness figures for auto (disabled; run with
