@@ -1,4 +1,4 @@
-// `motionvocab tune --archive A.h5 --labels L.csv [--budget N] [--seed S] [-o best.yaml]`:
+// `motionvocab tune --archive A.h5 --labels L.csv [--budget N] [--steps K] [--seed S] [-o best.yaml]`:
 // derive parameters searched on labelled sessions, judged by leave-one-session-out
 // cross-validation (jobs/stages/tune_vocabulary.hpp). Needs segmented sessions; writes
 // nothing to the archive.
@@ -21,7 +21,7 @@ double ari(const jobs::TuneScore& s) { return s.behavior_ari; }
 double purity(const jobs::TuneScore& s) { return s.primitive_purity_over_chance; }
 
 void print_report(const jobs::TuneResult& r) {
-  fmt::print("tune: {} labelled session(s), {} settings (#0 is the config's own)\n", r.sessions.size(), r.settings.size());
+  fmt::print("tune: {} labelled session(s), {} settings (#0 is the config's own, #1 the same with derive.auto flipped)\n", r.sessions.size(), r.settings.size());
   if (r.folds.empty()) {
     fmt::print("  one labelled session: no held-out estimate is possible; the scores below are in-sample (optimistic)\n");
   } else {
@@ -45,6 +45,10 @@ void print_report(const jobs::TuneResult& r) {
   fmt::print("  chosen: setting #{} (best mean over all sessions; in-sample behavior NMI {:.3f}, ARI {:.3f})\n", r.chosen,
              r.in_sample(nmi), r.in_sample(ari));
   for (const auto& [key, value] : r.settings[static_cast<size_t>(r.chosen)].values) fmt::print("    {} = {:g}\n", key, value);
+  if (r.settings.size() > 1) {
+    fmt::print("  the config's own with derive.auto {} (#1), in-sample: behavior NMI {:.3f}, ARI {:.3f}\n",
+               r.settings[1].options.auto_select ? "on" : "off", r.in_sample(nmi, 1), r.in_sample(ari, 1));
+  }
 }
 
 }  // namespace
@@ -67,6 +71,8 @@ void add_tune_command(CLI::App& app, GlobalOptions& globals, Action& action) {
       ->required();
   command->add_option("--session", o->sessions, "Only these sessions (default: every session the labels cover)");
   command->add_option("--budget", o->tune.budget, "Settings to try, the config's own included")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--steps", o->tune.steps, "Half-width of each parameter's grid around the config's value, in steps")
       ->check(CLI::PositiveNumber);
   command->add_option("--seed", o->tune.seed, "Seed of the settings drawn");
   command->add_option("-o,--output", o->output, "Write the config with the chosen derive parameters (YAML)");

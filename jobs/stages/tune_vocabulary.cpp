@@ -17,11 +17,11 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// The knob's grid: its value and up to two steps either side (valid values only).
-std::vector<double> grid_of(const DeriveKnob& knob, const VocabularyOptions& base) {
+/// The knob's grid: its value and up to `steps` steps either side (valid values only).
+std::vector<double> grid_of(const DeriveKnob& knob, const VocabularyOptions& base, int steps) {
   const double value = knob.get(base);
   std::vector<double> grid;
-  for (int step = -2; step <= 2; ++step) {
+  for (int step = -steps; step <= steps; ++step) {
     const double stepped = knob.integer ? value + step : value * std::pow(knob.factor, step);
     VocabularyOptions probe = base;
     knob.set(probe, stepped);
@@ -33,10 +33,11 @@ std::vector<double> grid_of(const DeriveKnob& knob, const VocabularyOptions& bas
 std::vector<TuneSetting> draw_settings(const VocabularyOptions& base, const TuneOptions& options) {
   const std::vector<DeriveKnob>& knobs = derive_knobs();
   std::vector<std::vector<double>> grids;
-  for (const DeriveKnob& knob : knobs) grids.push_back(grid_of(knob, base));
+  for (const DeriveKnob& knob : knobs) grids.push_back(grid_of(knob, base, options.steps));
   std::mt19937_64 rng(options.seed);
   std::vector<TuneSetting> settings;
   std::set<std::vector<double>> seen;
+  // `values`: one per knob, then derive.auto as 0 or 1.
   auto add = [&](const std::vector<double>& values) {
     if (!seen.insert(values).second) return;
     TuneSetting s;
@@ -45,19 +46,28 @@ std::vector<TuneSetting> draw_settings(const VocabularyOptions& base, const Tune
       knobs[k].set(s.options, values[k]);
       s.values.emplace_back(knobs[k].key, values[k]);
     }
+    s.options.auto_select = values.back() != 0;
+    s.values.emplace_back("derive.auto", values.back());
     s.options.sampling.samples = 1;  // samples do not enter the scores
     settings.push_back(std::move(s));
   };
+  const double own_auto = base.auto_select ? 1 : 0;
   std::vector<double> own;
   for (const DeriveKnob& knob : knobs) own.push_back(knob.get(base));
+  own.push_back(own_auto);
   add(own);
+  if (options.budget >= 2) {
+    own.back() = 1 - own_auto;
+    add(own);
+  }
   // Draws until the budget is filled; the grid may hold fewer settings than the budget.
   double grid_size = 1;
   for (const auto& g : grids) grid_size *= static_cast<double>(g.size());
-  const size_t wanted = static_cast<size_t>(std::min<double>(options.budget, grid_size));
+  const size_t wanted = static_cast<size_t>(std::min<double>(options.budget, grid_size + 1));
   for (int attempt = 0; settings.size() < wanted && attempt < 100 * options.budget; ++attempt) {
     std::vector<double> values;
     for (const auto& g : grids) values.push_back(g[std::uniform_int_distribution<size_t>(0, g.size() - 1)(rng)]);
+    values.push_back(own_auto);
     add(values);
   }
   return settings;
@@ -139,6 +149,7 @@ double TuneResult::in_sample(double (*of)(const TuneScore&), int setting) const 
 TuneResult tune_vocabulary(const io::ArchiveReader& archive, const std::vector<std::string>& sessions,
                            const io::LabelsFile& labels, const io::Config& config, const TuneOptions& options) {
   if (options.budget < 1) throw std::invalid_argument("tune: budget = " + std::to_string(options.budget) + "; violated: budget >= 1");
+  if (options.steps < 1) throw std::invalid_argument("tune: steps = " + std::to_string(options.steps) + "; violated: steps >= 1");
   if (sessions.empty()) throw std::invalid_argument("tune: no labelled session to tune on");
   TuneResult result;
   result.sessions = sessions;

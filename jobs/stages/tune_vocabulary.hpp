@@ -8,8 +8,12 @@
 //
 // Score of a setting on a session: the mean of behavior frame NMI, behavior frame ARI and
 // primitive purity minus chance purity (the three numbers method-notes reports).
-// Settings: the config's own first, then `budget − 1` others drawn (seeded) from a grid
-// around it — each knob of derive_knobs() at its value, one or two steps either side.
+// Settings: the config's own first; second, its label-free counterpart (the same config
+// with derive.auto flipped, so a user sees on their own labels whether per-session selection
+// beats fixed values); then others drawn (seeded) from a grid around the config's own — each
+// knob of derive_knobs() at its value and up to `steps` steps either side — until `budget`
+// settings are tried. The draws are fixed before any score is seen, so every fold's choice
+// among them is made without its held-out session.
 
 #include <nlohmann/json.hpp>
 #include <cstdint>
@@ -25,6 +29,8 @@ namespace mv::jobs {
 struct TuneOptions {
   /// Settings tried, the config's own included; ≥ 1.
   int budget = 24;
+  /// Half-width of each knob's grid, in steps (×/÷ the knob's factor, or ±1); ≥ 1.
+  int steps = 2;
   std::uint64_t seed = 1;
 };
 
@@ -39,7 +45,7 @@ struct TuneScore {
 };
 
 struct TuneSetting {
-  /// Knob key paths and values, in derive_knobs() order.
+  /// Knob key paths and values, in derive_knobs() order, then "derive.auto" (0 or 1).
   std::vector<std::pair<std::string, double>> values;
   VocabularyOptions options;
 };

@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -101,6 +102,44 @@ TEST(Tune, LeaveOneSessionOutIsHonestAndWritesTheChosenConfig) {
   EXPECT_DOUBLE_EQ(written.derive.behavior_clustering.relative_separation,
                    chosen["derive.behavior_clustering.relative_separation"].get<double>());
   EXPECT_EQ(written.derive.sampling.samples, defaults.derive.sampling.samples);
+}
+
+// Issue #12: tune recovers a setting in the sessions' regime. Generated sessions repeat every
+// primitive many times, so their regime is a primitive pass whose common temporal neighbours
+// collapse those repeats: c_ctn large (the paper's 100). Along c_ctn alone the score (the
+// mean of behavior NMI, ARI and purity - chance, derive + evaluate on these sessions) is
+// 0.40 at 4, 0.44 at 12.5, 0.45 at 25, 0.49 at 100. Started from c_ctn = 4, outside it,
+// with a grid of 4 steps (x/÷ 2, so up to 64), every fold must choose c_ctn >= 32 (or
+// label-free selection, which rescues part of it) and score on its held-out session
+// clearly above the start.
+TEST(Tune, RecoversTheRegimeOfGeneratedSessionsFromAStartOutsideIt) {
+  const Prepared& p = prepared();
+  ASSERT_TRUE(p.ok) << "generate, ingest or segment failed";
+  const fs::path start = p.dir / "no-ctn.yaml";
+  std::ofstream(start) << "derive:\n  primitive_embedding: {c_ctn: 4}\n";
+  const test::RunResult r = test::run({"--quiet", "tune", "--archive", p.archive, "--labels",
+                                       (p.dir / "gen" / "labels.csv").string(), "--config", start.string(), "--budget",
+                                       "24", "--steps", "4", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& settings = j["settings"];
+  ASSERT_EQ(settings.size(), 24u);
+  EXPECT_EQ(settings[0]["parameters"]["derive.primitive_embedding.c_ctn"], 4.0);
+  EXPECT_EQ(settings[1]["parameters"]["derive.auto"], 1.0) << "#1 is the config's own under label-free selection";
+  auto in_regime = [](const nlohmann::json& setting) {
+    return setting["parameters"]["derive.primitive_embedding.c_ctn"].get<double>() >= 32 ||
+           setting["parameters"]["derive.auto"].get<double>() == 1;
+  };
+  double start_score = 0, held_out = 0;
+  for (size_t t = 0; t < 3; ++t) start_score += objective(settings[0]["scores"][t]) / 3;
+  for (const nlohmann::json& fold : j["folds"]) {
+    EXPECT_TRUE(in_regime(settings[fold["chosen_setting"].get<size_t>()])) << fold;
+    held_out += objective(fold["held_out_score"]) / 3;
+  }
+  EXPECT_TRUE(in_regime(settings[j["chosen_setting"].get<size_t>()]));
+  std::printf("[ tune ] from c_ctn 4: the start scores %.3f in-sample, the folds' choices %.3f held out\n", start_score,
+              held_out);
+  EXPECT_GT(held_out, start_score + 0.05);
 }
 
 TEST(Tune, OneLabelledSessionSaysNoHeldOutEstimateIsPossible) {
