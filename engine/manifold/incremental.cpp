@@ -47,8 +47,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph& old_graph,
                                                          const GeodesicStore& old_distances,
                                                          const NeighborhoodGraph& new_graph, GeodesicStore& out,
-                                                         const GeodesicOptions& options) {
+                                                         const GeodesicOptions& options, double rerun_fraction) {
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("GeodesicOptions: " + why);
+  if (!(rerun_fraction >= 0)) {
+    throw std::invalid_argument("incremental_geodesic_distances: rerun_fraction = " + std::to_string(rerun_fraction) +
+                                "; violated: rerun_fraction >= 0");
+  }
   const Eigen::Index n_old = old_graph.vertex_count();
   const Eigen::Index n = new_graph.vertex_count();
   if (n < n_old || old_distances.points() != n_old || out.points() != n) {
@@ -113,7 +117,8 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
   result.new_rows_s = seconds_since(t0);
 
   // Rows of the old sources, block by block.
-  std::atomic<Eigen::Index> recomputed{0}, shortened{0}, lost_total{0};
+  std::atomic<Eigen::Index> recomputed{0}, rerun{0}, shortened{0}, lost_total{0};
+  const double rerun_above = rerun_fraction * static_cast<double>(n_old);
   struct Workspace {
     internal::RowRepair repair;
     std::vector<Eigen::Index> lost;
@@ -153,7 +158,8 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
         if (tight(da, db, e.weight)) push(db, e.b);
         if (tight(db, da, e.weight)) push(da, e.a);
       }
-      while (!candidates.empty()) {
+      bool run_again = false;
+      while (!candidates.empty() && !run_again) {
         std::pop_heap(candidates.begin(), candidates.end(), std::greater<>());
         const double dv = candidates.back().first;
         const Eigen::Index v = candidates.back().second;
@@ -171,11 +177,24 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
         if (supported) continue;
         d.mark_affected(v);
         lost.push_back(v);
+        run_again = static_cast<double>(lost.size()) > rerun_above;
         // Its children in the old shortest-path DAG become candidates.
         for (auto e = old_graph.row_offsets[static_cast<size_t>(v)]; e < old_graph.row_offsets[static_cast<size_t>(v) + 1]; ++e) {
           const Eigen::Index t = old_graph.columns[static_cast<size_t>(e)];
           if (!d.affected(t) && tight(dv, d.value(t), old_graph.weights[static_cast<size_t>(e)])) push(d.value(t), t);
         }
+      }
+      if (run_again) {
+        // Nothing was set in the repair yet: the row is still the old one, so it is run
+        // again whole; its new columns stay the new rows' (the matrix stays symmetric).
+        single_source_distances(new_graph, s, row);
+        std::copy_n(new_columns.row(s).data(), n_new, row + n_old);
+        Eigen::Index changed = 0;
+        for (Eigen::Index v = 0; v < n_old; ++v) changed += row[v] != old_rows(r, v);
+        shortened += changed;
+        ++recomputed;
+        ++rerun;
+        return;
       }
       if (!lost.empty()) ++recomputed;
       lost_total += static_cast<Eigen::Index>(lost.size());
@@ -210,6 +229,7 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
   result.store_s += seconds_since(t0);
   result.lost_entries = lost_total.load();
   result.recomputed_sources = recomputed.load();
+  result.rerun_sources = rerun.load();
   result.updated_sources = n_old - result.recomputed_sources;
   result.shortened_entries = shortened.load();
   result.status = GeodesicStatus::ok;

@@ -11,7 +11,8 @@
 //     changed), the vertices whose every shortest path from the source used it (tight
 //     within a relative 2^-22: stored distances are floats) are found in increasing distance
 //     (Ramalingam & Reps) and restarted from their unaffected neighbours; the rest of the
-//     row stays.
+//     row stays. A row that loses over a quarter of its vertices runs one Dijkstra again
+//     instead, which is cheaper than repairing that much.
 // Each old row is repaired in place in float with doubles only where it is touched
 // (internal/row_repair.hpp), so a source costs a copy of its row plus what changed.
 // Then the embedding comes from subspace iteration started from the previous one
@@ -33,6 +34,9 @@ struct IncrementalGeodesicResult {
   /// was on them), and old sources whose rows only needed improvements.
   Eigen::Index recomputed_sources = 0;
   Eigen::Index updated_sources = 0;
+  /// Of the recomputed sources, those that lost so much (over a quarter of the old
+  /// vertices) that their row was run again from scratch instead of repaired.
+  Eigen::Index rerun_sources = 0;
   /// New sources (Dijkstra each).
   Eigen::Index new_sources = 0;
   /// Old-to-old entries that changed.
@@ -49,11 +53,21 @@ struct IncrementalGeodesicResult {
   double store_s = 0;
 };
 
+/// A row that loses more than this fraction of its old vertices' shortest paths is cheaper
+/// to run again (one Dijkstra) than to repair: the repair visits each lost vertex twice
+/// (finding it, then settling it) besides the tightness tests of its candidates. Generated
+/// sessions, whose new segments displace many old neighbours, have many such rows
+/// (perf/global_append.sh).
+inline constexpr double kDefaultRerunFraction = 0.25;
+
 /// `old_distances`: the geodesics of `old_graph` (N_old × N_old). `out`: receives the
 /// geodesics of `new_graph` (N × N, N ≥ N_old), in blocks of options.source_block rows.
+/// `rerun_fraction` ≥ 0: rows losing more than this fraction of N_old are run again
+/// (infinity: every row is repaired; 0: every row that loses anything is run again).
 IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph& old_graph,
                                                          const GeodesicStore& old_distances,
                                                          const NeighborhoodGraph& new_graph, GeodesicStore& out,
-                                                         const GeodesicOptions& options = {});
+                                                         const GeodesicOptions& options = {},
+                                                         double rerun_fraction = kDefaultRerunFraction);
 
 }  // namespace mv

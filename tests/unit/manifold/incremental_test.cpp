@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <limits>
 #include <random>
 
 namespace mv {
@@ -25,11 +27,16 @@ NeighborhoodGraph ring(Eigen::Index n, double closing, const std::vector<Directe
   return build_neighborhood_graph(vertices, edges);
 }
 
-GeodesicMatrix incremental(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph, IncrementalGeodesicResult* summary = nullptr) {
+/// Repairs every row unless `rerun_fraction` says otherwise (the designed graphs are small,
+/// so most of their rows would lose more than the default quarter and be run again).
+GeodesicMatrix incremental(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph,
+                           IncrementalGeodesicResult* summary = nullptr,
+                           double rerun_fraction = std::numeric_limits<double>::infinity()) {
   const GeodesicResult old_exact = geodesic_distances(old_graph);
   MemoryGeodesicStore old_store(old_graph.vertex_count()), out(new_graph.vertex_count());
   old_store.write_rows(0, old_exact.distances);
-  const IncrementalGeodesicResult result = incremental_geodesic_distances(old_graph, old_store, new_graph, out);
+  const IncrementalGeodesicResult result =
+      incremental_geodesic_distances(old_graph, old_store, new_graph, out, GeodesicOptions{}, rerun_fraction);
   EXPECT_EQ(result.status, GeodesicStatus::ok) << result.message;
   if (summary != nullptr) *summary = result;
   return out.matrix();
@@ -109,16 +116,35 @@ GraphPair random_pair(Eigen::Index n_old, Eigen::Index n_new, unsigned seed) {
   return {build_neighborhood_graph(n_old, old_edges), build_neighborhood_graph(n_old + n_new, new_edges)};
 }
 
+// Repaired rows, rows run again, and a mix of both all equal a full recompute (these graphs
+// change so much that most rows lose over half their vertices: 0.6 mixes).
 TEST(IncrementalGeodesics, RandomChangesEqualAFullRecompute) {
-  for (unsigned seed = 1; seed <= 6; ++seed) {
-    const GraphPair pair = random_pair(200 + 20 * seed, 5 + seed, seed);
-    IncrementalGeodesicResult summary;
-    const GeodesicMatrix d = incremental(pair.old_graph, pair.new_graph, &summary);
-    const GeodesicMatrix full = geodesic_distances(pair.new_graph).distances;
-    EXPECT_GT(summary.raised_edges, 0) << seed;
-    EXPECT_GT(summary.lowered_edges, 0) << seed;
-    const Eigen::ArrayXXf relative = (d - full).array().abs() / full.array().max(1e-30f);
-    EXPECT_LT(relative.maxCoeff(), 1e-6) << "seed " << seed;
+  for (const double rerun_fraction : {std::numeric_limits<double>::infinity(), 0.6, 0.0}) {
+    Eigen::Index rerun = 0, repaired = 0;
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+      const GraphPair pair = random_pair(200 + 20 * seed, 5 + seed, seed);
+      IncrementalGeodesicResult summary;
+      const GeodesicMatrix d = incremental(pair.old_graph, pair.new_graph, &summary, rerun_fraction);
+      const GeodesicMatrix full = geodesic_distances(pair.new_graph).distances;
+      EXPECT_GT(summary.raised_edges, 0) << seed;
+      EXPECT_GT(summary.lowered_edges, 0) << seed;
+      const Eigen::ArrayXXf relative = (d - full).array().abs() / full.array().max(1e-30f);
+      EXPECT_LT(relative.maxCoeff(), 1e-6) << "seed " << seed << ", rerun fraction " << rerun_fraction;
+      rerun += summary.rerun_sources;
+      repaired += summary.recomputed_sources - summary.rerun_sources;
+    }
+    std::printf("[ incremental ] rerun fraction %g: %lld rows run again, %lld repaired\n", rerun_fraction,
+                static_cast<long long>(rerun), static_cast<long long>(repaired));
+    if (std::isinf(rerun_fraction)) {
+      EXPECT_EQ(rerun, 0);
+    }
+    if (rerun_fraction == 0) {
+      EXPECT_EQ(repaired, 0);
+    }
+    if (rerun_fraction == 0.6) {
+      EXPECT_GT(rerun, 0);
+      EXPECT_GT(repaired, 0);
+    }
   }
 }
 
