@@ -2,10 +2,16 @@
 
 #include <stdexcept>
 
+#include "engine/numeric/huge_pages.hpp"
 #include "engine/parallel/parallel_for.hpp"
 #include <string>
 
 namespace mv {
+
+// Huge pages before first touch: the first write of an N×N matrix is paid per page.
+MemoryGeodesicStore::MemoryGeodesicStore(Eigen::Index n) : matrix_(n, n) {
+  numeric::advise_huge_pages(matrix_.data(), sizeof(float) * static_cast<size_t>(matrix_.size()));
+}
 
 void MemoryGeodesicStore::write_rows(Eigen::Index first, const GeodesicMatrix& rows) {
   if (first < 0 || rows.cols() != points() || first + rows.rows() > points()) {

@@ -33,7 +33,7 @@ class MemoryGeodesicStore final : public GeodesicStore {
  public:
   /// Not zero-filled: only written rows may be read, and an N×N fill would be a pass over
   /// memory of its own (the incremental update writes every row anyway).
-  explicit MemoryGeodesicStore(Eigen::Index n) : matrix_(n, n) {}
+  explicit MemoryGeodesicStore(Eigen::Index n);
   Eigen::Index points() const override { return matrix_.rows(); }
   void write_rows(Eigen::Index first, const GeodesicMatrix& rows) override;
   void read_block(Eigen::Index row0, Eigen::Index col0, GeodesicMatrix& out) const override;
