@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/vocab/auto_select.hpp"
+#include "engine/vocab/transition_communities.hpp"
 
 namespace mv {
 
@@ -45,6 +46,24 @@ StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts
     throw std::runtime_error(std::string(pass) + " embedding failed: " + result.summary.message);
   }
   return result;
+}
+
+/// Each segment's behavior = its primitive's transition community, as a Clustering of the
+/// segments (labels by first temporal appearance; no separation).
+Clustering behaviors_from_transitions(const Eigen::MatrixXi& counts, const std::vector<int>& primitive_of) {
+  const TransitionCommunities communities = transition_communities(counts);
+  Clustering c;
+  std::vector<int> id(static_cast<size_t>(communities.community_count), -1);
+  for (const int p : primitive_of) {
+    int& label = id[static_cast<size_t>(communities.community_of[static_cast<size_t>(p)])];
+    if (label < 0) {
+      label = c.cluster_count++;
+      c.cluster_sizes.push_back(0);
+    }
+    c.label.push_back(label);
+    ++c.cluster_sizes[static_cast<size_t>(label)];
+  }
+  return c;
 }
 
 }  // namespace
@@ -98,13 +117,17 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   v.behavior_summary = second.summary;
   v.behavior_eigenvalues = second.eigenvalues;
   v.behavior_residual_variance = second.residual_variance;
-  v.behavior_clustering = cluster_sweep_and_prune(v.embedding2, options.behavior_clustering);
+  v.transition_counts = transition_counts(v.primitive_of, stream_of, v.primitive_count);
+  if (options.behavior_method == BehaviorMethod::transitions) {
+    v.behavior_clustering = behaviors_from_transitions(v.transition_counts, v.primitive_of);
+  } else {
+    v.behavior_clustering = cluster_sweep_and_prune(v.embedding2, options.behavior_clustering);
+  }
   v.behavior_of = v.behavior_clustering.label;
   v.behavior_count = v.behavior_clustering.cluster_count;
   v.behaviors = behaviors_from_labels(v.behavior_of, v.behavior_count, v.primitive_of);
 
   // Transitions and which of them are possible without a large hop.
-  v.transition_counts = transition_counts(v.primitive_of, stream_of, v.primitive_count);
   v.transitions = transition_probabilities(v.transition_counts);
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> tested =
       (v.transition_counts.array() > 0).cast<std::uint8_t>();

@@ -19,6 +19,15 @@
 
 namespace mv {
 
+/// Where meta-level behaviors come from.
+enum class BehaviorMethod {
+  /// The paper's: a second ST-Isomap pass over the first embedding, then clustering.
+  st_isomap,
+  /// Communities of the primitive transition graph (transition_communities.hpp); the second
+  /// pass still runs, for its embedding, but does not group.
+  transitions,
+};
+
 struct VocabularyOptions {
   /// First pass (method-notes): k = 8, c_ctn = 100, c_atn < 0 (keep the spatial distance of
   /// adjacent temporal neighbours), 3 dimensions. Components are joined so a session whose
@@ -55,6 +64,7 @@ struct VocabularyOptions {
     o.relative_separation = 0.05;
     return o;
   }();
+  BehaviorMethod behavior_method = BehaviorMethod::st_isomap;
   PrimitiveSamplingOptions sampling;
   HopOptions hop;
   /// Choose both passes' k, dimensions and relative separation from the data

@@ -52,17 +52,19 @@ struct Derived {
   Vocabulary vocabulary;
 };
 
-/// A mixed session derived with the defaults or with label-free selection (derive.auto).
-const Derived& derived_mixed(std::uint64_t seed, double fps = 120.0, bool automatic = false) {
-  static std::map<std::tuple<std::uint64_t, double, bool>, Derived> cache;
-  auto it = cache.find({seed, fps, automatic});
+/// A mixed session derived with the defaults or with label-free selection (derive.auto), its
+/// behaviors from the second pass or from the transition graph (derive.behavior_method).
+const Derived& derived_mixed(std::uint64_t seed, double fps = 120.0, bool automatic = false, bool transitions = false) {
+  static std::map<std::tuple<std::uint64_t, double, bool, bool>, Derived> cache;
+  auto it = cache.find({seed, fps, automatic, transitions});
   if (it == cache.end()) {
     Derived d;
     d.session = test::segment_generated(mixed_options(seed, fps), SegmenterKind::kManual);
     VocabularyOptions options = vocabulary_options();
     options.auto_select = automatic;
+    if (transitions) options.behavior_method = BehaviorMethod::transitions;
     d.vocabulary = derive_vocabulary(d.session.set, options);
-    it = cache.emplace(std::make_tuple(seed, fps, automatic), std::move(d)).first;
+    it = cache.emplace(std::make_tuple(seed, fps, automatic, transitions), std::move(d)).first;
   }
   return it->second;
 }
@@ -114,8 +116,8 @@ struct BehaviorReading {
 };
 
 /// Behaviors against the ground truth, printed.
-BehaviorReading behavior_agreement(std::uint64_t seed, bool automatic) {
-  const Derived& d = derived_mixed(seed, 120.0, automatic);
+BehaviorReading behavior_agreement(std::uint64_t seed, bool automatic, bool transitions = false) {
+  const Derived& d = derived_mixed(seed, 120.0, automatic, transitions);
   const Vocabulary& v = d.vocabulary;
   const ClusteringAgreement b = compare_clusterings(d.session.behavior, v.behavior_of);
   // Baseline: the primitives themselves taken as behaviors (no second pass).
@@ -128,7 +130,8 @@ BehaviorReading behavior_agreement(std::uint64_t seed, bool automatic) {
       "[ mixed seed %llu%s ] %d true behaviors -> %d derived (%d singletons) from %d primitives | purity %.3f "
       "NMI %.3f (chance %.3f) ARI %.3f | frames NMI %.3f ARI %.3f | primitives as behaviors NMI %.3f "
       "ARI %.3f\n",
-      static_cast<unsigned long long>(seed), automatic ? ", auto" : "", b.class_count, b.cluster_count,
+      static_cast<unsigned long long>(seed), automatic ? (transitions ? ", auto, transitions" : ", auto") : "",
+      b.class_count, b.cluster_count,
       b.singleton_clusters, v.primitive_count, b.purity, b.normalized_mutual_information, chance,
       b.adjusted_rand_index, f.normalized_mutual_information, f.adjusted_rand_index, p.normalized_mutual_information,
       p.adjusted_rand_index);
@@ -162,6 +165,19 @@ TEST(GeneratorQuality, AutoBehaviorsAgainstTheGroundTruth) {
     EXPECT_LT(v.behavior_count, v.primitive_count);
     EXPECT_GE(b.normalized_mutual_information, chance + 0.3);
     EXPECT_GE(b.normalized_mutual_information, 0.5);
+  }
+}
+
+// Behaviors from the transition graph of the auto primitives (derive.behavior_method:
+// transitions): the generator's behaviors are unions of primitives performed in sequence,
+// which is what the communities are, so they recover them far better than the second pass.
+TEST(GeneratorQuality, TransitionBehaviorsAgainstTheGroundTruth) {
+  for (std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
+    const auto [second_pass, unused] = behavior_agreement(seed, true);
+    const auto [b, chance] = behavior_agreement(seed, true, true);
+    EXPECT_GE(b.normalized_mutual_information, second_pass.normalized_mutual_information + 0.1) << seed;
+    EXPECT_GE(b.adjusted_rand_index, second_pass.adjusted_rand_index + 0.1) << seed;
+    EXPECT_GE(b.normalized_mutual_information, chance + 0.3) << seed;
   }
 }
 

@@ -244,6 +244,32 @@ TEST(Vocabulary86_01, AutoConfigMeetsTheFrameRateCheck) {
   }
 }
 
+// Behaviors as communities of the primitive transition graph (derive.behavior_method:
+// transitions) on the label-free config's primitives: above the tuned reference reading
+// (0.744 / 0.773, the best of ~37,000 settings of the paper's second pass) at both rates,
+// with 4 behaviors for the take's 4 actions. The two rates agree less than with the second
+// pass (measured 0.856 against 0.905; the frame-rate check's 0.9 is not met), because the
+// communities follow the primitives, which differ more between the rates than the
+// behaviors of the second pass do.
+TEST(Vocabulary86_01, TransitionBehaviorsBeatTheTunedReadingAtBothRates) {
+  const io::Config config = io::load_config(std::string(MV_CONFIGS_DIR) + "/auto.yaml");
+  VocabularyOptions options = config.derive;
+  options.behavior_method = BehaviorMethod::transitions;
+  options.sampling.samples = 3;
+  const Reading at_120 = read_86_01(1, options, config.segment.options);
+  const Reading at_30 = read_86_01(4, options, config.segment.options);
+  const RateAgreement rates = compare_rates(at_120, at_30);
+  for (const Reading* r : {&at_120, &at_30}) {
+    std::printf("[ 86_01 transitions, %s ] %d primitives, %d behaviors, NMI %.3f ARI %.3f\n",
+                r == &at_120 ? "120 Hz" : "30 Hz", r->vocabulary.primitive_count, r->vocabulary.behavior_count,
+                r->behaviors.normalized_mutual_information, r->behaviors.adjusted_rand_index);
+    EXPECT_GE(r->behaviors.normalized_mutual_information, 0.744);
+    EXPECT_GE(r->behaviors.adjusted_rand_index, 0.773);
+  }
+  std::printf("[ 86_01 transitions ] rates ARI %.3f\n", rates.behaviors.adjusted_rand_index);
+  EXPECT_GE(rates.behaviors.adjusted_rand_index, 0.8);
+}
+
 // Analysis behind the README's robustness figures for auto (disabled; run with
 // --gtest_also_run_disabled_tests): 86_01 at both rates under variants of the selection's
 // options and of the KCS tie tolerance, each reading against the actions and the two rates'
