@@ -11,8 +11,8 @@
 //     changed), the vertices whose every shortest path from the source used it (tight
 //     within a relative 2^-22: stored distances are floats) are found in increasing distance
 //     (Ramalingam & Reps) and restarted from their unaffected neighbours; the rest of the
-//     row stays. A row that loses over a quarter of its vertices runs one Dijkstra again
-//     instead, which is cheaper than repairing that much.
+//     row stays. A row that loses more than `rerun_fraction` of its vertices (a quarter by
+//     default) runs one Dijkstra again instead, which is cheaper than repairing that much.
 // Each old row is repaired in place in float with doubles only where it is touched
 // (internal/row_repair.hpp), so a source costs a copy of its row plus what changed.
 // Then the embedding comes from subspace iteration started from the previous one
@@ -34,8 +34,8 @@ struct IncrementalGeodesicResult {
   /// was on them), and old sources whose rows only needed improvements.
   Eigen::Index recomputed_sources = 0;
   Eigen::Index updated_sources = 0;
-  /// Of the recomputed sources, those that lost so much (over a quarter of the old
-  /// vertices) that their row was run again from scratch instead of repaired.
+  /// Of the recomputed sources, those that lost more than `rerun_fraction` of the old
+  /// vertices, so that their row was run again from scratch instead of repaired.
   Eigen::Index rerun_sources = 0;
   /// New sources (Dijkstra each).
   Eigen::Index new_sources = 0;

@@ -3,7 +3,9 @@
 // the normalised segments and sweep-and-prune clustering give primitive feature groups,
 // which become primitive motion modules; a second ST-Isomap pass over the first
 // embedding collapses primitives performed in sequence into behavior feature groups,
-// which become meta-level behaviors with transition probabilities.
+// which become meta-level behaviors with transition probabilities. Optionally
+// (BehaviorMethod::transitions) the behaviors are instead the communities of the primitive
+// transition graph (transition_communities.hpp).
 
 #include <Eigen/Core>
 #include <functional>
@@ -90,7 +92,8 @@ struct Vocabulary {
   Eigen::VectorXd primitive_eigenvalues;
   Eigen::VectorXd primitive_residual_variance;
   Clustering primitive_clustering;
-  // Behaviors (second pass).
+  // Behaviors: the second pass (always run) and the behavior groups (its clusters, or the
+  // transition communities as a Clustering without separation).
   Eigen::MatrixXd embedding2;
   std::vector<int> behavior_of;
   int behavior_count = 0;
