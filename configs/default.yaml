@@ -75,7 +75,7 @@ derive:
     mode: "relative"  # relative: separation = relative_separation x RMS radius of the embedding; absolute: absolute_separation
     relative_separation: 0.05  # box side as a fraction of the embedding's RMS radius, > 0
     absolute_separation: 0  # box side in embedding units (mode absolute), > 0
-  behavior_method: "st_isomap"  # st_isomap (clusters of the second pass, the paper's) or transitions (communities of the primitive transition graph by greedy modularity, no parameter; the second pass still runs for its embedding)
+  behavior_grouping: "second_pass"  # second_pass (clusters of the second ST-Isomap pass, the paper's) or transitions (communities of the primitive transition graph by greedy modularity, no parameter; the second pass still runs for its embedding)
   # new motions interpolated per primitive
   sampling:
     samples: 200  # samples per primitive (paper: 200), >= 1

@@ -118,7 +118,7 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   v.behavior_eigenvalues = second.eigenvalues;
   v.behavior_residual_variance = second.residual_variance;
   v.transition_counts = transition_counts(v.primitive_of, stream_of, v.primitive_count);
-  if (options.behavior_method == BehaviorMethod::transitions) {
+  if (options.behavior_grouping == BehaviorGrouping::transitions) {
     v.behavior_clustering = behaviors_from_transitions(v.transition_counts, v.primitive_of);
   } else {
     v.behavior_clustering = cluster_sweep_and_prune(v.embedding2, options.behavior_clustering);

@@ -4,7 +4,7 @@
 // which become primitive motion modules; a second ST-Isomap pass over the first
 // embedding collapses primitives performed in sequence into behavior feature groups,
 // which become meta-level behaviors with transition probabilities. Optionally
-// (BehaviorMethod::transitions) the behaviors are instead the communities of the primitive
+// (BehaviorGrouping::transitions) the behaviors are instead the communities of the primitive
 // transition graph (transition_communities.hpp).
 
 #include <Eigen/Core>
@@ -22,9 +22,9 @@
 namespace mv {
 
 /// Where meta-level behaviors come from.
-enum class BehaviorMethod {
+enum class BehaviorGrouping {
   /// The paper's: a second ST-Isomap pass over the first embedding, then clustering.
-  st_isomap,
+  second_pass,
   /// Communities of the primitive transition graph (transition_communities.hpp); the second
   /// pass still runs, for its embedding, but does not group.
   transitions,
@@ -66,7 +66,7 @@ struct VocabularyOptions {
     o.relative_separation = 0.05;
     return o;
   }();
-  BehaviorMethod behavior_method = BehaviorMethod::st_isomap;
+  BehaviorGrouping behavior_grouping = BehaviorGrouping::second_pass;
   PrimitiveSamplingOptions sampling;
   HopOptions hop;
   /// Choose both passes' k, dimensions and relative separation from the data

@@ -57,10 +57,10 @@ void visit(V& v, VocabularyOptions& o) {
   v.section("behavior_embedding", "second ST-Isomap pass over the first embedding", [&](V& s) { visit(s, o.behavior_embedding); });
   v.section("behavior_clustering", "sweep-and-prune of the second embedding into behavior feature groups",
             [&](V& s) { visit(s, o.behavior_clustering); });
-  v.choice("behavior_method", o.behavior_method,
-           Choices<BehaviorMethod>{{"st_isomap", BehaviorMethod::st_isomap}, {"transitions", BehaviorMethod::transitions}},
-           "st_isomap (clusters of the second pass, the paper's) or transitions (communities of the primitive transition "
-           "graph by greedy modularity, no parameter; the second pass still runs for its embedding)");
+  v.choice("behavior_grouping", o.behavior_grouping,
+           Choices<BehaviorGrouping>{{"second_pass", BehaviorGrouping::second_pass}, {"transitions", BehaviorGrouping::transitions}},
+           "second_pass (clusters of the second ST-Isomap pass, the paper's) or transitions (communities of the primitive "
+           "transition graph by greedy modularity, no parameter; the second pass still runs for its embedding)");
   v.section("sampling", "new motions interpolated per primitive", [&](V& s) {
     s.field("samples", o.sampling.samples, "samples per primitive (paper: 200), >= 1");
     s.field("seed", o.sampling.seed, "seed of the sample points");

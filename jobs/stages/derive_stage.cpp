@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "engine/eval/sequence_modularity.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "jobs/signals/stop_request.hpp"
 #include "jobs/stages/stage_stamp.hpp"
@@ -70,6 +71,9 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
   std::vector<std::vector<int>> components;
   for (const Behavior& b : v.behaviors) components.push_back(b.components);
   j["behavior_components"] = components;
+  // How the behaviors were grouped, and how well they follow the order of performance.
+  j["behavior_grouping"] = config.derive.behavior_grouping == BehaviorGrouping::transitions ? "transitions" : "second_pass";
+  j["behavior_sequence_modularity"] = sequence_modularity(v.behavior_of, input.segments.stream_of);
   j["transitions_observed"] = (v.transition_counts.array() > 0).count();
   j["transitions_valid"] = (v.valid.array() > 0).count();
   auto pass = [](const StIsomapSummary& s, const Clustering& c, int k, int dims, double separation) {

@@ -53,7 +53,7 @@ struct Derived {
 };
 
 /// A mixed session derived with the defaults or with label-free selection (derive.auto), its
-/// behaviors from the second pass or from the transition graph (derive.behavior_method).
+/// behaviors from the second pass or from the transition graph (derive.behavior_grouping).
 const Derived& derived_mixed(std::uint64_t seed, double fps = 120.0, bool automatic = false, bool transitions = false) {
   static std::map<std::tuple<std::uint64_t, double, bool, bool>, Derived> cache;
   auto it = cache.find({seed, fps, automatic, transitions});
@@ -62,7 +62,7 @@ const Derived& derived_mixed(std::uint64_t seed, double fps = 120.0, bool automa
     d.session = test::segment_generated(mixed_options(seed, fps), SegmenterKind::kManual);
     VocabularyOptions options = vocabulary_options();
     options.auto_select = automatic;
-    if (transitions) options.behavior_method = BehaviorMethod::transitions;
+    if (transitions) options.behavior_grouping = BehaviorGrouping::transitions;
     d.vocabulary = derive_vocabulary(d.session.set, options);
     it = cache.emplace(std::make_tuple(seed, fps, automatic, transitions), std::move(d)).first;
   }
@@ -168,7 +168,7 @@ TEST(GeneratorQuality, AutoBehaviorsAgainstTheGroundTruth) {
   }
 }
 
-// Behaviors from the transition graph of the auto primitives (derive.behavior_method:
+// Behaviors from the transition graph of the auto primitives (derive.behavior_grouping:
 // transitions): the generator's behaviors are unions of primitives performed in sequence,
 // which is what the communities are, so they recover them far better than the second pass.
 TEST(GeneratorQuality, TransitionBehaviorsAgainstTheGroundTruth) {

@@ -244,7 +244,7 @@ TEST(Vocabulary86_01, AutoConfigMeetsTheFrameRateCheck) {
   }
 }
 
-// Behaviors as communities of the primitive transition graph (derive.behavior_method:
+// Behaviors as communities of the primitive transition graph (derive.behavior_grouping:
 // transitions) on the label-free config's primitives: above the tuned reference reading
 // (0.744 / 0.773, the best of ~37,000 settings of the paper's second pass) at both rates,
 // with 4 behaviors for the take's 4 actions. The two rates agree less than with the second
@@ -254,7 +254,7 @@ TEST(Vocabulary86_01, AutoConfigMeetsTheFrameRateCheck) {
 TEST(Vocabulary86_01, TransitionBehaviorsBeatTheTunedReadingAtBothRates) {
   const io::Config config = io::load_config(std::string(MV_CONFIGS_DIR) + "/auto.yaml");
   VocabularyOptions options = config.derive;
-  options.behavior_method = BehaviorMethod::transitions;
+  options.behavior_grouping = BehaviorGrouping::transitions;
   options.sampling.samples = 3;
   const Reading at_120 = read_86_01(1, options, config.segment.options);
   const Reading at_30 = read_86_01(4, options, config.segment.options);
