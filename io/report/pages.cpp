@@ -164,7 +164,11 @@ std::string session_html(const Report& report, const SessionReport& s) {
                 "Primitive feature groups with their bounding boxes in the first embedding (cf. Fig. 4 top right).");
   out += "</div>\n";
   out += figure(behavior_hierarchy_svg(s),
-                "Behaviors (second embedding's clusters) above the primitives they are made of (cf. Fig. 4 bottom left).");
+                s.behavior_grouping == "transitions"
+                    ? "Behaviors (communities of the primitive transition graph, derive.behavior_grouping: transitions) "
+                      "above the primitives they are made of (cf. Fig. 4 bottom left)."
+                    : "Behaviors (second embedding's clusters) above the primitives they are made of (cf. Fig. 4 bottom "
+                      "left).");
   out += "</section>\n";
   if (s.selection) {
     out += "<section id=\"selection\"><h2>Label-free selection (derive.auto)</h2>\n";

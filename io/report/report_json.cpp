@@ -79,6 +79,7 @@ json report_json(const Report& report) {
     j["embedding2"] = matrix_json(s.embedding2);
     j["primitive_count"] = s.primitive_count;
     j["behavior_count"] = s.behavior_count;
+    j["behavior_grouping"] = s.behavior_grouping;
     json primitives = json::array();
     for (const PrimitiveEntry& p : s.primitives) {
       primitives.push_back({{"exemplars", p.exemplars},

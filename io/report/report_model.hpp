@@ -125,6 +125,9 @@ struct SessionReport {
   int behavior_count = 0;
   std::vector<PrimitiveEntry> primitives;
   std::vector<BehaviorEntry> behaviors;
+  /// How the behaviors were grouped: "second_pass" (the second embedding's clusters) or
+  /// "transitions" (communities of the primitive transition graph).
+  std::string behavior_grouping = "second_pass";
   Eigen::MatrixXi transition_counts;
   Eigen::MatrixXd transitions;
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid;

@@ -17,6 +17,7 @@
 #include "io/archive/run_store.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "io/archive/vocabulary_store.hpp"
+#include "io/config/config.hpp"
 #include "io/config/profiles.hpp"
 #include "io/motion/bvh.hpp"
 #include "io/report/report_files.hpp"
@@ -215,6 +216,10 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
     s.transitions = v.transitions;
     s.valid = v.valid;
     s.selection = selection_evidence(archive, info.name);
+    if (io::parse_config(stored.stamp.params, info.name + " vocabulary parameters").derive.behavior_grouping ==
+        BehaviorGrouping::transitions) {
+      s.behavior_grouping = "transitions";
+    }
     for (const Behavior& b : v.behaviors) s.behaviors.push_back({b.components, static_cast<int>(b.segments.size())});
     for (const PrimitiveModule& m : v.primitives) {
       rp::PrimitiveEntry e;

@@ -1,7 +1,7 @@
 // derive.behavior_grouping through the CLI on 86_01: with transitions every behavior is a
 // union of whole primitives (the communities of the transition graph), the summary says how
 // the behaviors were grouped, and the stored parameters carry the grouping, so `evaluate
-// --baselines` derives its baselines the same way.
+// --baselines` derives its baselines the same way, and the report names the grouping.
 
 #include <gtest/gtest.h>
 
@@ -58,6 +58,14 @@ TEST(BehaviorGrouping, TransitionsGroupWholePrimitivesAndAreRecorded) {
     // Behaviors that are unions of primitives are never more than the primitives.
     EXPECT_LE(s.at("behaviors").at("clusters").get<int>(), s.at("primitives").at("clusters").get<int>()) << s.at("method");
   }
+
+  // The report says where the behaviors came from.
+  const test::RunResult reported = test::run({"report", "--archive", archive, "-o", (dir / "report").string()});
+  ASSERT_EQ(reported.code, 0) << reported.err;
+  const json report = json::parse(test::file_bytes(dir / "report" / "report.json"));
+  EXPECT_EQ(report.at("sessions").at(0).at("behavior_grouping"), "transitions");
+  EXPECT_NE(test::file_bytes(dir / "report" / "session-86_01.html").find("communities of the primitive transition graph"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -75,6 +75,7 @@ TEST(ReportSelection, GivenParametersShowNoSelection) {
   EXPECT_EQ(page.find("id=\"selection-"), std::string::npos);
   const json report = json::parse(test::file_bytes(dir / "report" / "report.json"));
   EXPECT_FALSE(report.at("sessions").at(0).contains("selection"));
+  EXPECT_EQ(report.at("sessions").at(0).at("behavior_grouping"), "second_pass");
 }
 
 }  // namespace
