@@ -21,7 +21,7 @@ double ari(const jobs::TuneScore& s) { return s.behavior_ari; }
 double purity(const jobs::TuneScore& s) { return s.primitive_purity_over_chance; }
 
 void print_report(const jobs::TuneResult& r) {
-  fmt::print("tune: {} labelled session(s), {} settings (#0 is the config's own, #1 the same with derive.auto flipped)\n", r.sessions.size(), r.settings.size());
+  fmt::print("tune: {} labelled session(s), {} settings (#0 is the config's own, #1 with derive.auto flipped, #2 with the other behavior grouping)\n", r.sessions.size(), r.settings.size());
   if (r.folds.empty()) {
     fmt::print("  one labelled session: no held-out estimate is possible; the scores below are in-sample (optimistic)\n");
   } else {
@@ -48,6 +48,11 @@ void print_report(const jobs::TuneResult& r) {
   if (r.settings.size() > 1) {
     fmt::print("  the config's own with derive.auto {} (#1), in-sample: behavior NMI {:.3f}, ARI {:.3f}\n",
                r.settings[1].options.auto_select ? "on" : "off", r.in_sample(nmi, 1), r.in_sample(ari, 1));
+  }
+  if (r.settings.size() > 2) {
+    fmt::print("  the config's own with behavior_grouping {} (#2), in-sample: behavior NMI {:.3f}, ARI {:.3f}\n",
+               r.settings[2].options.behavior_grouping == BehaviorGrouping::transitions ? "transitions" : "second_pass",
+               r.in_sample(nmi, 2), r.in_sample(ari, 2));
   }
 }
 

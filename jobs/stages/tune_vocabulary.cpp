@@ -37,7 +37,7 @@ std::vector<TuneSetting> draw_settings(const VocabularyOptions& base, const Tune
   std::mt19937_64 rng(options.seed);
   std::vector<TuneSetting> settings;
   std::set<std::vector<double>> seen;
-  // `values`: one per knob, then derive.auto as 0 or 1.
+  // `values`: one per knob, then derive.auto and derive.behavior_grouping (transitions) as 0 or 1.
   auto add = [&](const std::vector<double>& values) {
     if (!seen.insert(values).second) return;
     TuneSetting s;
@@ -46,28 +46,37 @@ std::vector<TuneSetting> draw_settings(const VocabularyOptions& base, const Tune
       knobs[k].set(s.options, values[k]);
       s.values.emplace_back(knobs[k].key, values[k]);
     }
-    s.options.auto_select = values.back() != 0;
-    s.values.emplace_back("derive.auto", values.back());
+    const double automatic = values[knobs.size()], transitions = values[knobs.size() + 1];
+    s.options.auto_select = automatic != 0;
+    s.options.behavior_grouping = transitions != 0 ? BehaviorGrouping::transitions : BehaviorGrouping::second_pass;
+    s.values.emplace_back("derive.auto", automatic);
+    s.values.emplace_back("derive.behavior_grouping.transitions", transitions);
     s.options.sampling.samples = 1;  // samples do not enter the scores
     settings.push_back(std::move(s));
   };
   const double own_auto = base.auto_select ? 1 : 0;
+  const double own_transitions = base.behavior_grouping == BehaviorGrouping::transitions ? 1 : 0;
   std::vector<double> own;
   for (const DeriveKnob& knob : knobs) own.push_back(knob.get(base));
   own.push_back(own_auto);
+  own.push_back(own_transitions);
   add(own);
-  if (options.budget >= 2) {
-    own.back() = 1 - own_auto;
-    add(own);
-  }
+  // The config's own with label-free selection flipped, then with the other behavior grouping.
+  std::vector<double> flipped = own;
+  flipped[knobs.size()] = 1 - own_auto;
+  if (options.budget >= 2) add(flipped);
+  flipped = own;
+  flipped[knobs.size() + 1] = 1 - own_transitions;
+  if (options.budget >= 3) add(flipped);
   // Draws until the budget is filled; the grid may hold fewer settings than the budget.
   double grid_size = 1;
   for (const auto& g : grids) grid_size *= static_cast<double>(g.size());
-  const size_t wanted = static_cast<size_t>(std::min<double>(options.budget, grid_size + 1));
+  const size_t wanted = static_cast<size_t>(std::min<double>(options.budget, grid_size + 2));
   for (int attempt = 0; settings.size() < wanted && attempt < 100 * options.budget; ++attempt) {
     std::vector<double> values;
     for (const auto& g : grids) values.push_back(g[std::uniform_int_distribution<size_t>(0, g.size() - 1)(rng)]);
     values.push_back(own_auto);
+    values.push_back(own_transitions);
     add(values);
   }
   return settings;

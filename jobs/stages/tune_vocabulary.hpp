@@ -10,7 +10,8 @@
 // primitive purity minus chance purity (the three numbers method-notes reports).
 // Settings: the config's own first; second, its label-free counterpart (the same config
 // with derive.auto flipped, so a user sees on their own labels whether per-session selection
-// beats fixed values); then others drawn (seeded) from a grid around the config's own — each
+// beats fixed values); third, the same with the other derive.behavior_grouping (second pass
+// or transition communities); then others drawn (seeded) from a grid around the config's own — each
 // knob of derive_knobs() at its value and up to `steps` steps either side — until `budget`
 // settings are tried. The draws are fixed before any score is seen, so every fold's choice
 // among them is made without its held-out session.
@@ -45,7 +46,8 @@ struct TuneScore {
 };
 
 struct TuneSetting {
-  /// Knob key paths and values, in derive_knobs() order, then "derive.auto" (0 or 1).
+  /// Knob key paths and values, in derive_knobs() order, then "derive.auto" and
+  /// "derive.behavior_grouping.transitions" (0 or 1).
   std::vector<std::pair<std::string, double>> values;
   VocabularyOptions options;
 };
