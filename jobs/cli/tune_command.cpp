@@ -21,7 +21,9 @@ double ari(const jobs::TuneScore& s) { return s.behavior_ari; }
 double purity(const jobs::TuneScore& s) { return s.primitive_purity_over_chance; }
 
 void print_report(const jobs::TuneResult& r) {
-  fmt::print("tune: {} labelled session(s), {} settings (#0 is the config's own, #1 with derive.auto flipped, #2 with the other behavior grouping)\n", r.sessions.size(), r.settings.size());
+  fmt::print("tune: {} labelled session(s), {} settings (#0 is the config's own, #1 with derive.auto flipped, #2 with "
+             "the other behavior grouping)\n",
+             r.sessions.size(), r.settings.size());
   if (r.folds.empty()) {
     fmt::print("  one labelled session: no held-out estimate is possible; the scores below are in-sample (optimistic)\n");
   } else {

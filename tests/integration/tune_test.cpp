@@ -126,6 +126,8 @@ TEST(Tune, RecoversTheRegimeOfGeneratedSessionsFromAStartOutsideIt) {
   ASSERT_EQ(settings.size(), 24u);
   EXPECT_EQ(settings[0]["parameters"]["derive.primitive_embedding.c_ctn"], 4.0);
   EXPECT_EQ(settings[1]["parameters"]["derive.auto"], 1.0) << "#1 is the config's own under label-free selection";
+  EXPECT_EQ(settings[2]["parameters"]["derive.behavior_grouping.transitions"], 1.0)
+      << "#2 is the config's own with behaviors from the transition graph";
   auto in_regime = [](const nlohmann::json& setting) {
     return setting["parameters"]["derive.primitive_embedding.c_ctn"].get<double>() >= 32 ||
            setting["parameters"]["derive.auto"].get<double>() == 1;
