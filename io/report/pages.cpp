@@ -22,6 +22,26 @@ std::string head(const std::string& title) {
 
 std::string seconds(double s) { return fmt::format("{:.2f}", s); }
 
+// How the vocabulary moves one step either side of each parameter (label-free).
+std::string sensitivity_section(const SessionReport& s) {
+  std::string out =
+      "<section id=\"sensitivity\"><h2>Sensitivity</h2>\n<p class=\"muted\">Each derive parameter one step either "
+      "side of the value this vocabulary was derived with (k ± 1; c_ctn, c_atn × or ÷ 2; separations × or ÷ 1.5), the "
+      "session derived again: its clusters, and the stability of its labels (ARI against this vocabulary's; 1 = "
+      "unchanged). With labels, <code>motionvocab evaluate --sensitivity</code> adds the scores.</p>\n"
+      "<table class=\"grid\" id=\"sensitivity-table\">\n<thead><tr><th>parameter</th><th>derived with</th><th>step</th>"
+      "<th>primitives (singletons)</th><th>behaviors (singletons)</th><th>primitive stability</th>"
+      "<th>behavior stability</th></tr></thead>\n<tbody>\n";
+  for (const SensitivityRow& r : s.sensitivity) {
+    out += fmt::format(
+        "<tr><td><code>{}</code></td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{} ({})</td>"
+        "<td class=\"n\">{} ({})</td><td class=\"n\">{:.3f}</td><td class=\"n\">{:.3f}</td></tr>\n",
+        xml_escape(r.parameter), format_number(r.base_value), format_number(r.value), r.primitives, r.primitive_singletons,
+        r.behaviors, r.behavior_singletons, r.primitive_stability, r.behavior_stability);
+  }
+  return out + "</tbody>\n</table>\n</section>\n";
+}
+
 std::string stage_times(const std::vector<std::pair<std::string, double>>& times) {
   if (times.empty()) return "<span class=\"muted\">—</span>";
   std::string out;
@@ -148,7 +168,8 @@ std::string session_html(const Report& report, const SessionReport& s) {
   }
   out += "<nav class=\"toc\"><a href=\"#player-section\">player</a> · <a href=\"#timeline\">timeline</a> · "
          "<a href=\"#embedding\">embedding</a> · <a href=\"#primitives\">primitives</a> · <a href=\"#behaviors\">behaviors</a>" +
-         std::string(s.selection ? " · <a href=\"#selection\">selection</a>" : "") + "</nav>\n";
+         std::string(s.selection ? " · <a href=\"#selection\">selection</a>" : "") +
+         std::string(s.sensitivity.empty() ? "" : " · <a href=\"#sensitivity\">sensitivity</a>") + "</nav>\n";
   out += player_section(report, s);
 
   out += "<section id=\"timeline\"><h2>Segment timeline</h2>\n";
@@ -181,6 +202,8 @@ std::string session_html(const Report& report, const SessionReport& s) {
                   "by the largest score = sequence modularity × stability³ (stability: ARI against perturbed copies).");
     out += "</section>\n";
   }
+
+  if (!s.sensitivity.empty()) out += sensitivity_section(s);
 
   out += "<section id=\"primitives\"><h2>Primitives</h2>\n";
   if (!s.left_hand.empty()) {

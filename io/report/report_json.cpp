@@ -80,6 +80,19 @@ json report_json(const Report& report) {
     j["primitive_count"] = s.primitive_count;
     j["behavior_count"] = s.behavior_count;
     j["behavior_grouping"] = s.behavior_grouping;
+    json sensitivity = json::array();
+    for (const SensitivityRow& r : s.sensitivity) {
+      sensitivity.push_back({{"parameter", r.parameter},
+                             {"derived_with", r.base_value},
+                             {"value", r.value},
+                             {"primitives", r.primitives},
+                             {"primitive_singletons", r.primitive_singletons},
+                             {"behaviors", r.behaviors},
+                             {"behavior_singletons", r.behavior_singletons},
+                             {"primitive_stability_ari", r.primitive_stability},
+                             {"behavior_stability_ari", r.behavior_stability}});
+    }
+    j["sensitivity"] = sensitivity;
     json primitives = json::array();
     for (const PrimitiveEntry& p : s.primitives) {
       primitives.push_back({{"exemplars", p.exemplars},

@@ -108,6 +108,18 @@ struct SelectionEvidence {
   PassEvidence behaviors;
 };
 
+/// One derive parameter a step away from the value the vocabulary was derived with, derived
+/// again: cluster counts, and the stability (ARI) of its labels against the stored ones.
+struct SensitivityRow {
+  std::string parameter;
+  double base_value = 0.0;
+  double value = 0.0;
+  int primitives = 0, primitive_singletons = 0;
+  int behaviors = 0, behavior_singletons = 0;
+  double primitive_stability = 0.0;
+  double behavior_stability = 0.0;
+};
+
 struct SessionReport {
   std::string name;
   /// File name of the session page, relative to the report directory.
@@ -133,6 +145,8 @@ struct SessionReport {
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid;
   /// With derive.auto: what was chosen and the curves it was chosen from.
   std::optional<SelectionEvidence> selection;
+  /// Each derive parameter one step either side (empty when left out for the session's size).
+  std::vector<SensitivityRow> sensitivity;
   /// Joints whose paths are drawn (from the skeleton profile's arms); empty when unknown.
   std::string left_hand;
   std::string right_hand;

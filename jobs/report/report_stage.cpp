@@ -17,11 +17,11 @@
 #include "io/archive/run_store.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "io/archive/vocabulary_store.hpp"
-#include "io/config/config.hpp"
 #include "io/config/profiles.hpp"
 #include "io/motion/bvh.hpp"
 #include "io/report/report_files.hpp"
 #include "jobs/report/three_bundle.hpp"
+#include "jobs/stages/parameter_sensitivity.hpp"
 
 namespace mv::jobs {
 
@@ -216,9 +216,17 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
     s.transitions = v.transitions;
     s.valid = v.valid;
     s.selection = selection_evidence(archive, info.name);
-    if (io::parse_config(stored.stamp.params, info.name + " vocabulary parameters").derive.behavior_grouping ==
-        BehaviorGrouping::transitions) {
+    if (jobs::derived_with(stored, info.name).behavior_grouping == BehaviorGrouping::transitions) {
       s.behavior_grouping = "transitions";
+    }
+    if (static_cast<int>(v.primitive_of.size()) <= options.max_sensitivity_segments) {
+      for (const SensitivityScore& step : parameter_sensitivity(archive, stored, derive_input(archive, info.name), info.name)) {
+        s.sensitivity.push_back({step.parameter, step.base_value, step.value, step.primitives, step.primitive_singletons,
+                                 step.behaviors, step.behavior_singletons, step.primitive_stability, step.behavior_stability});
+      }
+    } else {
+      s.caps.push_back(fmt::format("Sensitivity: left out, {} segments (more than {}, each step a derivation).",
+                                   v.primitive_of.size(), options.max_sensitivity_segments));
     }
     for (const Behavior& b : v.behaviors) s.behaviors.push_back({b.components, static_cast<int>(b.segments.size())});
     for (const PrimitiveModule& m : v.primitives) {

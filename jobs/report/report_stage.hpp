@@ -30,6 +30,9 @@ struct ReportOptions {
   int max_player_segments = 300;
   /// Frames of a stream written for the player (longer streams are cut, and the page says so).
   int max_player_stream_frames = 36000;
+  /// Sessions up to this many segments get the sensitivity table (each derive parameter one
+  /// step either side: 14 derivations); larger ones are left out and the page says so.
+  int max_sensitivity_segments = 2000;
   /// "motionvocab 0.1.0", shown on the pages.
   std::string tool_version;
 };

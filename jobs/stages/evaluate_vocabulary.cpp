@@ -5,54 +5,9 @@
 #include "io/archive/archive_layout.hpp"
 #include "io/archive/vocabulary_store.hpp"
 #include "jobs/stages/derive_stage.hpp"
+#include "jobs/stages/parameter_sensitivity.hpp"
 
 namespace mv::jobs {
-
-namespace {
-
-/// ARI of two labelings of the same segments.
-double stability(const std::vector<int>& a, const std::vector<int>& b) {
-  return compare_clusterings(a, b).adjusted_rand_index;
-}
-
-/// The derive parameters the vocabulary of `session` was derived with (derive.auto as it was).
-VocabularyOptions derived_with(const io::StoredVocabulary& stored, const std::string& session) {
-  const std::string root = io::layout::vocab_path(session);
-  return io::parse_config(stored.stamp.params, root + " parameters").derive;
-}
-
-std::vector<SensitivityScore> sensitivity(const io::ArchiveReader& archive, const io::StoredVocabulary& stored,
-                                          const DeriveInput& input, const SessionTruth& truth, const std::string& session) {
-  // The parameters the vocabulary was derived with (and the values auto chose).
-  const VocabularyOptions base = options_chosen(archive, io::layout::vocab_path(session), derived_with(stored, session));
-  std::vector<SensitivityScore> out;
-  for (const DeriveKnob& knob : derive_knobs()) {
-    const double value = knob.get(base);
-    for (const double stepped : knob.integer ? std::vector<double>{value - 1, value + 1}
-                                             : std::vector<double>{value / knob.factor, value * knob.factor}) {
-      VocabularyOptions options = base;
-      knob.set(options, stepped);
-      options.sampling.samples = 1;  // samples do not enter the scores
-      if (!options.Validate().empty()) continue;  // e.g. k = 0
-      SensitivityScore s;
-      s.parameter = knob.key;
-      s.value = stepped;
-      s.base_value = value;
-      try {
-        const Vocabulary v = derive_vocabulary(input.segments, options);
-        s.score = score_vocabulary("st", v, input.origin, truth);
-        s.primitive_stability = stability(stored.vocabulary.primitive_of, v.primitive_of);
-        s.behavior_stability = stability(stored.vocabulary.behavior_of, v.behavior_of);
-      } catch (const std::runtime_error&) {
-        continue;  // an embedding that fails at this setting: no result to compare
-      }
-      out.push_back(std::move(s));
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::string& session,
                                    const io::LabelsFile& labels, const EvaluateOptions& evaluate) {
@@ -63,7 +18,7 @@ SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::
   out.scores.push_back(score_vocabulary("st", stored.vocabulary, stored.origin, truth));
   if (!evaluate.sensitivity && !evaluate.baselines) return out;
   const DeriveInput input = derive_input(archive, session);  // read once for both
-  if (evaluate.sensitivity) out.sensitivity = sensitivity(archive, stored, input, truth, session);
+  if (evaluate.sensitivity) out.sensitivity = parameter_sensitivity(archive, stored, input, session, &truth);
   if (evaluate.baselines) {
     // Under the same rules: the vocabulary's parameters, and with derive.auto the baseline's
     // own k, dimensions and separations chosen the same way from its own embeddings.

@@ -7,22 +7,10 @@
 #include <vector>
 
 #include "io/config/config.hpp"
+#include "jobs/stages/parameter_sensitivity.hpp"
 #include "jobs/stages/vocabulary_scoring.hpp"
 
 namespace mv::jobs {
-
-/// The vocabulary derived again with one parameter a step away from the value it was
-/// derived with (read from its stamp): how far the result moves.
-struct SensitivityScore {
-  std::string parameter;  // config key path, e.g. "derive.primitive_embedding.k"
-  double value = 0.0;     // the stepped value (the derived-with value is in `base_value`)
-  double base_value = 0.0;
-  VocabularyScore score;
-  /// ARI of the segments' primitive and behavior labels against the stored vocabulary's:
-  /// stability, which needs no labels.
-  double primitive_stability = 0.0;
-  double behavior_stability = 0.0;
-};
 
 struct SessionEvaluation {
   std::string session;

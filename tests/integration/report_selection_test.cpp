@@ -69,6 +69,35 @@ TEST(ReportSelection, AutoVocabularyShowsItsEvidence) {
             summary.at("selection").at("primitives").at("chosen_separation"));
 }
 
+// Issue #12's sensitivity in the report: every derive parameter one step either side, the same
+// steps, cluster counts and stabilities as `evaluate --sensitivity` computes with labels.
+TEST(ReportSelection, SensitivityMatchesEvaluate) {
+  const fs::path dir = reported("report_sensitivity", {});
+  const std::string page = test::file_bytes(dir / "report" / "session-86_01.html");
+  EXPECT_NE(page.find("id=\"sensitivity-table\""), std::string::npos);
+  const json shown = json::parse(test::file_bytes(dir / "report" / "report.json")).at("sessions").at(0).at("sensitivity");
+  const test::RunResult r = test::run({"evaluate", "--archive", (dir / "a.h5").string(), "--labels",
+                                       std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv", "--sensitivity", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json evaluated = json::parse(r.out).at(0).at("sensitivity");
+  ASSERT_EQ(shown.size(), evaluated.size());
+  EXPECT_GE(shown.size(), 12u) << "7 parameters, two steps each where valid";
+  bool moved = false;
+  for (size_t i = 0; i < shown.size(); ++i) {
+    SCOPED_TRACE(shown[i].dump());
+    EXPECT_EQ(shown[i].at("parameter"), evaluated[i].at("parameter"));
+    EXPECT_EQ(shown[i].at("value"), evaluated[i].at("value"));
+    EXPECT_EQ(shown[i].at("derived_with"), evaluated[i].at("derived_with"));
+    EXPECT_EQ(shown[i].at("primitives"), evaluated[i].at("primitives").at("clusters"));
+    EXPECT_EQ(shown[i].at("primitive_singletons"), evaluated[i].at("primitives").at("singletons"));  // segment level
+    EXPECT_EQ(shown[i].at("behaviors"), evaluated[i].at("behaviors").at("clusters"));
+    EXPECT_EQ(shown[i].at("behavior_stability_ari"), evaluated[i].at("behavior_stability_ari"));
+    EXPECT_LE(shown[i].at("primitive_stability_ari").get<double>(), 1.0 + 1e-12);
+    moved = moved || shown[i].at("behavior_stability_ari").get<double>() < 0.99;
+  }
+  EXPECT_TRUE(moved) << "on 86_01 some step moves the behaviors (README: the reading is fragile)";
+}
+
 TEST(ReportSelection, GivenParametersShowNoSelection) {
   const fs::path dir = reported("report_selection_given", {});
   const std::string page = test::file_bytes(dir / "report" / "session-86_01.html");
