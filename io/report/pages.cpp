@@ -36,7 +36,8 @@ std::string sensitivity_section(const SessionReport& s) {
     out += fmt::format(
         "<tr><td><code>{}</code></td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{} ({})</td>"
         "<td class=\"n\">{} ({})</td><td class=\"n\">{:.3f}</td><td class=\"n\">{:.3f}</td></tr>\n",
-        xml_escape(r.parameter), format_number(r.base_value), format_number(r.value), r.primitives, r.primitive_singletons,
+        xml_escape(r.parameter), fmt::format("{:.4g}", r.base_value), fmt::format("{:.4g}", r.value), r.primitives,
+        r.primitive_singletons,
         r.behaviors, r.behavior_singletons, r.primitive_stability, r.behavior_stability);
   }
   return out + "</tbody>\n</table>\n</section>\n";
