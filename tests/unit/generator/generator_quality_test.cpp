@@ -130,7 +130,8 @@ BehaviorReading behavior_agreement(std::uint64_t seed, bool automatic, bool tran
       "[ mixed seed %llu%s ] %d true behaviors -> %d derived (%d singletons) from %d primitives | purity %.3f "
       "NMI %.3f (chance %.3f) ARI %.3f | frames NMI %.3f ARI %.3f | primitives as behaviors NMI %.3f "
       "ARI %.3f\n",
-      static_cast<unsigned long long>(seed), automatic ? (transitions ? ", auto, transitions" : ", auto") : "",
+      static_cast<unsigned long long>(seed),
+      automatic ? (transitions ? ", auto, transitions" : ", auto") : (transitions ? ", transitions" : ""),
       b.class_count, b.cluster_count,
       b.singleton_clusters, v.primitive_count, b.purity, b.normalized_mutual_information, chance,
       b.adjusted_rand_index, f.normalized_mutual_information, f.adjusted_rand_index, p.normalized_mutual_information,
@@ -178,6 +179,12 @@ TEST(GeneratorQuality, TransitionBehaviorsAgainstTheGroundTruth) {
     EXPECT_GE(b.normalized_mutual_information, second_pass.normalized_mutual_information + 0.1) << seed;
     EXPECT_GE(b.adjusted_rand_index, second_pass.adjusted_rand_index + 0.1) << seed;
     EXPECT_GE(b.normalized_mutual_information, chance + 0.3) << seed;
+    // On the defaults' primitives too (finer, but pure).
+    const BehaviorReading defaults_second_pass = behavior_agreement(seed, false);
+    const BehaviorReading defaults = behavior_agreement(seed, false, true);
+    EXPECT_GE(defaults.behaviors.normalized_mutual_information,
+              defaults_second_pass.behaviors.normalized_mutual_information + 0.1)
+        << seed;
   }
 }
 
