@@ -21,6 +21,10 @@ std::string VocabularyOptions::Validate() const {
   return {};
 }
 
+std::string_view to_string(BehaviorGrouping grouping) {
+  return grouping == BehaviorGrouping::transitions ? "transitions" : "second_pass";
+}
+
 std::vector<Eigen::Index> sequence_starts(const std::vector<int>& stream_of) {
   std::vector<Eigen::Index> starts;
   for (std::size_t i = 1; i < stream_of.size(); ++i) {
@@ -49,19 +53,17 @@ StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts
 }
 
 /// Each segment's behavior = its primitive's transition community, as a Clustering of the
-/// segments (labels by first temporal appearance; no separation).
+/// segments without separation. Communities are numbered by their lowest primitive and
+/// primitives by first temporal appearance, so the community ids already are numbered by
+/// first temporal appearance, as a Clustering's labels must be.
 Clustering behaviors_from_transitions(const Eigen::MatrixXi& counts, const std::vector<int>& primitive_of) {
   const TransitionCommunities communities = transition_communities(counts);
   Clustering c;
-  std::vector<int> id(static_cast<size_t>(communities.community_count), -1);
+  c.cluster_count = communities.community_count;
+  c.cluster_sizes.assign(static_cast<size_t>(c.cluster_count), 0);
   for (const int p : primitive_of) {
-    int& label = id[static_cast<size_t>(communities.community_of[static_cast<size_t>(p)])];
-    if (label < 0) {
-      label = c.cluster_count++;
-      c.cluster_sizes.push_back(0);
-    }
-    c.label.push_back(label);
-    ++c.cluster_sizes[static_cast<size_t>(label)];
+    c.label.push_back(communities.community_of[static_cast<size_t>(p)]);
+    ++c.cluster_sizes[static_cast<size_t>(c.label.back())];
   }
   return c;
 }

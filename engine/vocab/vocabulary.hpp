@@ -11,6 +11,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/cluster/sweep_and_prune.hpp"
@@ -29,6 +30,8 @@ enum class BehaviorGrouping {
   /// pass still runs, for its embedding, but does not group.
   transitions,
 };
+/// "second_pass" or "transitions", as in the config.
+std::string_view to_string(BehaviorGrouping grouping);
 
 struct VocabularyOptions {
   /// First pass (method-notes): k = 8, c_ctn = 100, c_atn < 0 (keep the spatial distance of

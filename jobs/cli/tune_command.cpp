@@ -53,7 +53,7 @@ void print_report(const jobs::TuneResult& r) {
   }
   if (r.settings.size() > 2) {
     fmt::print("  the config's own with behavior_grouping {} (#2), in-sample: behavior NMI {:.3f}, ARI {:.3f}\n",
-               r.settings[2].options.behavior_grouping == BehaviorGrouping::transitions ? "transitions" : "second_pass",
+               to_string(r.settings[2].options.behavior_grouping),
                r.in_sample(nmi, 2), r.in_sample(ari, 2));
   }
 }

@@ -216,9 +216,7 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
     s.transitions = v.transitions;
     s.valid = v.valid;
     s.selection = selection_evidence(archive, info.name);
-    if (jobs::derived_with(stored, info.name).behavior_grouping == BehaviorGrouping::transitions) {
-      s.behavior_grouping = "transitions";
-    }
+    s.behavior_grouping = std::string(to_string(derived_with(stored, info.name).behavior_grouping));
     if (static_cast<int>(v.primitive_of.size()) <= options.max_sensitivity_segments) {
       for (const SensitivityScore& step : parameter_sensitivity(archive, stored, derive_input(archive, info.name), info.name)) {
         s.sensitivity.push_back({step.parameter, step.base_value, step.value, step.primitives, step.primitive_singletons,

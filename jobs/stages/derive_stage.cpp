@@ -72,7 +72,7 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
   for (const Behavior& b : v.behaviors) components.push_back(b.components);
   j["behavior_components"] = components;
   // How the behaviors were grouped, and how well they follow the order of performance.
-  j["behavior_grouping"] = config.derive.behavior_grouping == BehaviorGrouping::transitions ? "transitions" : "second_pass";
+  j["behavior_grouping"] = std::string(to_string(config.derive.behavior_grouping));
   j["behavior_sequence_modularity"] = sequence_modularity(v.behavior_of, input.segments.stream_of);
   j["transitions_observed"] = (v.transition_counts.array() > 0).count();
   j["transitions_valid"] = (v.valid.array() > 0).count();

@@ -92,7 +92,7 @@ TEST(ReportSelection, SensitivityMatchesEvaluate) {
     EXPECT_EQ(shown[i].at("primitive_singletons"), evaluated[i].at("primitives").at("singletons"));  // segment level
     EXPECT_EQ(shown[i].at("behaviors"), evaluated[i].at("behaviors").at("clusters"));
     EXPECT_EQ(shown[i].at("behavior_stability_ari"), evaluated[i].at("behavior_stability_ari"));
-    EXPECT_LE(shown[i].at("primitive_stability_ari").get<double>(), 1.0 + 1e-12);
+    EXPECT_EQ(shown[i].at("primitive_stability_ari"), evaluated[i].at("primitive_stability_ari"));
     moved = moved || shown[i].at("behavior_stability_ari").get<double>() < 0.99;
   }
   EXPECT_TRUE(moved) << "on 86_01 some step moves the behaviors (README: the reading is fragile)";
