@@ -104,17 +104,20 @@ int run_append(const Roll& all, int sequences, int samples, double fraction, con
   const MdsResult cold = classical_mds(full.distances, o.mds_options());
   const double cold_s = seconds_since(t0);
 
-  // Incremental: the same new graph, geodesics updated from the old ones, warm Lanczos.
+  // Incremental: the same new graph, the old geodesics updated where they lie (an earlier run's
+  // matrix in memory, not timed) and the new rows added, warm subspace iteration.
+  AppendedGeodesicStore out(old_store.matrix());
   t0 = std::chrono::steady_clock::now();
-  MemoryGeodesicStore out(all.points.rows());
-  const IncrementalGeodesicResult inc = incremental_geodesic_distances(old_graph, old_store, new_graph, out);
+  const IncrementalGeodesicResult inc = update_geodesics_in_place(old_graph, new_graph, out);
   const double inc_geo_s = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  const WarmMdsResult warm_block = warm_classical_mds(out.matrix(), o.mds_options(), old_mds.embedding, warm_options);
+  const WarmMdsResult warm_block = warm_classical_mds(out, o.mds_options(), old_mds.embedding, warm_options);
   const MdsResult& warm = warm_block.mds;
   const double warm_s = seconds_since(t0);
 
-  const Eigen::ArrayXXf rel = (out.matrix() - full.distances).array().abs() / full.distances.array().max(1e-30f);
+  GeodesicMatrix updated(all.points.rows(), all.points.rows());
+  out.read_block(0, 0, updated);
+  const Eigen::ArrayXXf rel = (updated - full.distances).array().abs() / full.distances.array().max(1e-30f);
   const double embed_rel = (warm.embedding - cold.embedding).norm() / cold.embedding.norm();
   std::printf("append N_old %lld N_new %lld (%.1f %%)\n", static_cast<long long>(n_old),
               static_cast<long long>(all.points.rows() - n_old), 100.0 * (all.points.rows() - n_old) / all.points.rows());

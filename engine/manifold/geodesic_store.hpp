@@ -43,6 +43,33 @@ class MemoryGeodesicStore final : public GeodesicStore {
   GeodesicMatrix matrix_;
 };
 
+/// Geodesics after an append, in the layout the in-place update leaves them
+/// (incremental.hpp's update_geodesics_in_place): the old points' N_old × N_old block where
+/// it was, and the appended points' rows, (N − N_old) × N. An old row's appended columns are
+/// the appended rows' entries (the matrix is symmetric), so growing the matrix allocates and
+/// copies no N × N. Filled by the update, read through the store interface or, faster, by
+/// the block product over both parts (internal/block_product.hpp).
+class AppendedGeodesicStore final : public GeodesicStore {
+ public:
+  /// `old_distances`: N_old × N_old; nothing appended yet.
+  explicit AppendedGeodesicStore(GeodesicMatrix old_distances);
+  Eigen::Index points() const override { return old_.rows() + appended_.rows(); }
+  /// Not supported (throws std::logic_error): the parts are written by the update.
+  void write_rows(Eigen::Index first, const GeodesicMatrix& rows) override;
+  void read_block(Eigen::Index row0, Eigen::Index col0, GeodesicMatrix& out) const override;
+
+  Eigen::Index old_points() const { return old_.rows(); }
+  /// The old block, updated in place; the appended rows, (N − N_old) × N.
+  GeodesicMatrix& old_block() { return old_; }
+  const GeodesicMatrix& old_block() const { return old_; }
+  GeodesicMatrix& appended_rows() { return appended_; }
+  const GeodesicMatrix& appended_rows() const { return appended_; }
+
+ private:
+  GeodesicMatrix old_;
+  GeodesicMatrix appended_;
+};
+
 /// Makes the store for an N-point problem (StIsomapOptions::geodesic_store).
 using GeodesicStoreFactory = std::function<std::unique_ptr<GeodesicStore>(Eigen::Index points)>;
 

@@ -243,6 +243,25 @@ void single_source_distances(const NeighborhoodGraph& graph, Eigen::Index source
   Dijkstra(compact.size()).run(compact, static_cast<std::uint32_t>(source), out);
 }
 
+struct SingleSourcePaths::State {
+  explicit State(const NeighborhoodGraph& graph)
+      : compact(graph), workspaces([this] { return Dijkstra(compact.size()); }) {}
+  CompactGraph compact;
+  tbb::enumerable_thread_specific<Dijkstra> workspaces;
+};
+
+SingleSourcePaths::SingleSourcePaths(const NeighborhoodGraph& graph) : state_(std::make_unique<State>(graph)) {}
+
+SingleSourcePaths::~SingleSourcePaths() = default;
+
+void SingleSourcePaths::run(Eigen::Index source, float* out) const {
+  if (source < 0 || source >= static_cast<Eigen::Index>(state_->compact.size())) {
+    throw std::invalid_argument("SingleSourcePaths: source " + std::to_string(source) + " outside [0, " +
+                                std::to_string(state_->compact.size()) + ")");
+  }
+  state_->workspaces.local().run(state_->compact, static_cast<std::uint32_t>(source), out);
+}
+
 GeodesicMatrix geodesic_rows(const NeighborhoodGraph& graph, const std::vector<Eigen::Index>& sources) {
   const CompactGraph compact(graph);
   const Eigen::Index n = graph.vertex_count();

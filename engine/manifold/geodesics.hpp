@@ -11,6 +11,7 @@
 // grows with the number of waves). The result is exactly symmetric.
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -57,6 +58,23 @@ GeodesicResult geodesic_distances(const NeighborhoodGraph& graph,
 /// Shortest paths from one source into `out` (N entries, +∞ when unreachable): the serial
 /// kernel, exposed for tests and benchmarks.
 void single_source_distances(const NeighborhoodGraph& graph, Eigen::Index source, float* out);
+
+/// single_source_distances many times over one graph (the incremental update's rows that are
+/// run again): the graph is compacted once, not per call, and each thread keeps its own
+/// workspace, so run() may be called from parallel loops.
+class SingleSourcePaths {
+ public:
+  explicit SingleSourcePaths(const NeighborhoodGraph& graph);
+  ~SingleSourcePaths();
+  SingleSourcePaths(const SingleSourcePaths&) = delete;
+  SingleSourcePaths& operator=(const SingleSourcePaths&) = delete;
+  /// `out`: N entries, +∞ when unreachable.
+  void run(Eigen::Index source, float* out) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 /// Rows of the geodesic matrix for `sources` only (|sources| × N, +∞ when unreachable), one
 /// Dijkstra per source in parallel: what an out-of-sample point needs from its neighbours.

@@ -14,7 +14,11 @@
 //     row stays. A row that loses more than `rerun_fraction` of its vertices (a quarter by
 //     default) runs one Dijkstra again instead, which is cheaper than repairing that much.
 // Each old row is repaired in place in float with doubles only where it is touched
-// (internal/row_repair.hpp), so a source costs a copy of its row plus what changed.
+// (internal/row_repair.hpp, internal/old_row_update.hpp), so a source costs a read of its
+// row plus what changed. Two drivers: rows from one store into another (geodesics on
+// disk), and update_geodesics_in_place for geodesics in memory, which leaves the old
+// matrix where it is and only adds the new rows (AppendedGeodesicStore): a fresh N × N
+// would cost more to touch and fill than the update itself.
 // Then the embedding comes from subspace iteration started from the previous one
 // (warm_mds.hpp). The result equals a full recompute up to float rounding of the stored
 // distances (tested against one).
@@ -69,5 +73,12 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
                                                          const NeighborhoodGraph& new_graph, GeodesicStore& out,
                                                          const GeodesicOptions& options = {},
                                                          double rerun_fraction = kDefaultRerunFraction);
+
+/// The in-place form: `geodesics` holds the old graph's geodesics (an AppendedGeodesicStore
+/// with nothing appended) and is left holding the new graph's, its old block updated where
+/// it lies and the new vertices' rows appended. The same bytes as the store form.
+IncrementalGeodesicResult update_geodesics_in_place(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph,
+                                                    AppendedGeodesicStore& geodesics, const GeodesicOptions& options = {},
+                                                    double rerun_fraction = kDefaultRerunFraction);
 
 }  // namespace mv

@@ -260,11 +260,13 @@ void internal::finish_from_store(const GeodesicStore& store, const StIsomapOptio
                                  const Eigen::MatrixXd* previous_embedding) {
   StIsomapSummary& summary = result.summary;
   Stopwatch phase;
+  // The in-memory kernels are the faster ones.
   const auto* memory = dynamic_cast<const MemoryGeodesicStore*>(&store);
+  const auto* appended = dynamic_cast<const AppendedGeodesicStore*>(&store);
   const MdsResult mds = previous_embedding == nullptr ? streamed_classical_mds(store, options.mds_options())
-                        : memory != nullptr  // the in-memory kernel is the faster one
-                            ? warm_classical_mds(memory->matrix(), options.mds_options(), *previous_embedding).mds
-                            : warm_streamed_classical_mds(store, options.mds_options(), *previous_embedding).mds;
+                        : memory != nullptr   ? warm_classical_mds(memory->matrix(), options.mds_options(), *previous_embedding).mds
+                        : appended != nullptr ? warm_classical_mds(*appended, options.mds_options(), *previous_embedding).mds
+                                              : warm_streamed_classical_mds(store, options.mds_options(), *previous_embedding).mds;
   summary.times.eigensolve_s = phase.lap();
   finish_eigensolve(mds, result);
   if (summary.status == StIsomapStatus::eigensolver_failed) return;

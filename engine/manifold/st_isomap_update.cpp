@@ -52,22 +52,16 @@ StIsomapResult st_isomap_keeping(PointMatrix points, const std::vector<Eigen::In
   return result;
 }
 
-StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
-                                const StIsomapOptions& options, const StIsomapPrior& prior, GeodesicStore& geodesics,
-                                NeighborhoodGraph* graph_out) {
-  check_mode(options, "st_isomap_update");
+namespace {
+
+/// st_isomap_update's body for either form: `update` runs the incremental geodesics of the
+/// new graph from the old one and `finish` the eigensolve over what they left.
+template <class Update, class Finish>
+StIsomapResult update_from_prior(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
+                                 const StIsomapOptions& options, const StIsomapPrior& prior, Eigen::Index n_old,
+                                 NeighborhoodGraph* graph_out, const Update& update, const Finish& finish) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (prior.distances == nullptr) throw std::invalid_argument("st_isomap_update: the prior has no geodesics");
   const Eigen::Index n = points.rows();
-  const Eigen::Index n_old = prior.distances->points();
-  if (n_old < 1 || n_old > n || prior.embedding.rows() != n_old || prior.embedding.cols() != options.dims ||
-      geodesics.points() != n) {
-    throw std::invalid_argument("st_isomap_update: a prior of " + std::to_string(n_old) + " points (embedding " +
-                                std::to_string(prior.embedding.rows()) + " x " + std::to_string(prior.embedding.cols()) +
-                                "), " + std::to_string(n) + " points now, a store of " +
-                                std::to_string(geodesics.points()) + " and " + std::to_string(options.dims) +
-                                " dimensions; expected the prior's input to be the first rows of this one");
-  }
   // The prior's input: the same rows and sequences, so the same graph its run built.
   std::vector<Eigen::Index> old_starts;
   bool break_at_old_end = n_old == n;
@@ -96,14 +90,59 @@ StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Ind
   auto phase = std::chrono::steady_clock::now();
   GeodesicOptions geodesic_options;
   geodesic_options.source_block = options.geodesic_block;
-  const IncrementalGeodesicResult paths =
-      incremental_geodesic_distances(old_graph, *prior.distances, graph, geodesics, geodesic_options);
+  const IncrementalGeodesicResult paths = update(old_graph, graph, geodesic_options);
   result.summary.times.geodesics_s = seconds_since(phase);
   if (paths.status != GeodesicStatus::ok) return disconnected(std::move(result), paths.message);
-  internal::finish_from_store(geodesics, options, result, &prior.embedding);
+  finish(result);
   if (graph_out != nullptr) *graph_out = graph;
   result.summary.times.total_s = seconds_since(t0);
   return result;
+}
+
+void check_prior(const StIsomapOptions& options, const StIsomapPrior& prior, Eigen::Index n_old, Eigen::Index n,
+                 Eigen::Index store_points) {
+  if (n_old < 1 || n_old > n || prior.embedding.rows() != n_old || prior.embedding.cols() != options.dims ||
+      store_points != n) {
+    throw std::invalid_argument("st_isomap_update: a prior of " + std::to_string(n_old) + " points (embedding " +
+                                std::to_string(prior.embedding.rows()) + " x " + std::to_string(prior.embedding.cols()) +
+                                "), " + std::to_string(n) + " points now, a store of " + std::to_string(store_points) +
+                                " and " + std::to_string(options.dims) +
+                                " dimensions; expected the prior's input to be the first rows of this one");
+  }
+}
+
+}  // namespace
+
+StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
+                                const StIsomapOptions& options, const StIsomapPrior& prior, GeodesicStore& geodesics,
+                                NeighborhoodGraph* graph_out) {
+  check_mode(options, "st_isomap_update");
+  if (prior.distances == nullptr) throw std::invalid_argument("st_isomap_update: the prior has no geodesics");
+  const Eigen::Index n_old = prior.distances->points();
+  check_prior(options, prior, n_old, points.rows(), geodesics.points());
+  return update_from_prior(
+      std::move(points), sequence_starts, options, prior, n_old, graph_out,
+      [&](const NeighborhoodGraph& old_graph, const NeighborhoodGraph& graph, const GeodesicOptions& o) {
+        return incremental_geodesic_distances(old_graph, *prior.distances, graph, geodesics, o);
+      },
+      [&](StIsomapResult& result) { internal::finish_from_store(geodesics, options, result, &prior.embedding); });
+}
+
+StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
+                                const StIsomapOptions& options, const StIsomapPrior& prior,
+                                AppendedGeodesicStore& geodesics, NeighborhoodGraph* graph_out) {
+  check_mode(options, "st_isomap_update");
+  if (prior.distances != nullptr && prior.distances != &geodesics) {
+    throw std::invalid_argument("st_isomap_update: in place, the prior's geodesics are the store's own");
+  }
+  const Eigen::Index n_old = geodesics.old_points();
+  check_prior(options, prior, n_old, points.rows(), points.rows());  // the store grows by the update
+  return update_from_prior(
+      std::move(points), sequence_starts, options, prior, n_old, graph_out,
+      [&](const NeighborhoodGraph& old_graph, const NeighborhoodGraph& graph, const GeodesicOptions& o) {
+        return update_geodesics_in_place(old_graph, graph, geodesics, o);
+      },
+      [&](StIsomapResult& result) { internal::finish_from_store(geodesics, options, result, &prior.embedding); });
 }
 
 }  // namespace mv

@@ -43,4 +43,12 @@ StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Ind
                                 const StIsomapOptions& options, const StIsomapPrior& prior, GeodesicStore& geodesics,
                                 NeighborhoodGraph* graph_out = nullptr);
 
+/// The same in place, for geodesics held in memory: `geodesics` holds the prior's geodesics
+/// (nothing appended; prior.distances is null or this store) and is left holding this
+/// input's, the old block updated where it lies and the new rows appended
+/// (update_geodesics_in_place), so the update allocates and copies no N × N matrix.
+StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
+                                const StIsomapOptions& options, const StIsomapPrior& prior,
+                                AppendedGeodesicStore& geodesics, NeighborhoodGraph* graph_out = nullptr);
+
 }  // namespace mv

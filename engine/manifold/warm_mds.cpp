@@ -105,36 +105,58 @@ WarmMdsResult iterate(const Op& op, const RowOf& row_of, const MdsOptions& optio
     result.fell_back = true;
     return result;
   }
-  Eigen::MatrixXd x = start_block(n, row_of, previous_embedding, b);
-  RowBlock q, w;
+  // Block Krylov from the previous embedding: each pass applies B to one new orthonormal
+  // block (the last product, orthogonalised against the basis), and Rayleigh–Ritz runs over
+  // the whole basis. The basis holds the subspace iteration's B^k·X, so it converges at
+  // least as fast per pass, and in practice in fewer: the best polynomial of degree k in B
+  // filters better than B^k.
+  RowBlock q = orthonormal_centred(start_block(n, row_of, previous_embedding, b)), w;
+  // The basis and its images are allocated once, at their largest: each pass then only
+  // touches its own block of columns (fresh pages are dear on a virtual machine).
+  const Eigen::Index capacity = std::min<Eigen::Index>(b * warm.max_passes, n - 1);
+  Eigen::MatrixXd basis(n, capacity), images(n, capacity), h = Eigen::MatrixXd::Zero(capacity, capacity);
+  Eigen::Index k = 0;  // basis columns so far
   Eigen::VectorXd values;
-  Eigen::MatrixXd vectors;
+  Eigen::MatrixXd vectors, next;
   bool converged = false;
   while (!converged && result.passes < warm.max_passes) {
-    q = orthonormal_centred(x);
     op.apply(q, w);
     ++result.passes;
-    // Rayleigh–Ritz in span(q): the Ritz pairs, largest first, and their true residuals
-    // (B·(q·e) = w·e, so no further product is needed).
-    Eigen::MatrixXd h = q.transpose() * w;
-    h = 0.5 * (h + h.transpose()).eval();
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> small(h);
+    basis.middleCols(k, b) = q;
+    images.middleCols(k, b) = w;
+    k += b;
+    // Rayleigh–Ritz in span(basis): H = basisᵀ·images, one new block of columns per pass
+    // (symmetric: the earlier images are kept, so the earlier columns stand); the Ritz
+    // pairs, largest first, and their true residuals (B·(basis·e) = images·e, so no further
+    // product is needed).
+    h.block(0, k - b, k, b) = basis.leftCols(k).transpose() * images.middleCols(k - b, b);
+    h.block(k - b, 0, b, k - b) = h.block(0, k - b, k - b, b).transpose();
+    const Eigen::MatrixXd hk = 0.5 * (h.topLeftCorner(k, k) + h.topLeftCorner(k, k).transpose());
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> small(hk);
     const Eigen::VectorXd theta = small.eigenvalues().reverse();
-    const Eigen::MatrixXd e = small.eigenvectors().rowwise().reverse();
-    vectors = q * e;
-    const Eigen::MatrixXd bv = w * e;
+    const Eigen::MatrixXd e = small.eigenvectors().rowwise().reverse().leftCols(d);
+    vectors = basis.leftCols(k) * e;
+    const Eigen::MatrixXd bv = images.leftCols(k) * e;
     converged = theta.allFinite();
     for (Eigen::Index m = 0; m < d && converged; ++m) {
       const double residual = (bv.col(m) - theta[m] * vectors.col(m)).norm();
       converged = residual <= options.tolerance * std::max(std::abs(theta[m]), std::pow(std::numeric_limits<double>::epsilon(), 2.0 / 3.0));
     }
     values = theta;
-    x = bv;  // the next power step, B·(Ritz vectors)
+    if (converged || result.passes == warm.max_passes || k + b > capacity) break;
+    // The next block: the last product without its parts in the basis ("twice is enough"
+    // for Gram–Schmidt against a basis this small), centred, orthonormal.
+    next = w;
+    for (int round = 0; round < 2; ++round) {
+      next -= basis.leftCols(k) * (basis.leftCols(k).transpose() * next);
+      next = orthonormal_centred(next);
+    }
+    q = next;
   }
   if (!converged) {
     result.mds = cold();
     result.fell_back = true;
-    result.mds.summary.message = "warm subspace iteration did not converge in " + std::to_string(result.passes) +
+    result.mds.summary.message = "warm block Krylov iteration did not converge in " + std::to_string(result.passes) +
                                  " passes; solved cold" + (result.mds.summary.message.empty() ? "" : ": " + result.mds.summary.message);
     return result;
   }
@@ -143,7 +165,7 @@ WarmMdsResult iterate(const Op& op, const RowOf& row_of, const MdsOptions& optio
   mds.summary.message.clear();
   mds.summary.iterations = result.passes;
   mds.summary.matrix_vector_products = result.passes * b;
-  mds.summary.lanczos_vectors = b;
+  mds.summary.lanczos_vectors = k;
   mds.eigenvalues = values.head(d);
   Eigen::MatrixXd v = vectors.leftCols(d);
   internal::fix_column_signs(v);
@@ -159,6 +181,18 @@ WarmMdsResult warm_classical_mds(const Eigen::Ref<const GeodesicMatrix>& distanc
   const internal::BlockDoubleCentredSquaredDistances op(distances);
   const RowOf row_of = [&](Eigen::Index i) { return distances.row(i).data(); };
   return iterate(op, row_of, options, previous_embedding, warm, [&] { return classical_mds(distances, options); });
+}
+
+WarmMdsResult warm_classical_mds(const AppendedGeodesicStore& distances, const MdsOptions& options,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding, const WarmMdsOptions& warm) {
+  const internal::BlockDoubleCentredSquaredDistances op(distances);
+  const Eigen::Index n_old = distances.old_points();
+  // Only the old rows' first N_old entries are read (the extension's references), and the
+  // appended rows whole.
+  const RowOf row_of = [&](Eigen::Index i) {
+    return i < n_old ? distances.old_block().row(i).data() : distances.appended_rows().row(i - n_old).data();
+  };
+  return iterate(op, row_of, options, previous_embedding, warm, [&] { return streamed_classical_mds(distances, options); });
 }
 
 WarmMdsResult warm_streamed_classical_mds(const GeodesicStore& store, const MdsOptions& options,

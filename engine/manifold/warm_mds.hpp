@@ -1,10 +1,12 @@
 #pragma once
 // Classical MDS of an updated distance matrix from the previous embedding (the incremental
 // update, incremental.hpp). A Lanczos run warm-started from one vector saves nothing; the
-// previous d eigenvectors instead span nearly the new top-d space, so subspace iteration
-// with Rayleigh–Ritz from a block of them (plus a few extra columns, which widen the
-// convergence ratio to λ_{b+1}/λ_d) converges in a few passes, and one pass over S serves
-// the whole block (internal/block_product.hpp). Stopping is Spectra's test on the true
+// previous d eigenvectors instead span nearly the new top-d space, so a block Lanczos
+// (block Krylov) run from a block of them (plus a few extra columns) with Rayleigh–Ritz over
+// the whole basis converges in a few passes, and one pass over S serves the whole block
+// (internal/block_product.hpp). Against subspace iteration from the same block (the first
+// version): 6 passes instead of 8 on the N = 8 000 append of perf/bench_hours, whose
+// residuals fall ~50× per pass. Stopping is Spectra's test on the true
 // residual, ‖B·v − λ·v‖ ≤ tolerance·|λ| for each of the d pairs; when it is not met within
 // max_passes the cold Lanczos solve (classical_mds) runs instead.
 
@@ -25,7 +27,7 @@ struct WarmMdsOptions {
 
 struct WarmMdsResult {
   MdsResult mds;
-  /// Block products done by the subspace iteration (each one pass over S).
+  /// Block products done by the iteration (each one pass over S).
   Eigen::Index passes = 0;
   /// The cold Lanczos solve ran because the iteration did not converge.
   bool fell_back = false;
@@ -35,6 +37,12 @@ struct WarmMdsResult {
 /// columns start the block, extended by zeros to the new points (the first product fills
 /// them in). Same output conventions as classical_mds (signs, √λ₊ scaling).
 WarmMdsResult warm_classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances, const MdsOptions& options,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding,
+                                 const WarmMdsOptions& warm = {});
+
+/// The same for S in an append's in-memory layout (incremental.hpp's update_geodesics_in_place);
+/// the fallback is the streamed cold solve over the store.
+WarmMdsResult warm_classical_mds(const AppendedGeodesicStore& distances, const MdsOptions& options,
                                  const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding,
                                  const WarmMdsOptions& warm = {});
 

@@ -122,20 +122,32 @@ StIsomapResult GlobalPrimitivePass::operator()(PointMatrix points, const std::ve
                                {"k", options.k},
                                {"dims", options.dims}};
   provenance_ = provenance.dump();
-  if (n <= in_memory_max_) {
-    geodesics_ = std::make_unique<MemoryGeodesicStore>(n);
-  } else {
-    geodesics_ = std::make_unique<io::Hdf5GeodesicStore>(temporary_path(kept_path_), n, kTile);
-  }
   StIsomapResult result;
   if (why_not.empty()) {
     const Eigen::Index old_n = prior.store->points();
-    result = st_isomap_update(std::move(points), starts, options,
-                              {prior.store.get(), prior.embedding, prior.graph ? &*prior.graph : nullptr}, *geodesics_, &graph_);
+    const NeighborhoodGraph* prior_graph = prior.graph ? &*prior.graph : nullptr;
+    if (n <= in_memory_max_) {
+      // In memory the kept rows are read once and updated where they lie: a fresh N × N
+      // would cost more to touch and fill than the update itself.
+      GeodesicMatrix old_rows(old_n, old_n);
+      prior.store->read_block(0, 0, old_rows);
+      auto appended = std::make_unique<AppendedGeodesicStore>(std::move(old_rows));
+      result = st_isomap_update(std::move(points), starts, options, {nullptr, prior.embedding, prior_graph}, *appended, &graph_);
+      geodesics_ = std::move(appended);
+    } else {
+      geodesics_ = std::make_unique<io::Hdf5GeodesicStore>(temporary_path(kept_path_), n, kTile);
+      result = st_isomap_update(std::move(points), starts, options, {prior.store.get(), prior.embedding, prior_graph},
+                                *geodesics_, &graph_);
+    }
     prior_points_ = old_n;
     update_ = "incremental: " + std::to_string(old_n) + " of " + std::to_string(n) + " segments from the kept geodesics" +
               (prior.graph ? "" : " (their graph rebuilt)");
   } else {
+    if (n <= in_memory_max_) {
+      geodesics_ = std::make_unique<MemoryGeodesicStore>(n);
+    } else {
+      geodesics_ = std::make_unique<io::Hdf5GeodesicStore>(temporary_path(kept_path_), n, kTile);
+    }
     result = st_isomap_keeping(std::move(points), starts, options, *geodesics_, &graph_);
     update_ = "full: " + why_not;
   }
@@ -155,13 +167,13 @@ void GlobalPrimitivePass::keep(const std::string& vocabulary_input_hash) {
   if (auto* file = dynamic_cast<io::Hdf5GeodesicStore*>(geodesics_.get())) {
     file->write_graph(graph_);
     file->keep_with(provenance.dump());
-  } else {
-    const auto& memory = dynamic_cast<const MemoryGeodesicStore&>(*geodesics_);
-    const Eigen::Index n = memory.points();
+  } else {  // in memory (whole, or an append's two parts)
+    const Eigen::Index n = geodesics_->points();
     io::Hdf5GeodesicStore copy(temporary, n, kTile);
     GeodesicMatrix rows;
     for (Eigen::Index first = 0; first < n; first += kTile) {
-      rows = memory.matrix().middleRows(first, std::min(kTile, n - first));
+      rows.resize(std::min(kTile, n - first), n);
+      geodesics_->read_block(first, 0, rows);
       copy.write_rows(first, rows);
     }
     copy.write_graph(graph_);

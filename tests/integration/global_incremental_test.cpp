@@ -46,14 +46,18 @@ std::string update_of(const std::string& archive) {
   return io::ArchiveReader(archive).read_attribute<std::string>(kRoot, "primitive_update");
 }
 
-TEST(GlobalIncremental, AnAppendedSessionUpdatesTheKeptGeodesicsAndAgreesWithAFullRun) {
+/// A take derived, a second appended and derived again, against a full derive of the same
+/// archive. `exact_max_points`: at most this many segments keep their geodesics in memory
+/// (the update then runs in place), more go through the file (blockwise).
+void append_agrees_with_a_full_run(const std::string& name, std::int64_t exact_max_points) {
   spdlog::set_level(spdlog::level::warn);
-  const fs::path dir = test::fresh_dir("global_incremental", "append");
+  const fs::path dir = test::fresh_dir("global_incremental", name);
   const std::string archive = (dir / "a.h5").string();
   const std::string kept = archive + ".global-geodesics.h5";
   io::Config config;
   config.derive.sampling.samples = 10;
   config.global.incremental = true;
+  config.global.exact_max_points = exact_max_points;
   ingest_and_segment(archive, "14_07.bvh", config);
   derive_global(archive, config, false);
   EXPECT_EQ(update_of(archive), "full: no kept geodesics yet");
@@ -93,6 +97,15 @@ TEST(GlobalIncremental, AnAppendedSessionUpdatesTheKeptGeodesicsAndAgreesWithAFu
   EXPECT_EQ(global["primitives"].get<std::int64_t>(), updated.read_attribute<std::int64_t>(kRoot, "primitive_count"));
   EXPECT_EQ(global["sessions"].get<int>(), 2);
   EXPECT_EQ(global["primitive_update"].get<std::string>(), update);
+}
+
+TEST(GlobalIncremental, AnAppendedSessionUpdatesTheKeptGeodesicsAndAgreesWithAFullRun) {
+  const io::GlobalConfig defaults;
+  append_agrees_with_a_full_run("append", defaults.exact_max_points);
+}
+
+TEST(GlobalIncremental, AnAppendUpdatesGeodesicsOnDiskToo) {
+  append_agrees_with_a_full_run("append_on_disk", 10);  // every real session set is larger
 }
 
 TEST(GlobalIncremental, AKeptFileThatIsNotThePriorIsNotUsed) {

@@ -207,22 +207,60 @@ void centre_columns(RowBlock& x) {
 }  // namespace
 
 BlockDoubleCentredSquaredDistances::BlockDoubleCentredSquaredDistances(const Eigen::Ref<const GeodesicMatrix>& distances)
-    : distances_(distances) {
+    : distances_(distances), appended_(Eigen::Map<const GeodesicMatrix>(nullptr, 0, distances.cols())) {  // nothing appended
   if (distances.rows() != distances.cols()) {
     throw std::invalid_argument("BlockDoubleCentredSquaredDistances: distance matrix is " + std::to_string(distances.rows()) +
                                 "x" + std::to_string(distances.cols()) + ", expected square");
   }
 }
 
+BlockDoubleCentredSquaredDistances::BlockDoubleCentredSquaredDistances(const AppendedGeodesicStore& distances)
+    : distances_(distances.old_block()), appended_(distances.appended_rows()) {
+  if (appended_.cols() != rows()) {
+    throw std::invalid_argument("BlockDoubleCentredSquaredDistances: appended rows of width " +
+                                std::to_string(appended_.cols()) + " for " + std::to_string(rows()) + " points");
+  }
+}
+
+void BlockDoubleCentredSquaredDistances::add_appended(const RowBlock& x, RowBlock& y) const {
+  const Eigen::Index n_old = distances_.rows(), m = appended_.rows(), n = rows(), b = x.cols();
+  if (m == 0) return;
+  // Their own rows, whole.
+  const FullRowKernel kernel = full_row_for(b);
+  mv::parallel_for(Eigen::Index{0}, m, [&](Eigen::Index r) { kernel(appended_.row(r).data(), x.data(), y.row(n_old + r).data(), n); });
+  // Their old columns are the old rows' appended columns: y_j += Σ_r S_rj²·x_(n_old+r), each
+  // j summed over r in order, in fixed column ranges.
+  constexpr Eigen::Index kColumns = 512;
+  mv::parallel_for(Eigen::Index{0}, (n_old + kColumns - 1) / kColumns, [&](Eigen::Index part) {
+    const Eigen::Index j0 = part * kColumns, j1 = std::min(n_old, j0 + kColumns);
+    std::vector<double> sum(static_cast<size_t>((j1 - j0) * b), 0.0);
+    for (Eigen::Index r = 0; r < m; ++r) {
+      const float* row = appended_.row(r).data();
+      const double* xr = x.row(n_old + r).data();
+      for (Eigen::Index j = j0; j < j1; ++j) {
+        const double d = row[j];
+        const double s = d * d;
+        double* out = sum.data() + (j - j0) * b;
+        for (Eigen::Index c = 0; c < b; ++c) out[c] += s * xr[c];
+      }
+    }
+    for (Eigen::Index j = j0; j < j1; ++j) {
+      for (Eigen::Index c = 0; c < b; ++c) y(j, c) += sum[static_cast<size_t>((j - j0) * b + c)];
+    }
+  });
+}
+
 void BlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y) const {
-  const Eigen::Index n = rows(), b = x_in.cols();
-  if (x_in.rows() != n) throw std::invalid_argument("block product: block has " + std::to_string(x_in.rows()) + " rows");
+  // The triangle runs over the old block (all of S when nothing is appended).
+  const Eigen::Index n_all = rows(), n = distances_.rows(), b = x_in.cols();
+  if (x_in.rows() != n_all) throw std::invalid_argument("block product: block has " + std::to_string(x_in.rows()) + " rows");
   const Kernel kernel = kernel_for(b);
   const bool avx2 = vector_unit() != VectorUnit::sse2;
   const auto four_rows = !avx2 ? nullptr : b == 4 ? four_rows_avx2<1> : b == 8 ? four_rows_avx2<2> : nullptr;
-  RowBlock x = x_in;
+  RowBlock& x = centred_;  // kept between calls: fresh memory is dear to touch
+  x = x_in;
   centre_columns(x);
-  y.resize(n, b);
+  y.resize(n_all, b);
   // Row ranges of equal triangle area (as mds.cpp), each scattering into its own buffer;
   // the buffers are added in range order.
   const std::vector<Eigen::Index> first = internal::equal_triangle_parts(n, kParts);
@@ -249,6 +287,7 @@ void BlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y
       }
     }
   });
+  add_appended(x, y);
   centre_columns(y);
   y *= -0.5;
 }

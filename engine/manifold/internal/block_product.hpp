@@ -20,17 +20,25 @@ class BlockDoubleCentredSquaredDistances {
  public:
   /// S symmetric with a zero diagonal, held by reference; b in [1, kMaxColumns].
   explicit BlockDoubleCentredSquaredDistances(const Eigen::Ref<const GeodesicMatrix>& distances);
+  /// S in an append's layout (AppendedGeodesicStore), held by reference: the old block's
+  /// upper triangle as above, the appended rows whole (their old columns serve both sides).
+  explicit BlockDoubleCentredSquaredDistances(const AppendedGeodesicStore& distances);
 
   static constexpr Eigen::Index kMaxColumns = 8;
 
-  Eigen::Index rows() const { return distances_.rows(); }
+  Eigen::Index rows() const { return distances_.rows() + appended_.rows(); }
   /// y = B·x, x and y n×b.
   void apply(const RowBlock& x, RowBlock& y) const;
 
  private:
   static constexpr Eigen::Index kParts = 16;
 
+  /// y += the appended rows' part of S∘S·x (x centred).
+  void add_appended(const RowBlock& x, RowBlock& y) const;
+
   Eigen::Ref<const GeodesicMatrix> distances_;
+  Eigen::Ref<const GeodesicMatrix> appended_;
+  mutable RowBlock centred_;
   mutable std::vector<double> scattered_;
 };
 

@@ -8,8 +8,9 @@ namespace mv::internal {
 RowRepair::RowRepair(Eigen::Index n)
     : touched_(static_cast<size_t>(n), 0), affected_(static_cast<size_t>(n), 0), exact_(static_cast<size_t>(n), 0.0) {}
 
-void RowRepair::begin(float* row) {
+void RowRepair::begin(float* row, Eigen::Index stored, const float* tail) {
   row_ = row;
+  stored_ = stored;
   touched_list_.clear();
   heap_.clear();
   if (++stamp_ == 0) {  // wrapped: old stamps could match again
@@ -17,6 +18,9 @@ void RowRepair::begin(float* row) {
     std::fill(affected_.begin(), affected_.end(), 0);
     stamp_ = 1;
   }
+  // The tail is held as touched values, so value() never reads past the stored entries.
+  const Eigen::Index n = static_cast<Eigen::Index>(touched_.size());
+  for (Eigen::Index v = stored; v < n; ++v) set(v, static_cast<double>(tail[v - stored]));
 }
 
 void RowRepair::set(Eigen::Index v, double x) {
@@ -48,11 +52,12 @@ void RowRepair::settle(const NeighborhoodGraph& graph, Eigen::Index lo, Eigen::I
   }
 }
 
-Eigen::Index RowRepair::finish(Eigen::Index count_below) {
+Eigen::Index RowRepair::finish() {
   Eigen::Index changed = 0;
   for (const std::uint32_t v : touched_list_) {
+    if (static_cast<Eigen::Index>(v) >= stored_) continue;
     const float f = static_cast<float>(exact_[v]);
-    changed += static_cast<Eigen::Index>(v) < count_below && f != row_[v];
+    changed += f != row_[v];
     row_[v] = f;
   }
   return changed;

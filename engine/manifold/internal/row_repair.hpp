@@ -4,6 +4,9 @@
 // it and written back at the end. An untouched vertex reads as its float promoted to double,
 // exactly what a full copy of the row into doubles would give, so the repair costs what it
 // touches, not N per source. Marks are stamped per row, so nothing is cleared between rows.
+// The row may be split: its first entries stored (written back), the rest a read-only tail
+// (the source's distances to appended vertices, which the repair never lowers), so an old
+// row can be repaired where it lies in the old matrix, without a copy to the new width.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -18,8 +21,9 @@ class RowRepair {
  public:
   explicit RowRepair(Eigen::Index n);
 
-  /// Starts a row: `row` (N floats) is read and, at finish(), written.
-  void begin(float* row);
+  /// Starts a row of N entries: [0, stored) are `row`, read and, at finish(), written;
+  /// [stored, N) are `tail`, read only.
+  void begin(float* row, Eigen::Index stored, const float* tail);
   double value(Eigen::Index v) const {
     return touched_[static_cast<size_t>(v)] == stamp_ ? exact_[static_cast<size_t>(v)] : static_cast<double>(row_[v]);
   }
@@ -37,9 +41,8 @@ class RowRepair {
   }
   /// Dijkstra from the queued vertices over the edges into [lo, hi), with offer()'s margin.
   void settle(const NeighborhoodGraph& graph, Eigen::Index lo, Eigen::Index hi, double margin);
-  /// Writes the touched values back as floats; returns how many of them below `count_below`
-  /// changed.
-  Eigen::Index finish(Eigen::Index count_below);
+  /// Writes the touched stored values back as floats; returns how many of them changed.
+  Eigen::Index finish();
 
   /// A min-queue of (distance, vertex) for the caller's own ordered scans (its storage is
   /// kept between rows).
@@ -49,6 +52,7 @@ class RowRepair {
   void heap_push(double x, Eigen::Index v);
 
   float* row_ = nullptr;
+  Eigen::Index stored_ = 0;
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> touched_;
   std::vector<std::uint32_t> affected_;

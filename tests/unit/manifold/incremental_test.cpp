@@ -148,6 +148,46 @@ TEST(IncrementalGeodesics, RandomChangesEqualAFullRecompute) {
   }
 }
 
+/// The in-place form on the same pair: the whole matrix read back through the store.
+GeodesicMatrix in_place(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph,
+                        IncrementalGeodesicResult& summary, double rerun_fraction) {
+  AppendedGeodesicStore store(geodesic_distances(old_graph).distances);
+  summary = update_geodesics_in_place(old_graph, new_graph, store, GeodesicOptions{}, rerun_fraction);
+  EXPECT_EQ(summary.status, GeodesicStatus::ok) << summary.message;
+  EXPECT_EQ(store.points(), new_graph.vertex_count());
+  GeodesicMatrix whole(store.points(), store.points());
+  store.read_block(0, 0, whole);
+  // A block across the old/new corner reads the same entries.
+  const Eigen::Index n_old = old_graph.vertex_count();
+  GeodesicMatrix corner(6, 9);
+  store.read_block(n_old - 3, n_old - 5, corner);
+  EXPECT_EQ(corner, whole.block(n_old - 3, n_old - 5, 6, 9));
+  // An update needs a store with nothing appended yet.
+  EXPECT_THROW(update_geodesics_in_place(old_graph, new_graph, store), std::invalid_argument);
+  return whole;
+}
+
+// The old rows updated where they lie and the new rows appended give the bytes and the
+// counts of the store form, for repaired rows, rows run again and a mix.
+TEST(IncrementalGeodesics, InPlaceGivesTheStoreFormsBytes) {
+  for (const double rerun_fraction : {std::numeric_limits<double>::infinity(), 0.6, 0.0}) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      const GraphPair pair = random_pair(180 + 20 * seed, 4 + seed, 30 + seed);
+      IncrementalGeodesicResult stored, placed;
+      const GeodesicMatrix a = incremental(pair.old_graph, pair.new_graph, &stored, rerun_fraction);
+      const GeodesicMatrix b = in_place(pair.old_graph, pair.new_graph, placed, rerun_fraction);
+      ASSERT_EQ(a.rows(), b.rows());
+      EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(float) * static_cast<size_t>(a.size())), 0)
+          << "seed " << seed << ", rerun fraction " << rerun_fraction;
+      EXPECT_EQ(placed.recomputed_sources, stored.recomputed_sources);
+      EXPECT_EQ(placed.rerun_sources, stored.rerun_sources);
+      EXPECT_EQ(placed.lost_entries, stored.lost_entries);
+      EXPECT_EQ(placed.shortened_entries, stored.shortened_entries);
+      EXPECT_GT(placed.shortened_entries, 0);
+    }
+  }
+}
+
 TEST(IncrementalGeodesics, IdenticalBytesForOneAndTwoThreads) {
   const GraphPair pair = random_pair(400, 12, 21);
   GeodesicMatrix one, two;

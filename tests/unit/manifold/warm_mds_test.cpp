@@ -168,6 +168,44 @@ TEST(WarmMds, FallsBackToTheColdSolveWhenPassesRunOut) {
   EXPECT_EQ(warm.mds.embedding, cold.embedding);
 }
 
+/// `d` in an append's layout: its first n_old rows' block and its last rows.
+AppendedGeodesicStore append_layout(const GeodesicMatrix& d, Eigen::Index n_old) {
+  AppendedGeodesicStore store(d.topLeftCorner(n_old, n_old));
+  store.appended_rows() = d.bottomRows(d.rows() - n_old);
+  return store;
+}
+
+TEST(MdsBlockProduct, OverAnAppendLayoutEqualsTheWholeMatrix) {
+  const GeodesicMatrix d = euclidean(random_points(300, 3, 17));
+  const AppendedGeodesicStore store = append_layout(d, 283);
+  const internal::BlockDoubleCentredSquaredDistances whole(d), parts(store);
+  ASSERT_EQ(parts.rows(), 300);
+  for (const Eigen::Index b : {3, 4, 8}) {
+    internal::RowBlock x(300, b), y_whole, y_parts;
+    for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = std::sin(0.37 * static_cast<double>(i));
+    whole.apply(x, y_whole);
+    parts.apply(x, y_parts);
+    EXPECT_LT(relative_difference(y_parts, y_whole), 1e-13) << b << " columns";
+    internal::RowBlock y_one;
+    {
+      const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+      parts.apply(x, y_one);
+    }
+    EXPECT_EQ(std::memcmp(y_one.data(), y_parts.data(), sizeof(double) * static_cast<size_t>(y_one.size())), 0) << b;
+  }
+}
+
+TEST(WarmMds, OverAnAppendLayoutEqualsTheWholeMatrix) {
+  const auto [d, options, old_mds] = appended_points(900, 870, 19);
+  const AppendedGeodesicStore store = append_layout(d, 870);
+  const WarmMdsResult whole = warm_classical_mds(d, options, old_mds.embedding);
+  const WarmMdsResult parts = warm_classical_mds(store, options, old_mds.embedding);
+  ASSERT_FALSE(parts.fell_back) << parts.mds.summary.message;
+  EXPECT_EQ(parts.passes, whole.passes);
+  EXPECT_LT(relative_difference(parts.mds.embedding, whole.mds.embedding), 1e-9);
+  EXPECT_LT(relative_difference(parts.mds.embedding, classical_mds(d, options).embedding), 1e-8);
+}
+
 TEST(WarmMds, IdenticalBytesForOneAndTwoThreads) {
   const auto [d, options, old_mds] = appended_points(1200, 1150, 11);
   WarmMdsResult one, two;
