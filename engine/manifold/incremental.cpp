@@ -61,14 +61,15 @@ class Update {
         new_rows_(j, n_old_ + i) = d;
       }
     }
-    // Their old columns, one contiguous row per old source (the old rows' tails).
-    tails_ = new_rows_.leftCols(n_old_).transpose();
     result.new_sources = m;
     result.new_rows_s = seconds_since(t0);
   }
 
   GeodesicMatrix& new_rows() { return new_rows_; }
-  const float* tail(Eigen::Index s) const { return tails_.row(s).data(); }
+  /// Old source s's distances to the new vertices: column s of the new rows (by symmetry),
+  /// read in place rather than transposed into a fresh matrix.
+  const float* tail(Eigen::Index s) const { return new_rows_.data() + s; }
+  Eigen::Index tail_stride() const { return new_rows_.outerStride(); }
 
   /// Old sources [begin, begin + count), source begin + r's row at row(r) (N_old entries).
   template <class RowOf>
@@ -76,7 +77,7 @@ class Update {
     const auto t0 = std::chrono::steady_clock::now();
     mv::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index r) {
       const Eigen::Index s = begin + r;
-      const internal::OldRowOutcome o = step_.update(s, row(r), tail(s), workspaces_.local());
+      const internal::OldRowOutcome o = step_.update(s, row(r), tail(s), tail_stride(), workspaces_.local());
       changed_ += o.changed;
       recomputed_ += o.lost > 0 || o.rerun;
       rerun_ += o.rerun;
@@ -101,7 +102,7 @@ class Update {
   internal::OldRowUpdate step_;
   tbb::enumerable_thread_specific<internal::OldRowWorkspace> workspaces_;
   IncrementalGeodesicResult& result_;
-  GeodesicMatrix new_rows_, tails_;
+  GeodesicMatrix new_rows_;
   std::atomic<Eigen::Index> changed_{0}, recomputed_{0}, rerun_{0}, lost_{0};
 };
 
@@ -142,7 +143,7 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
     result.store_s += seconds_since(t0);
     update.rows(begin, count, [&](Eigen::Index r) { return rows.row(r).data(); });
     t0 = std::chrono::steady_clock::now();
-    for (Eigen::Index r = 0; r < count; ++r) std::copy_n(update.tail(begin + r), n - n_old, rows.row(r).data() + n_old);
+    rows.middleCols(n_old, n - n_old) = update.new_rows().block(0, begin, n - n_old, count).transpose();
     out.write_rows(begin, rows);
     result.store_s += seconds_since(t0);
   }

@@ -94,11 +94,14 @@ WarmMdsResult iterate(const Op& op, const RowOf& row_of, const MdsOptions& optio
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("MdsOptions: " + why);
   const Eigen::Index d = options.dims;
   const Eigen::Index b = d + warm.extra_columns;
-  if (warm.extra_columns < 0 || b > internal::BlockDoubleCentredSquaredDistances::kMaxColumns || warm.max_passes < 1) {
+  if (warm.extra_columns < 0 || b > internal::BlockDoubleCentredSquaredDistances::kMaxColumns || warm.max_passes < 1 ||
+      !(warm.tolerance_floor >= 0)) {
     throw std::invalid_argument("WarmMdsOptions: extra_columns = " + std::to_string(warm.extra_columns) + ", max_passes = " +
-                                std::to_string(warm.max_passes) + "; violated: 0 <= extra_columns, dims + extra_columns <= 8, max_passes >= 1");
+                                std::to_string(warm.max_passes) + ", tolerance_floor = " + std::to_string(warm.tolerance_floor) +
+                                "; violated: 0 <= extra_columns, dims + extra_columns <= 8, max_passes >= 1, tolerance_floor >= 0");
   }
   const Eigen::Index n = op.rows();
+  const double tolerance = std::max(options.tolerance, warm.tolerance_floor);
   WarmMdsResult result;
   if (n < b + 2) {  // too small for a block: the cold solve handles (or rejects) it
     result.mds = cold();
@@ -140,7 +143,7 @@ WarmMdsResult iterate(const Op& op, const RowOf& row_of, const MdsOptions& optio
     converged = theta.allFinite();
     for (Eigen::Index m = 0; m < d && converged; ++m) {
       const double residual = (bv.col(m) - theta[m] * vectors.col(m)).norm();
-      converged = residual <= options.tolerance * std::max(std::abs(theta[m]), std::pow(std::numeric_limits<double>::epsilon(), 2.0 / 3.0));
+      converged = residual <= tolerance * std::max(std::abs(theta[m]), std::pow(std::numeric_limits<double>::epsilon(), 2.0 / 3.0));
     }
     values = theta;
     if (converged || result.passes == warm.max_passes || k + b > capacity) break;

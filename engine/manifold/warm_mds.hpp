@@ -6,9 +6,10 @@
 // the whole basis converges in a few passes, and one pass over S serves the whole block
 // (internal/block_product.hpp). Against subspace iteration from the same block (the first
 // version): 6 passes instead of 8 on the N = 8 000 append of perf/bench_hours, whose
-// residuals fall ~50× per pass. Stopping is Spectra's test on the true
-// residual, ‖B·v − λ·v‖ ≤ tolerance·|λ| for each of the d pairs; when it is not met within
-// max_passes the cold Lanczos solve (classical_mds) runs instead.
+// residuals fall ~50× per pass. Stopping is Spectra's test on the true residual,
+// ‖B·v − λ·v‖ ≤ tolerance·|λ| for each of the d pairs (the tolerance bounded below by
+// WarmMdsOptions::tolerance_floor); when it is not met within max_passes the cold Lanczos
+// solve (classical_mds) runs instead.
 
 #include <Eigen/Core>
 
@@ -23,6 +24,12 @@ struct WarmMdsOptions {
   int extra_columns = 2;
   /// Passes over S (block products) before falling back to the cold solve; ≥ 1.
   int max_passes = 30;
+  /// The residual test uses max(MdsOptions::tolerance, this). An update's geodesics differ
+  /// from a recompute's by float rounding and the repair's 1e-6 slack, which moves the
+  /// embedding by ~1.6e-8 relative (perf/bench_hours, N = 8 000, at either tolerance), so
+  /// iterating below 1e-8 refines nothing the input holds (and costs a pass there). 0: the
+  /// MdsOptions tolerance alone.
+  double tolerance_floor = 1e-8;
 };
 
 struct WarmMdsResult {

@@ -61,11 +61,12 @@ OldRowUpdate::OldRowUpdate(const NeighborhoodGraph& old_graph, const Neighborhoo
                            const GraphChanges& changes, double rerun_above)
     : old_graph_(old_graph), new_graph_(new_graph), changes_(changes), rerun_above_(rerun_above), rerun_paths_(new_graph) {}
 
-OldRowOutcome OldRowUpdate::update(Eigen::Index s, float* row, const float* tail, OldRowWorkspace& work) const {
+OldRowOutcome OldRowUpdate::update(Eigen::Index s, float* row, const float* tail, Eigen::Index tail_stride,
+                                   OldRowWorkspace& work) const {
   const Eigen::Index n_old = old_graph_.vertex_count();
   const NeighborhoodGraph& graph = new_graph_;
   RowRepair& d = work.repair;
-  d.begin(row, n_old, tail);
+  d.begin(row, n_old, tail, tail_stride);
   OldRowOutcome outcome;
   // Vertices whose shortest paths from s all used a removed or lengthened edge (Ramalingam
   // & Reps): in increasing distance, a candidate stays when some unaffected vertex closer to

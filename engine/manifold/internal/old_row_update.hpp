@@ -57,8 +57,9 @@ class OldRowUpdate {
                double rerun_above);
 
   /// `row`: source s's old geodesics (N_old entries), updated in place to the new graph's;
-  /// `tail`: its distances to the new vertices (N − N_old, from their own rows).
-  OldRowOutcome update(Eigen::Index s, float* row, const float* tail, OldRowWorkspace& work) const;
+  /// `tail`: its distances to the new vertices (N − N_old entries `tail_stride` apart: column
+  /// s of the new vertices' own rows).
+  OldRowOutcome update(Eigen::Index s, float* row, const float* tail, Eigen::Index tail_stride, OldRowWorkspace& work) const;
 
  private:
   const NeighborhoodGraph& old_graph_;

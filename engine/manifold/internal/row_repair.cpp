@@ -8,7 +8,7 @@ namespace mv::internal {
 RowRepair::RowRepair(Eigen::Index n)
     : touched_(static_cast<size_t>(n), 0), affected_(static_cast<size_t>(n), 0), exact_(static_cast<size_t>(n), 0.0) {}
 
-void RowRepair::begin(float* row, Eigen::Index stored, const float* tail) {
+void RowRepair::begin(float* row, Eigen::Index stored, const float* tail, Eigen::Index tail_stride) {
   row_ = row;
   stored_ = stored;
   touched_list_.clear();
@@ -20,7 +20,7 @@ void RowRepair::begin(float* row, Eigen::Index stored, const float* tail) {
   }
   // The tail is held as touched values, so value() never reads past the stored entries.
   const Eigen::Index n = static_cast<Eigen::Index>(touched_.size());
-  for (Eigen::Index v = stored; v < n; ++v) set(v, static_cast<double>(tail[v - stored]));
+  for (Eigen::Index v = stored; v < n; ++v) set(v, static_cast<double>(tail[(v - stored) * tail_stride]));
 }
 
 void RowRepair::set(Eigen::Index v, double x) {

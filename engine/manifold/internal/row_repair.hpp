@@ -22,8 +22,8 @@ class RowRepair {
   explicit RowRepair(Eigen::Index n);
 
   /// Starts a row of N entries: [0, stored) are `row`, read and, at finish(), written;
-  /// [stored, N) are `tail`, read only.
-  void begin(float* row, Eigen::Index stored, const float* tail);
+  /// [stored, N) are tail[0], tail[tail_stride], …, read only (a column of the new rows).
+  void begin(float* row, Eigen::Index stored, const float* tail, Eigen::Index tail_stride);
   double value(Eigen::Index v) const {
     return touched_[static_cast<size_t>(v)] == stamp_ ? exact_[static_cast<size_t>(v)] : static_cast<double>(row_[v]);
   }
