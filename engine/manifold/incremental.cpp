@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "engine/manifold/blockwise_geodesics.hpp"
 #include "engine/manifold/internal/old_row_update.hpp"
 #include "engine/parallel/parallel_for.hpp"
 
@@ -21,11 +23,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 void check_arguments(const NeighborhoodGraph& old_graph, Eigen::Index old_points, const NeighborhoodGraph& new_graph,
-                     const GeodesicOptions& options, double rerun_fraction) {
+                     const GeodesicOptions& options, double rerun_fraction, double recompute_fraction) {
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("GeodesicOptions: " + why);
-  if (!(rerun_fraction >= 0)) {
+  if (!(rerun_fraction >= 0) || !(recompute_fraction >= 0)) {
     throw std::invalid_argument("incremental geodesics: rerun_fraction = " + std::to_string(rerun_fraction) +
-                                "; violated: rerun_fraction >= 0");
+                                ", recompute_fraction = " + std::to_string(recompute_fraction) +
+                                "; violated: rerun_fraction >= 0, recompute_fraction >= 0");
   }
   const Eigen::Index n_old = old_graph.vertex_count(), n = new_graph.vertex_count();
   if (n < n_old || old_points != n_old) {
@@ -86,6 +89,33 @@ class Update {
     result_.old_rows_s += seconds_since(t0);
   }
 
+  /// Whether more than `fraction` of the old rows would run again, judged on every 64th
+  /// (at least 16) updated on copies: `read(s, row)` copies old row s (called serially).
+  template <class ReadRow>
+  bool most_rows_rerun(double fraction, const ReadRow& read) {
+    if (!std::isfinite(fraction) || n_old_ == 0) return false;
+    const Eigen::Index count = std::min(n_old_, std::max<Eigen::Index>(16, n_old_ / 64));
+    GeodesicMatrix copies(count, n_old_);
+    for (Eigen::Index i = 0; i < count; ++i) read(i * n_old_ / count, copies.row(i).data());
+    std::atomic<Eigen::Index> reruns{0};
+    mv::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index i) {
+      const Eigen::Index s = i * n_old_ / count;
+      reruns += step_.update(s, copies.row(i).data(), tail(s), tail_stride(), workspaces_.local()).rerun;
+    });
+    result_.sampled_sources = count;
+    result_.sampled_reruns = reruns.load();
+    return static_cast<double>(result_.sampled_reruns) > fraction * static_cast<double>(count);
+  }
+
+  /// The counts of a recompute: every old row computed afresh.
+  void finish_recomputed() {
+    result_.recomputed_all = true;
+    result_.recomputed_sources = result_.rerun_sources = n_old_;
+    result_.updated_sources = 0;
+    result_.status = GeodesicStatus::ok;
+    result_.message.clear();
+  }
+
   void finish() {
     result_.lost_entries = lost_.load();
     result_.recomputed_sources = recomputed_.load();
@@ -119,8 +149,9 @@ bool disconnected(const NeighborhoodGraph& new_graph, IncrementalGeodesicResult&
 IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph& old_graph,
                                                          const GeodesicStore& old_distances,
                                                          const NeighborhoodGraph& new_graph, GeodesicStore& out,
-                                                         const GeodesicOptions& options, double rerun_fraction) {
-  check_arguments(old_graph, old_distances.points(), new_graph, options, rerun_fraction);
+                                                         const GeodesicOptions& options, double rerun_fraction,
+                                                         double recompute_fraction) {
+  check_arguments(old_graph, old_distances.points(), new_graph, options, rerun_fraction, recompute_fraction);
   const Eigen::Index n_old = old_graph.vertex_count(), n = new_graph.vertex_count();
   if (out.points() != n) {
     throw std::invalid_argument("incremental_geodesic_distances: output of " + std::to_string(out.points()) +
@@ -129,6 +160,22 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
   IncrementalGeodesicResult result;
   if (disconnected(new_graph, result)) return result;
   Update update(old_graph, new_graph, rerun_fraction, result);
+  GeodesicMatrix one_row(1, n_old);
+  if (update.most_rows_rerun(recompute_fraction, [&](Eigen::Index s, float* row) {
+        old_distances.read_block(s, 0, one_row);
+        std::copy_n(one_row.data(), n_old, row);
+      })) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const BlockwiseGeodesicResult full = blockwise_geodesic_distances(new_graph, out, options);
+    result.old_rows_s = seconds_since(t0);
+    if (full.status != GeodesicStatus::ok) {
+      result.status = full.status;
+      result.message = full.message;
+      return result;
+    }
+    update.finish_recomputed();
+    return result;
+  }
   // Block by block: the old rows read into the first N_old columns of full-width rows, updated
   // there, completed with their tails and written.
   const Eigen::Index block = options.source_block;
@@ -160,16 +207,25 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
 
 IncrementalGeodesicResult update_geodesics_in_place(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph,
                                                     AppendedGeodesicStore& geodesics, const GeodesicOptions& options,
-                                                    double rerun_fraction) {
+                                                    double rerun_fraction, double recompute_fraction) {
   if (geodesics.points() != geodesics.old_points()) {
     throw std::invalid_argument("update_geodesics_in_place: the store already has " +
                                 std::to_string(geodesics.points() - geodesics.old_points()) + " appended rows");
   }
-  check_arguments(old_graph, geodesics.old_points(), new_graph, options, rerun_fraction);
+  check_arguments(old_graph, geodesics.old_points(), new_graph, options, rerun_fraction, recompute_fraction);
   IncrementalGeodesicResult result;
   if (disconnected(new_graph, result)) return result;
   Update update(old_graph, new_graph, rerun_fraction, result);
   GeodesicMatrix& old_block = geodesics.old_block();
+  if (update.most_rows_rerun(recompute_fraction, [&](Eigen::Index s, float* row) { std::copy_n(old_block.row(s).data(), old_block.cols(), row); })) {
+    const auto t0 = std::chrono::steady_clock::now();
+    old_block = GeodesicMatrix();  // freed first: two N × N would double the peak
+    GeodesicResult full = geodesic_distances(new_graph, options);
+    result.old_rows_s = seconds_since(t0);
+    geodesics = AppendedGeodesicStore(std::move(full.distances));
+    update.finish_recomputed();
+    return result;
+  }
   update.rows(0, old_block.rows(), [&](Eigen::Index r) { return old_block.row(r).data(); });
   geodesics.appended_rows() = std::move(update.new_rows());
   update.finish();

@@ -43,6 +43,12 @@ struct IncrementalGeodesicResult {
   Eigen::Index rerun_sources = 0;
   /// New sources (Dijkstra each).
   Eigen::Index new_sources = 0;
+  /// Old rows tried first, on copies, and how many of them would have run again; when more
+  /// than `recompute_fraction` of them would, every row was computed afresh instead
+  /// (`recomputed_all`: the result is then a full recompute's, in its waves).
+  Eigen::Index sampled_sources = 0;
+  Eigen::Index sampled_reruns = 0;
+  bool recomputed_all = false;
   /// Old-to-old entries that changed.
   Eigen::Index shortened_entries = 0;
   /// Edges between old vertices removed or lengthened / added or shortened.
@@ -64,21 +70,32 @@ struct IncrementalGeodesicResult {
 /// (perf/global_append.sh).
 inline constexpr double kDefaultRerunFraction = 0.25;
 
+/// When more than this fraction of the sampled old rows (every 64th, at least 16) would run
+/// again, all rows are computed afresh: a row run again costs its lost search up to the
+/// threshold and then a whole Dijkstra, where a full recompute's waves search about half of
+/// each row (geodesics.hpp). Generated sessions, whose segments repeat the old ones, are
+/// like that (perf/global_append.sh).
+inline constexpr double kDefaultRecomputeFraction = 0.5;
+
 /// `old_distances`: the geodesics of `old_graph` (N_old × N_old). `out`: receives the
 /// geodesics of `new_graph` (N × N, N ≥ N_old), in blocks of options.source_block rows.
 /// `rerun_fraction` ≥ 0: rows losing more than this fraction of N_old are run again
 /// (infinity: every row is repaired; 0: every row that loses anything is run again).
+/// `recompute_fraction` ≥ 0: see kDefaultRecomputeFraction (infinity: never).
 IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph& old_graph,
                                                          const GeodesicStore& old_distances,
                                                          const NeighborhoodGraph& new_graph, GeodesicStore& out,
                                                          const GeodesicOptions& options = {},
-                                                         double rerun_fraction = kDefaultRerunFraction);
+                                                         double rerun_fraction = kDefaultRerunFraction,
+                                                         double recompute_fraction = kDefaultRecomputeFraction);
 
 /// The in-place form: `geodesics` holds the old graph's geodesics (an AppendedGeodesicStore
 /// with nothing appended) and is left holding the new graph's, its old block updated where
-/// it lies and the new vertices' rows appended. The same bytes as the store form.
+/// it lies and the new vertices' rows appended (after a recompute, the whole matrix as its
+/// block with nothing appended). The same bytes as the store form.
 IncrementalGeodesicResult update_geodesics_in_place(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph,
                                                     AppendedGeodesicStore& geodesics, const GeodesicOptions& options = {},
-                                                    double rerun_fraction = kDefaultRerunFraction);
+                                                    double rerun_fraction = kDefaultRerunFraction,
+                                                    double recompute_fraction = kDefaultRecomputeFraction);
 
 }  // namespace mv

@@ -3,6 +3,7 @@
 // shortened and added edges and appended vertices; identical bytes for one and two threads.
 
 #include "engine/manifold/incremental.hpp"
+#include "engine/manifold/blockwise_geodesics.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -29,14 +30,16 @@ NeighborhoodGraph ring(Eigen::Index n, double closing, const std::vector<Directe
 
 /// Repairs every row unless `rerun_fraction` says otherwise (the designed graphs are small,
 /// so most of their rows would lose more than the default quarter and be run again).
+/// Never recomputes everything unless `recompute_fraction` says so.
 GeodesicMatrix incremental(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph,
                            IncrementalGeodesicResult* summary = nullptr,
-                           double rerun_fraction = std::numeric_limits<double>::infinity()) {
+                           double rerun_fraction = std::numeric_limits<double>::infinity(),
+                           double recompute_fraction = std::numeric_limits<double>::infinity()) {
   const GeodesicResult old_exact = geodesic_distances(old_graph);
   MemoryGeodesicStore old_store(old_graph.vertex_count()), out(new_graph.vertex_count());
   old_store.write_rows(0, old_exact.distances);
-  const IncrementalGeodesicResult result =
-      incremental_geodesic_distances(old_graph, old_store, new_graph, out, GeodesicOptions{}, rerun_fraction);
+  const IncrementalGeodesicResult result = incremental_geodesic_distances(old_graph, old_store, new_graph, out, GeodesicOptions{},
+                                                                          rerun_fraction, recompute_fraction);
   EXPECT_EQ(result.status, GeodesicStatus::ok) << result.message;
   if (summary != nullptr) *summary = result;
   return out.matrix();
@@ -150,9 +153,10 @@ TEST(IncrementalGeodesics, RandomChangesEqualAFullRecompute) {
 
 /// The in-place form on the same pair: the whole matrix read back through the store.
 GeodesicMatrix in_place(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph,
-                        IncrementalGeodesicResult& summary, double rerun_fraction) {
+                        IncrementalGeodesicResult& summary, double rerun_fraction,
+                        double recompute_fraction = std::numeric_limits<double>::infinity()) {
   AppendedGeodesicStore store(geodesic_distances(old_graph).distances);
-  summary = update_geodesics_in_place(old_graph, new_graph, store, GeodesicOptions{}, rerun_fraction);
+  summary = update_geodesics_in_place(old_graph, new_graph, store, GeodesicOptions{}, rerun_fraction, recompute_fraction);
   EXPECT_EQ(summary.status, GeodesicStatus::ok) << summary.message;
   EXPECT_EQ(store.points(), new_graph.vertex_count());
   GeodesicMatrix whole(store.points(), store.points());
@@ -162,6 +166,7 @@ GeodesicMatrix in_place(const NeighborhoodGraph& old_graph, const NeighborhoodGr
   GeodesicMatrix corner(6, 9);
   store.read_block(n_old - 3, n_old - 5, corner);
   EXPECT_EQ(corner, whole.block(n_old - 3, n_old - 5, 6, 9));
+  if (summary.recomputed_all) return whole;
   // An update needs a store with nothing appended yet.
   EXPECT_THROW(update_geodesics_in_place(old_graph, new_graph, store), std::invalid_argument);
   return whole;
@@ -186,6 +191,33 @@ TEST(IncrementalGeodesics, InPlaceGivesTheStoreFormsBytes) {
       EXPECT_GT(placed.shortened_entries, 0);
     }
   }
+}
+
+// When most sampled rows would run again, every row is computed afresh: the result is then
+// a full recompute's, byte for byte (in memory: geodesic_distances; through stores: the
+// blockwise waves), and the sample says why.
+TEST(IncrementalGeodesics, MostRowsRunningAgainRecomputesThemAll) {
+  const GraphPair pair = random_pair(400, 10, 41);
+  IncrementalGeodesicResult stored, placed;
+  const GeodesicMatrix a = incremental(pair.old_graph, pair.new_graph, &stored, 0.0, kDefaultRecomputeFraction);
+  const GeodesicMatrix b = in_place(pair.old_graph, pair.new_graph, placed, 0.0, kDefaultRecomputeFraction);
+  for (const IncrementalGeodesicResult* r : {&stored, &placed}) {
+    EXPECT_TRUE(r->recomputed_all);
+    EXPECT_EQ(r->sampled_sources, 16);
+    EXPECT_GT(2 * r->sampled_reruns, r->sampled_sources);
+    EXPECT_EQ(r->rerun_sources, 400);
+  }
+  const GeodesicMatrix exact = geodesic_distances(pair.new_graph).distances;
+  EXPECT_EQ(std::memcmp(b.data(), exact.data(), sizeof(float) * static_cast<size_t>(exact.size())), 0);
+  MemoryGeodesicStore blockwise(pair.new_graph.vertex_count());
+  ASSERT_EQ(blockwise_geodesic_distances(pair.new_graph, blockwise).status, GeodesicStatus::ok);
+  EXPECT_EQ(std::memcmp(a.data(), blockwise.matrix().data(), sizeof(float) * static_cast<size_t>(a.size())), 0);
+  // Rows that are only ever repaired never trigger it.
+  IncrementalGeodesicResult repaired;
+  incremental(pair.old_graph, pair.new_graph, &repaired, std::numeric_limits<double>::infinity(), kDefaultRecomputeFraction);
+  EXPECT_FALSE(repaired.recomputed_all);
+  EXPECT_EQ(repaired.sampled_reruns, 0);
+  EXPECT_EQ(repaired.sampled_sources, 16);
 }
 
 TEST(IncrementalGeodesics, IdenticalBytesForOneAndTwoThreads) {
