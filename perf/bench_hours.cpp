@@ -124,7 +124,7 @@ int run_append(const Roll& all, int sequences, int samples, double fraction, con
   std::printf("  graph (both) %.2f s\n", graph_s);
   std::printf("  full:        geodesics %.2f s + Lanczos %.2f s (%lld products) = %.2f s\n", full_geo_s, cold_s,
               static_cast<long long>(cold.summary.matrix_vector_products), full_geo_s + cold_s);
-  std::printf("  incremental: geodesics %.3f s + subspace iteration %.3f s (%lld passes of %lld columns%s) = %.3f s  (%.1f %% of full)\n",
+  std::printf("  incremental: geodesics %.3f s + warm block Krylov %.3f s (%lld passes, basis of %lld columns%s) = %.3f s  (%.1f %% of full)\n",
               inc_geo_s, warm_s, static_cast<long long>(warm_block.passes), static_cast<long long>(warm.summary.lanczos_vectors),
               warm_block.fell_back ? ", fell back to cold Lanczos" : "", inc_geo_s + warm_s,
               100.0 * (inc_geo_s + warm_s) / (full_geo_s + cold_s));

@@ -74,36 +74,45 @@ class Update {
   const float* tail(Eigen::Index s) const { return new_rows_.data() + s; }
   Eigen::Index tail_stride() const { return new_rows_.outerStride(); }
 
-  /// Old sources [begin, begin + count), source begin + r's row at row(r) (N_old entries).
+  /// Old sources [begin, begin + count), source begin + r's row at row(r) (N_old entries);
+  /// rows already updated by the sample are skipped.
   template <class RowOf>
   void rows(Eigen::Index begin, Eigen::Index count, const RowOf& row) {
     const auto t0 = std::chrono::steady_clock::now();
     mv::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index r) {
       const Eigen::Index s = begin + r;
-      const internal::OldRowOutcome o = step_.update(s, row(r), tail(s), tail_stride(), workspaces_.local());
-      changed_ += o.changed;
-      recomputed_ += o.lost > 0 || o.rerun;
-      rerun_ += o.rerun;
-      if (!o.rerun) lost_ += o.lost;
+      if (!sampled_in_place_.empty() && sampled_in_place_[static_cast<size_t>(s)]) return;
+      count_outcome(step_.update(s, row(r), tail(s), tail_stride(), workspaces_.local()));
     });
     result_.old_rows_s += seconds_since(t0);
   }
 
   /// Whether more than `fraction` of the old rows would run again, judged on every 64th
-  /// (at least 16) updated on copies: `read(s, row)` copies old row s (called serially).
-  template <class ReadRow>
-  bool most_rows_rerun(double fraction, const ReadRow& read) {
+  /// (at least 16), sample i being source i·N_old/count. In place, `row(i, s)` is old row s
+  /// itself: its update stands (a recompute replaces it anyway) and rows() skips it.
+  /// Otherwise `row(i, s)` gives a copy of it (called serially first) and the outcome only
+  /// informs the choice.
+  template <class RowOf>
+  bool most_rows_rerun(double fraction, bool in_place, const RowOf& row) {
     if (!std::isfinite(fraction) || n_old_ == 0) return false;
+    const auto t0 = std::chrono::steady_clock::now();
     const Eigen::Index count = std::min(n_old_, std::max<Eigen::Index>(16, n_old_ / 64));
-    GeodesicMatrix copies(count, n_old_);
-    for (Eigen::Index i = 0; i < count; ++i) read(i * n_old_ / count, copies.row(i).data());
+    std::vector<float*> rows(static_cast<size_t>(count));
+    for (Eigen::Index i = 0; i < count; ++i) rows[static_cast<size_t>(i)] = row(i, i * n_old_ / count);
+    if (in_place) sampled_in_place_.assign(static_cast<size_t>(n_old_), 0);
     std::atomic<Eigen::Index> reruns{0};
     mv::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index i) {
       const Eigen::Index s = i * n_old_ / count;
-      reruns += step_.update(s, copies.row(i).data(), tail(s), tail_stride(), workspaces_.local()).rerun;
+      const internal::OldRowOutcome o = step_.update(s, rows[static_cast<size_t>(i)], tail(s), tail_stride(), workspaces_.local());
+      reruns += o.rerun;
+      if (in_place) {
+        count_outcome(o);
+        sampled_in_place_[static_cast<size_t>(s)] = 1;
+      }
     });
     result_.sampled_sources = count;
     result_.sampled_reruns = reruns.load();
+    result_.old_rows_s += seconds_since(t0);
     return static_cast<double>(result_.sampled_reruns) > fraction * static_cast<double>(count);
   }
 
@@ -114,6 +123,13 @@ class Update {
     result_.updated_sources = 0;
     result_.status = GeodesicStatus::ok;
     result_.message.clear();
+  }
+
+  void count_outcome(const internal::OldRowOutcome& o) {
+    changed_ += o.changed;
+    recomputed_ += o.lost > 0 || o.rerun;
+    rerun_ += o.rerun;
+    if (!o.rerun) lost_ += o.lost;
   }
 
   void finish() {
@@ -134,6 +150,7 @@ class Update {
   IncrementalGeodesicResult& result_;
   GeodesicMatrix new_rows_;
   std::atomic<Eigen::Index> changed_{0}, recomputed_{0}, rerun_{0}, lost_{0};
+  std::vector<char> sampled_in_place_;  // per old source: updated by the sample (in place)
 };
 
 bool disconnected(const NeighborhoodGraph& new_graph, IncrementalGeodesicResult& result) {
@@ -160,10 +177,11 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
   IncrementalGeodesicResult result;
   if (disconnected(new_graph, result)) return result;
   Update update(old_graph, new_graph, rerun_fraction, result);
-  GeodesicMatrix one_row(1, n_old);
-  if (update.most_rows_rerun(recompute_fraction, [&](Eigen::Index s, float* row) {
+  GeodesicMatrix copies(std::min(n_old, std::max<Eigen::Index>(16, n_old / 64)), n_old), one_row(1, n_old);
+  if (update.most_rows_rerun(recompute_fraction, false, [&](Eigen::Index i, Eigen::Index s) {
         old_distances.read_block(s, 0, one_row);
-        std::copy_n(one_row.data(), n_old, row);
+        copies.row(i) = one_row;
+        return copies.row(i).data();
       })) {
     const auto t0 = std::chrono::steady_clock::now();
     const BlockwiseGeodesicResult full = blockwise_geodesic_distances(new_graph, out, options);
@@ -217,7 +235,7 @@ IncrementalGeodesicResult update_geodesics_in_place(const NeighborhoodGraph& old
   if (disconnected(new_graph, result)) return result;
   Update update(old_graph, new_graph, rerun_fraction, result);
   GeodesicMatrix& old_block = geodesics.old_block();
-  if (update.most_rows_rerun(recompute_fraction, [&](Eigen::Index s, float* row) { std::copy_n(old_block.row(s).data(), old_block.cols(), row); })) {
+  if (update.most_rows_rerun(recompute_fraction, true, [&](Eigen::Index, Eigen::Index s) { return old_block.row(s).data(); })) {
     const auto t0 = std::chrono::steady_clock::now();
     old_block = GeodesicMatrix();  // freed first: two N × N would double the peak
     GeodesicResult full = geodesic_distances(new_graph, options);

@@ -212,12 +212,20 @@ TEST(IncrementalGeodesics, MostRowsRunningAgainRecomputesThemAll) {
   MemoryGeodesicStore blockwise(pair.new_graph.vertex_count());
   ASSERT_EQ(blockwise_geodesic_distances(pair.new_graph, blockwise).status, GeodesicStatus::ok);
   EXPECT_EQ(std::memcmp(a.data(), blockwise.matrix().data(), sizeof(float) * static_cast<size_t>(a.size())), 0);
-  // Rows that are only ever repaired never trigger it.
-  IncrementalGeodesicResult repaired;
-  incremental(pair.old_graph, pair.new_graph, &repaired, std::numeric_limits<double>::infinity(), kDefaultRecomputeFraction);
+  // Rows that are only ever repaired never trigger it; in place, the sampled rows' updates
+  // stand, and the result and counts are the store form's all the same.
+  IncrementalGeodesicResult repaired, repaired_in_place;
+  const double never = std::numeric_limits<double>::infinity();
+  const GeodesicMatrix c = incremental(pair.old_graph, pair.new_graph, &repaired, never, kDefaultRecomputeFraction);
+  const GeodesicMatrix d = in_place(pair.old_graph, pair.new_graph, repaired_in_place, never, kDefaultRecomputeFraction);
   EXPECT_FALSE(repaired.recomputed_all);
   EXPECT_EQ(repaired.sampled_reruns, 0);
   EXPECT_EQ(repaired.sampled_sources, 16);
+  EXPECT_EQ(std::memcmp(c.data(), d.data(), sizeof(float) * static_cast<size_t>(c.size())), 0);
+  EXPECT_EQ(repaired_in_place.recomputed_sources, repaired.recomputed_sources);
+  EXPECT_EQ(repaired_in_place.lost_entries, repaired.lost_entries);
+  EXPECT_EQ(repaired_in_place.shortened_entries, repaired.shortened_entries);
+  EXPECT_GT(repaired.shortened_entries, 0);
 }
 
 TEST(IncrementalGeodesics, IdenticalBytesForOneAndTwoThreads) {
