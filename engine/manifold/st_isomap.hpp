@@ -143,6 +143,9 @@ struct StIsomapSummary {
   /// Points whose geodesics and embedding came from an earlier run (st_isomap_update);
   /// 0 = computed from scratch.
   Eigen::Index prior_points = 0;
+  /// Of an update: every geodesic row was computed afresh, because most of a sample of
+  /// the old rows would have been run again (incremental.hpp's kDefaultRecomputeFraction).
+  bool prior_geodesics_recomputed = false;
   StIsomapTimes times;
 
   /// One line: status, counts and total time.

@@ -93,6 +93,7 @@ StIsomapResult update_from_prior(PointMatrix points, const std::vector<Eigen::In
   const IncrementalGeodesicResult paths = update(old_graph, graph, geodesic_options);
   result.summary.times.geodesics_s = seconds_since(phase);
   if (paths.status != GeodesicStatus::ok) return disconnected(std::move(result), paths.message);
+  result.summary.prior_geodesics_recomputed = paths.recomputed_all;
   finish(result);
   if (graph_out != nullptr) *graph_out = graph;
   result.summary.times.total_s = seconds_since(t0);

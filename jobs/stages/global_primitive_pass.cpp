@@ -141,7 +141,10 @@ StIsomapResult GlobalPrimitivePass::operator()(PointMatrix points, const std::ve
     }
     prior_points_ = old_n;
     update_ = "incremental: " + std::to_string(old_n) + " of " + std::to_string(n) + " segments from the kept geodesics" +
-              (prior.graph ? "" : " (their graph rebuilt)");
+              (prior.graph ? "" : " (their graph rebuilt)") +
+              (result.summary.prior_geodesics_recomputed
+                   ? "; every geodesic row computed afresh (most sampled rows would have run again), the eigensolve warm"
+                   : "");
   } else {
     if (n <= in_memory_max_) {
       geodesics_ = std::make_unique<MemoryGeodesicStore>(n);
