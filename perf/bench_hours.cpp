@@ -105,7 +105,7 @@ int run_append(const Roll& all, int sequences, int samples, double fraction, con
   const double cold_s = seconds_since(t0);
 
   // Incremental: the same new graph, the old geodesics updated where they lie (an earlier run's
-  // matrix in memory, not timed) and the new rows added, warm subspace iteration.
+  // matrix in memory, not timed) and the new rows added, warm block Lanczos.
   AppendedGeodesicStore out(old_store.matrix());
   t0 = std::chrono::steady_clock::now();
   const IncrementalGeodesicResult inc = update_geodesics_in_place(old_graph, new_graph, out);

@@ -19,7 +19,7 @@
 // disk), and update_geodesics_in_place for geodesics in memory, which leaves the old
 // matrix where it is and only adds the new rows (AppendedGeodesicStore): a fresh N × N
 // would cost more to touch and fill than the update itself.
-// Then the embedding comes from subspace iteration started from the previous one
+// Then the embedding comes from a block Lanczos run started from the previous one
 // (warm_mds.hpp). The result equals a full recompute up to float rounding of the stored
 // distances (tested against one).
 

@@ -1,7 +1,7 @@
 #pragma once
 // Y = B·X for a block of b columns at once, B = −½·H·(S∘S)·H (mds.hpp), S in memory. One pass
 // over S serves all b columns: the product is memory-bound, so a pass costs about what one
-// single-vector product costs (the warm subspace iteration's whole point). Reads only the
+// single-vector product costs (the warm block Lanczos's whole point). Reads only the
 // upper triangle, like DoubleCentredSquaredDistances, with the same fixed row ranges and
 // scatter buffers, so the result is identical for any thread count.
 

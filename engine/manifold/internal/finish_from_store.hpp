@@ -1,6 +1,6 @@
 #pragma once
 // Steps 3 and after of ST-Isomap once the geodesics are in a GeodesicStore: the eigensolve
-// (cold Lanczos, or from a previous embedding by warm subspace iteration, warm_mds.hpp), the
+// (cold Lanczos, or from a previous embedding by warm block Lanczos, warm_mds.hpp), the
 // residual variance, the status. Shared by the blockwise method and the update from an
 // earlier run (st_isomap_update.hpp).
 

@@ -367,7 +367,7 @@ TEST(IncrementalGeodesics, AppendedSequencesEqualAFullRecompute) {
   const MdsResult old_embedding = classical_mds(old_exact.distances, mds);
   const MdsResult cold = classical_mds(full.distances, mds);
   RecordProperty("cold_products", std::to_string(cold.summary.matrix_vector_products));
-  // The incremental path's solver: subspace iteration from the old embedding.
+  // The incremental path's solver: block Lanczos from the old embedding.
   const WarmMdsResult block = warm_classical_mds(out.matrix(), mds, old_embedding.embedding);
   ASSERT_EQ(block.mds.summary.status, EigenSolverStatus::converged);
   EXPECT_FALSE(block.fell_back);

@@ -101,7 +101,7 @@ TEST(WarmMds, GridFromItsOldRowsGivesItsCentredCoordinates) {
 
 TEST(WarmMds, AgreesWithTheColdSolveOnAnIndefiniteMatrix) {
   // Distances of points in 4-D (spreads 8, 6, 1, 0.5) perturbed by up to 10 %: B has
-  // negative eigenvalues, the case where subspace iteration must rely on its Ritz ordering,
+  // negative eigenvalues, the case where the warm solve must rely on its Ritz ordering,
   // not magnitude.
   Eigen::MatrixXd points = random_points(700, 4, 9);
   points.col(0) *= 8.0;
