@@ -4,7 +4,8 @@
 //
 //   bench_hours --points N --method exact|blockwise|landmark [--landmarks M] [--landmark-weights voronoi|uniform]
 //               [--scratch DIR] [--out Y.bin]
-//   bench_hours --points N --append FRACTION [--extra-columns P]   (incremental vs full, both timed here)
+//   bench_hours --points N --append FRACTION [--extra-columns P] [--tolerance-floor T]
+//                                                       (incremental vs full, both timed here)
 //
 // Data: trajectories across a swiss roll (tests/unit/manifold/hours_scale_test.cpp's design),
 // sampled about evenly along and across it, mode st (WTN + CTN, k = 8, c_atn < 0).
@@ -149,6 +150,7 @@ int main(int argc, char** argv) {
   if (!append.empty()) {
     WarmMdsOptions warm;
     warm.extra_columns = std::atoi(arg(argc, argv, "--extra-columns", "2"));
+    if (const char* floor = arg(argc, argv, "--tolerance-floor", nullptr)) warm.tolerance_floor = std::atof(floor);
     return run_append(roll, sequences, samples, std::atof(append.c_str()), warm);
   }
   LandmarkOptions landmark;

@@ -234,15 +234,6 @@ std::string_view to_string(GeodesicStatus status) {
   return "unknown";
 }
 
-void single_source_distances(const NeighborhoodGraph& graph, Eigen::Index source, float* out) {
-  const CompactGraph compact(graph);
-  if (source < 0 || source >= graph.vertex_count()) {
-    throw std::invalid_argument("single_source_distances: source " + std::to_string(source) +
-                                " outside [0, " + std::to_string(graph.vertex_count()) + ")");
-  }
-  Dijkstra(compact.size()).run(compact, static_cast<std::uint32_t>(source), out);
-}
-
 struct SingleSourcePaths::State {
   explicit State(const NeighborhoodGraph& graph)
       : compact(graph), workspaces([this] { return Dijkstra(compact.size()); }) {}
@@ -256,10 +247,14 @@ SingleSourcePaths::~SingleSourcePaths() = default;
 
 void SingleSourcePaths::run(Eigen::Index source, float* out) const {
   if (source < 0 || source >= static_cast<Eigen::Index>(state_->compact.size())) {
-    throw std::invalid_argument("SingleSourcePaths: source " + std::to_string(source) + " outside [0, " +
+    throw std::invalid_argument("single-source shortest paths: source " + std::to_string(source) + " outside [0, " +
                                 std::to_string(state_->compact.size()) + ")");
   }
   state_->workspaces.local().run(state_->compact, static_cast<std::uint32_t>(source), out);
+}
+
+void single_source_distances(const NeighborhoodGraph& graph, Eigen::Index source, float* out) {
+  SingleSourcePaths(graph).run(source, out);
 }
 
 GeodesicMatrix geodesic_rows(const NeighborhoodGraph& graph, const std::vector<Eigen::Index>& sources) {

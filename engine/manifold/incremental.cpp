@@ -87,8 +87,11 @@ class Update {
     result_.old_rows_s += seconds_since(t0);
   }
 
-  /// Whether more than `fraction` of the old rows would run again, judged on every 64th
-  /// (at least 16), sample i being source i·N_old/count. In place, `row(i, s)` is old row s
+  /// Old rows the sample tries: every 64th, at least 16.
+  Eigen::Index sample_size() const { return std::min(n_old_, std::max<Eigen::Index>(16, n_old_ / 64)); }
+
+  /// Whether more than `fraction` of the old rows would run again, judged on sample_size()
+  /// of them, sample i being source i·N_old/count. In place, `row(i, s)` is old row s
   /// itself: its update stands (a recompute replaces it anyway) and rows() skips it.
   /// Otherwise `row(i, s)` gives a copy of it (called serially first) and the outcome only
   /// informs the choice.
@@ -96,7 +99,7 @@ class Update {
   bool most_rows_rerun(double fraction, bool in_place, const RowOf& row) {
     if (!std::isfinite(fraction) || n_old_ == 0) return false;
     const auto t0 = std::chrono::steady_clock::now();
-    const Eigen::Index count = std::min(n_old_, std::max<Eigen::Index>(16, n_old_ / 64));
+    const Eigen::Index count = sample_size();
     std::vector<float*> rows(static_cast<size_t>(count));
     for (Eigen::Index i = 0; i < count; ++i) rows[static_cast<size_t>(i)] = row(i, i * n_old_ / count);
     if (in_place) sampled_in_place_.assign(static_cast<size_t>(n_old_), 0);
@@ -177,7 +180,7 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
   IncrementalGeodesicResult result;
   if (disconnected(new_graph, result)) return result;
   Update update(old_graph, new_graph, rerun_fraction, result);
-  GeodesicMatrix copies(std::min(n_old, std::max<Eigen::Index>(16, n_old / 64)), n_old), one_row(1, n_old);
+  GeodesicMatrix copies(update.sample_size(), n_old), one_row(1, n_old);
   if (update.most_rows_rerun(recompute_fraction, false, [&](Eigen::Index i, Eigen::Index s) {
         old_distances.read_block(s, 0, one_row);
         copies.row(i) = one_row;

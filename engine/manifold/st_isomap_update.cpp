@@ -55,11 +55,12 @@ StIsomapResult st_isomap_keeping(PointMatrix points, const std::vector<Eigen::In
 namespace {
 
 /// st_isomap_update's body for either form: `update` runs the incremental geodesics of the
-/// new graph from the old one and `finish` the eigensolve over what they left.
-template <class Update, class Finish>
+/// new graph from the old one into `geodesics`, and the eigensolve starts from the prior's
+/// embedding over what they left there.
+template <class Update>
 StIsomapResult update_from_prior(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
                                  const StIsomapOptions& options, const StIsomapPrior& prior, Eigen::Index n_old,
-                                 NeighborhoodGraph* graph_out, const Update& update, const Finish& finish) {
+                                 const GeodesicStore& geodesics, NeighborhoodGraph* graph_out, const Update& update) {
   const auto t0 = std::chrono::steady_clock::now();
   const Eigen::Index n = points.rows();
   // The prior's input: the same rows and sequences, so the same graph its run built.
@@ -94,20 +95,17 @@ StIsomapResult update_from_prior(PointMatrix points, const std::vector<Eigen::In
   result.summary.times.geodesics_s = seconds_since(phase);
   if (paths.status != GeodesicStatus::ok) return disconnected(std::move(result), paths.message);
   result.summary.prior_geodesics_recomputed = paths.recomputed_all;
-  finish(result);
+  internal::finish_from_store(geodesics, options, result, &prior.embedding);
   if (graph_out != nullptr) *graph_out = graph;
   result.summary.times.total_s = seconds_since(t0);
   return result;
 }
 
-void check_prior(const StIsomapOptions& options, const StIsomapPrior& prior, Eigen::Index n_old, Eigen::Index n,
-                 Eigen::Index store_points) {
-  if (n_old < 1 || n_old > n || prior.embedding.rows() != n_old || prior.embedding.cols() != options.dims ||
-      store_points != n) {
+void check_prior(const StIsomapOptions& options, const StIsomapPrior& prior, Eigen::Index n_old, Eigen::Index n) {
+  if (n_old < 1 || n_old > n || prior.embedding.rows() != n_old || prior.embedding.cols() != options.dims) {
     throw std::invalid_argument("st_isomap_update: a prior of " + std::to_string(n_old) + " points (embedding " +
                                 std::to_string(prior.embedding.rows()) + " x " + std::to_string(prior.embedding.cols()) +
-                                "), " + std::to_string(n) + " points now, a store of " + std::to_string(store_points) +
-                                " and " + std::to_string(options.dims) +
+                                "), " + std::to_string(n) + " points now and " + std::to_string(options.dims) +
                                 " dimensions; expected the prior's input to be the first rows of this one");
   }
 }
@@ -120,13 +118,15 @@ StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Ind
   check_mode(options, "st_isomap_update");
   if (prior.distances == nullptr) throw std::invalid_argument("st_isomap_update: the prior has no geodesics");
   const Eigen::Index n_old = prior.distances->points();
-  check_prior(options, prior, n_old, points.rows(), geodesics.points());
-  return update_from_prior(
-      std::move(points), sequence_starts, options, prior, n_old, graph_out,
-      [&](const NeighborhoodGraph& old_graph, const NeighborhoodGraph& graph, const GeodesicOptions& o) {
-        return incremental_geodesic_distances(old_graph, *prior.distances, graph, geodesics, o);
-      },
-      [&](StIsomapResult& result) { internal::finish_from_store(geodesics, options, result, &prior.embedding); });
+  check_prior(options, prior, n_old, points.rows());
+  if (geodesics.points() != points.rows()) {
+    throw std::invalid_argument("st_isomap_update: a store of " + std::to_string(geodesics.points()) + " points for " +
+                                std::to_string(points.rows()) + " points");
+  }
+  return update_from_prior(std::move(points), sequence_starts, options, prior, n_old, geodesics, graph_out,
+                           [&](const NeighborhoodGraph& old_graph, const NeighborhoodGraph& graph, const GeodesicOptions& o) {
+                             return incremental_geodesic_distances(old_graph, *prior.distances, graph, geodesics, o);
+                           });
 }
 
 StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
@@ -137,13 +137,11 @@ StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Ind
     throw std::invalid_argument("st_isomap_update: in place, the prior's geodesics are the store's own");
   }
   const Eigen::Index n_old = geodesics.old_points();
-  check_prior(options, prior, n_old, points.rows(), points.rows());  // the store grows by the update
-  return update_from_prior(
-      std::move(points), sequence_starts, options, prior, n_old, graph_out,
-      [&](const NeighborhoodGraph& old_graph, const NeighborhoodGraph& graph, const GeodesicOptions& o) {
-        return update_geodesics_in_place(old_graph, graph, geodesics, o);
-      },
-      [&](StIsomapResult& result) { internal::finish_from_store(geodesics, options, result, &prior.embedding); });
+  check_prior(options, prior, n_old, points.rows());  // the store grows by the update
+  return update_from_prior(std::move(points), sequence_starts, options, prior, n_old, geodesics, graph_out,
+                           [&](const NeighborhoodGraph& old_graph, const NeighborhoodGraph& graph, const GeodesicOptions& o) {
+                             return update_geodesics_in_place(old_graph, graph, geodesics, o);
+                           });
 }
 
 }  // namespace mv

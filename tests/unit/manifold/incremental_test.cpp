@@ -172,6 +172,20 @@ GeodesicMatrix in_place(const NeighborhoodGraph& old_graph, const NeighborhoodGr
   return whole;
 }
 
+bool same_bytes(const GeodesicMatrix& a, const GeodesicMatrix& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(float) * static_cast<size_t>(a.size())) == 0;
+}
+
+/// The in-place form's counts are the store form's.
+void expect_same_counts(const IncrementalGeodesicResult& placed, const IncrementalGeodesicResult& stored) {
+  EXPECT_EQ(placed.recomputed_sources, stored.recomputed_sources);
+  EXPECT_EQ(placed.rerun_sources, stored.rerun_sources);
+  EXPECT_EQ(placed.lost_entries, stored.lost_entries);
+  EXPECT_EQ(placed.shortened_entries, stored.shortened_entries);
+  EXPECT_GT(placed.shortened_entries, 0);
+}
+
 // The old rows updated where they lie and the new rows appended give the bytes and the
 // counts of the store form, for repaired rows, rows run again and a mix.
 TEST(IncrementalGeodesics, InPlaceGivesTheStoreFormsBytes) {
@@ -181,14 +195,8 @@ TEST(IncrementalGeodesics, InPlaceGivesTheStoreFormsBytes) {
       IncrementalGeodesicResult stored, placed;
       const GeodesicMatrix a = incremental(pair.old_graph, pair.new_graph, &stored, rerun_fraction);
       const GeodesicMatrix b = in_place(pair.old_graph, pair.new_graph, placed, rerun_fraction);
-      ASSERT_EQ(a.rows(), b.rows());
-      EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(float) * static_cast<size_t>(a.size())), 0)
-          << "seed " << seed << ", rerun fraction " << rerun_fraction;
-      EXPECT_EQ(placed.recomputed_sources, stored.recomputed_sources);
-      EXPECT_EQ(placed.rerun_sources, stored.rerun_sources);
-      EXPECT_EQ(placed.lost_entries, stored.lost_entries);
-      EXPECT_EQ(placed.shortened_entries, stored.shortened_entries);
-      EXPECT_GT(placed.shortened_entries, 0);
+      EXPECT_TRUE(same_bytes(a, b)) << "seed " << seed << ", rerun fraction " << rerun_fraction;
+      expect_same_counts(placed, stored);
     }
   }
 }
@@ -207,11 +215,10 @@ TEST(IncrementalGeodesics, MostRowsRunningAgainRecomputesThemAll) {
     EXPECT_GT(2 * r->sampled_reruns, r->sampled_sources);
     EXPECT_EQ(r->rerun_sources, 400);
   }
-  const GeodesicMatrix exact = geodesic_distances(pair.new_graph).distances;
-  EXPECT_EQ(std::memcmp(b.data(), exact.data(), sizeof(float) * static_cast<size_t>(exact.size())), 0);
+  EXPECT_TRUE(same_bytes(b, geodesic_distances(pair.new_graph).distances));
   MemoryGeodesicStore blockwise(pair.new_graph.vertex_count());
   ASSERT_EQ(blockwise_geodesic_distances(pair.new_graph, blockwise).status, GeodesicStatus::ok);
-  EXPECT_EQ(std::memcmp(a.data(), blockwise.matrix().data(), sizeof(float) * static_cast<size_t>(a.size())), 0);
+  EXPECT_TRUE(same_bytes(a, blockwise.matrix()));
   // Rows that are only ever repaired never trigger it; in place, the sampled rows' updates
   // stand, and the result and counts are the store form's all the same.
   IncrementalGeodesicResult repaired, repaired_in_place;
@@ -221,11 +228,8 @@ TEST(IncrementalGeodesics, MostRowsRunningAgainRecomputesThemAll) {
   EXPECT_FALSE(repaired.recomputed_all);
   EXPECT_EQ(repaired.sampled_reruns, 0);
   EXPECT_EQ(repaired.sampled_sources, 16);
-  EXPECT_EQ(std::memcmp(c.data(), d.data(), sizeof(float) * static_cast<size_t>(c.size())), 0);
-  EXPECT_EQ(repaired_in_place.recomputed_sources, repaired.recomputed_sources);
-  EXPECT_EQ(repaired_in_place.lost_entries, repaired.lost_entries);
-  EXPECT_EQ(repaired_in_place.shortened_entries, repaired.shortened_entries);
-  EXPECT_GT(repaired.shortened_entries, 0);
+  EXPECT_TRUE(same_bytes(c, d));
+  expect_same_counts(repaired_in_place, repaired);
 }
 
 TEST(IncrementalGeodesics, IdenticalBytesForOneAndTwoThreads) {
@@ -239,7 +243,7 @@ TEST(IncrementalGeodesics, IdenticalBytesForOneAndTwoThreads) {
     const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
     two = incremental(pair.old_graph, pair.new_graph);
   }
-  EXPECT_EQ(std::memcmp(one.data(), two.data(), sizeof(float) * static_cast<size_t>(one.size())), 0);
+  EXPECT_TRUE(same_bytes(one, two));
 }
 
 }  // namespace
