@@ -12,6 +12,7 @@ endif()
 option(MV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MV_BUILD_PERF "Build the Google Benchmark kernels" ON)
+option(MV_UNITY_BUILD "Compile each room's sources in batches (unity build); tests stay one file each" ON)
 
 # Every dependency is a Debian package; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -58,6 +59,8 @@ function(mv_add_room name dir)
     return()
   endif()
   add_library(${name} STATIC ${sources})
+  # One translation unit per batch of the room's files: CI builds the tree four times.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${MV_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 16)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE mv_warnings)
 endfunction()

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "engine/generator/cmu_skeleton.hpp"
-#include "engine/vocab/random.hpp"
+#include "engine/numeric/random.hpp"
 
 namespace mv {
 namespace {

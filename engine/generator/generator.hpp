@@ -48,7 +48,7 @@
 // stream's final frame, the end posture of the last primitive).
 //
 // Determinism: stream t of session s draws from mt19937_64(derived_seed(derived_seed(seed,
-// s), t)) through the portable helpers of engine/vocab/random.hpp, so a stream does not
+// s), t)) through the portable helpers of engine/numeric/random.hpp, so a stream does not
 // depend on the other streams, on the thread count or on the standard library.
 //
 // docs/generator.md has the tables, the CLI (`motionvocab generate`) and what the quality

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "engine/generator/cmu_skeleton.hpp"
-#include "engine/vocab/random.hpp"
+#include "engine/numeric/random.hpp"
 
 namespace mv {
 namespace {
@@ -20,28 +20,25 @@ void set_rotation(Eigen::VectorXd& posture, int joint, double z, double y, doubl
   posture[c + 2] = x;
 }
 
-// Uniform in [-1, 1).
-double symmetric01(std::mt19937_64& rng) { return 2.0 * uniform01(rng) - 1.0; }
-
 ArmAngles vary(const ArmAngles& base, const ArmAngles& range, double scale, std::mt19937_64& rng) {
   ArmAngles a;
-  a.azimuth = base.azimuth + scale * range.azimuth * symmetric01(rng);
-  a.height = base.height + scale * range.height * symmetric01(rng);
-  a.twist = base.twist + scale * range.twist * symmetric01(rng);
-  a.elbow_flex = base.elbow_flex + scale * range.elbow_flex * symmetric01(rng);
-  a.wrist_flex = base.wrist_flex + scale * range.wrist_flex * symmetric01(rng);
-  a.clavicle_raise = base.clavicle_raise + scale * range.clavicle_raise * symmetric01(rng);
-  a.clavicle_forward = base.clavicle_forward + scale * range.clavicle_forward * symmetric01(rng);
+  a.azimuth = base.azimuth + scale * range.azimuth * uniform_symmetric(rng);
+  a.height = base.height + scale * range.height * uniform_symmetric(rng);
+  a.twist = base.twist + scale * range.twist * uniform_symmetric(rng);
+  a.elbow_flex = base.elbow_flex + scale * range.elbow_flex * uniform_symmetric(rng);
+  a.wrist_flex = base.wrist_flex + scale * range.wrist_flex * uniform_symmetric(rng);
+  a.clavicle_raise = base.clavicle_raise + scale * range.clavicle_raise * uniform_symmetric(rng);
+  a.clavicle_forward = base.clavicle_forward + scale * range.clavicle_forward * uniform_symmetric(rng);
   return a;
 }
 
 TorsoAngles vary(const TorsoAngles& base, const TorsoAngles& range, double scale, std::mt19937_64& rng) {
   TorsoAngles t;
-  t.lean = base.lean + scale * range.lean * symmetric01(rng);
-  t.twist = base.twist + scale * range.twist * symmetric01(rng);
-  t.bend = base.bend + scale * range.bend * symmetric01(rng);
-  t.head_pitch = base.head_pitch + scale * range.head_pitch * symmetric01(rng);
-  t.head_turn = base.head_turn + scale * range.head_turn * symmetric01(rng);
+  t.lean = base.lean + scale * range.lean * uniform_symmetric(rng);
+  t.twist = base.twist + scale * range.twist * uniform_symmetric(rng);
+  t.bend = base.bend + scale * range.bend * uniform_symmetric(rng);
+  t.head_pitch = base.head_pitch + scale * range.head_pitch * uniform_symmetric(rng);
+  t.head_turn = base.head_turn + scale * range.head_turn * uniform_symmetric(rng);
   return t;
 }
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "engine/generator/cmu_skeleton.hpp"
-#include "engine/vocab/random.hpp"
+#include "engine/numeric/random.hpp"
 
 namespace mv {
 namespace {
@@ -57,8 +57,6 @@ constexpr double kLoopRadiusRange = 4.0;
 // Share of the way a hold (or a circle's end) drifts toward a new draw of its posture.
 constexpr double kDrift = 0.2;
 
-double symmetric01(std::mt19937_64& rng) { return 2.0 * uniform01(rng) - 1.0; }
-
 }  // namespace
 
 std::string_view to_string(PrimitiveKind kind) { return kPrimitiveNames.at(static_cast<std::size_t>(kind)); }
@@ -94,17 +92,17 @@ PrimitiveInstance perform_primitive(PrimitiveKind kind, const Eigen::VectorXd& s
   out.kind = kind;
   out.start = start;
   out.profile = spec.profile;
-  out.duration_s = spec.duration_s * (1.0 + variation.speed * symmetric01(rng));
+  out.duration_s = spec.duration_s * (1.0 + variation.speed * uniform_symmetric(rng));
   const Eigen::VectorXd target = sample_posture(spec.to, variation.amplitude, rng);
   out.end = spec.returns_to_start ? Eigen::VectorXd(start + kDrift * (target - start)) : target;
   out.bump = Eigen::VectorXd::Zero(kCmuChannelCount);
   if (!spec.returns_to_start) {
     for (int c = 0; c < kCmuChannelCount; ++c) {
-      out.bump[c] = kBumpFraction * variation.amplitude * std::abs(out.end[c] - out.start[c]) * symmetric01(rng);
+      out.bump[c] = kBumpFraction * variation.amplitude * std::abs(out.end[c] - out.start[c]) * uniform_symmetric(rng);
     }
   }
   if (kind == PrimitiveKind::kCircle) {
-    out.loop_radius_deg = kLoopRadiusDeg + variation.amplitude * kLoopRadiusRange * symmetric01(rng);
+    out.loop_radius_deg = kLoopRadiusDeg + variation.amplitude * kLoopRadiusRange * uniform_symmetric(rng);
   }
   return out;
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/numeric/stopwatch.hpp"
 #include "engine/manifold/blockwise_geodesics.hpp"
 #include "engine/manifold/internal/old_row_update.hpp"
 #include "engine/parallel/parallel_for.hpp"
@@ -17,10 +18,6 @@
 namespace mv {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void check_arguments(const NeighborhoodGraph& old_graph, Eigen::Index old_points, const NeighborhoodGraph& new_graph,
                      const GeodesicOptions& options, double rerun_fraction, double recompute_fraction) {

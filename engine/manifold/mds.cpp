@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/manifold/internal/ordered_mean.hpp"
 #include "engine/manifold/internal/format.hpp"
 #include "engine/manifold/internal/mds_solve.hpp"
 #include "engine/manifold/internal/triangle_parts.hpp"
@@ -41,11 +42,7 @@ double squared_row_dot_scatter(const float* row, const double* x, double xi, dou
   return sum;
 }
 
-double ordered_mean(const double* x, Eigen::Index n) {
-  double sum = 0;
-  for (Eigen::Index i = 0; i < n; ++i) sum += x[i];
-  return sum / static_cast<double>(n);
-}
+using internal::ordered_mean;
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/numeric/stopwatch.hpp"
 #include "engine/manifold/blockwise_geodesics.hpp"
 #include "engine/manifold/incremental.hpp"
 #include "engine/manifold/internal/finish_from_store.hpp"
@@ -11,10 +12,6 @@
 namespace mv {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void check_mode(const StIsomapOptions& options, const char* who) {
   if (options.mode == EmbeddingMode::pca) throw std::invalid_argument(std::string(who) + ": mode pca has no geodesics");

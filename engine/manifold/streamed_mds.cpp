@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/manifold/internal/ordered_mean.hpp"
 #include "engine/manifold/internal/mds_solve.hpp"
 
 namespace mv {
@@ -28,11 +29,7 @@ double squared_row_dot(const float* row, const double* x, Eigen::Index n) {
   return sum;
 }
 
-double ordered_mean(const double* x, Eigen::Index n) {
-  double sum = 0;
-  for (Eigen::Index i = 0; i < n; ++i) sum += x[i];
-  return sum / static_cast<double>(n);
-}
+using internal::ordered_mean;
 
 constexpr double kReadBytes = 64.0 * 1024 * 1024;
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "engine/segment/spline.hpp"
-#include "engine/vocab/random.hpp"
+#include "engine/numeric/random.hpp"
 
 namespace mv {
 

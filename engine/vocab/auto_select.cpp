@@ -12,7 +12,7 @@
 #include "engine/eval/sequence_modularity.hpp"
 #include "engine/manifold/neighbors.hpp"
 #include "engine/manifold/st_isomap.hpp"
-#include "engine/vocab/random.hpp"
+#include "engine/numeric/random.hpp"
 
 namespace mv {
 

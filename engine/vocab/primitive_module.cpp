@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/vocab/random.hpp"
+#include "engine/numeric/random.hpp"
 
 namespace mv {
 

@@ -13,28 +13,14 @@
 #include "engine/numeric/finite.hpp"
 #include "engine/numeric/huge_pages.hpp"
 #include "io/archive/archive_error.hpp"
+#include "io/archive/internal/hdf5_handle.hpp"
 #include "io/archive/internal/storage_bound.hpp"
 
 namespace mv::io {
 
 namespace {
 
-/// Closes an HDF5 identifier with the given function when it leaves scope.
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
+using internal::Handle;
 
 /// Silences HDF5's automatic error printing while in scope (errors become exceptions).
 class QuietErrors {

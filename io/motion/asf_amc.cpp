@@ -20,7 +20,7 @@ namespace mv::io {
 namespace {
 
 using internal::NumberStatus;
-using internal::equals_ignore_case;
+using internal::equals_ignoring_case;
 
 constexpr std::string_view kRootName = "root";
 
@@ -143,7 +143,7 @@ std::optional<ChannelType> parse_dof(std::string_view token, bool allow_translat
       {"rx", ChannelType::Xrotation}, {"ry", ChannelType::Yrotation}, {"rz", ChannelType::Zrotation},
       {"tx", ChannelType::Xposition}, {"ty", ChannelType::Yposition}, {"tz", ChannelType::Zposition}};
   for (const auto& [name, type] : kDofs) {
-    if (equals_ignore_case(token, name) && (allow_translation || is_rotation(type))) return type;
+    if (equals_ignoring_case(token, name) && (allow_translation || is_rotation(type))) return type;
   }
   return std::nullopt;
 }
@@ -190,9 +190,9 @@ void AsfParser::units_line(const std::vector<std::string_view>& tokens) {
     }
   } else if (key == "angle") {
     if (tokens.size() != 2) fail(line_, "units 'angle' needs one value; expected 'deg' or 'rad'");
-    if (equals_ignore_case(tokens[1], "deg") || equals_ignore_case(tokens[1], "degrees")) {
+    if (equals_ignoring_case(tokens[1], "deg") || equals_ignoring_case(tokens[1], "degrees")) {
       radians_ = false;
-    } else if (equals_ignore_case(tokens[1], "rad") || equals_ignore_case(tokens[1], "radians")) {
+    } else if (equals_ignoring_case(tokens[1], "rad") || equals_ignoring_case(tokens[1], "radians")) {
       radians_ = true;
     } else {
       fail(line_, "unknown angle unit " + quoted(tokens[1]) + "; expected 'deg' or 'rad'");
@@ -685,8 +685,8 @@ Motion AmcParser::parse(double fps) {
     if (c == ':') {
       const std::string_view keyword = token_at(p_);
       if (frames_ > 0) fail(line_, "keyword " + quoted(keyword) + " after the first frame; expected it in the header");
-      if (equals_ignore_case(keyword, ":RADIANS")) radians_ = true;
-      if (equals_ignore_case(keyword, ":DEGREES")) radians_ = false;
+      if (equals_ignoring_case(keyword, ":RADIANS")) radians_ = true;
+      if (equals_ignoring_case(keyword, ":DEGREES")) radians_ = false;
       // :FULLY-SPECIFIED and other header flags change nothing here.
       next_line();
       continue;

@@ -40,8 +40,8 @@ std::string quote(std::string_view token, std::string_view when_empty) {
 
 std::string number_problem(NumberStatus status) {
   switch (status) {
-    case NumberStatus::kNotFinite: return "is not finite";
-    case NumberStatus::kOutOfRange: return "is out of range";
+    case NumberStatus::not_finite: return "is not finite";
+    case NumberStatus::out_of_range: return "is out of range";
     default: return "is not a number";
   }
 }
@@ -213,7 +213,7 @@ class BvhParser {
       }
       const char* p = cursor_.position();
       const NumberStatus status = internal::parse_double(p, cursor_.end(), offset[i]);
-      if (status != NumberStatus::kOk) {
+      if (status != NumberStatus::ok) {
         const std::string_view token = cursor_.token_on_line();
         fail(line, "OFFSET value " + quote(token, "") + " " + number_problem(status) + ", expected a finite number");
       }
@@ -335,7 +335,7 @@ class BvhParser {
     double seconds = 0.0;
     if (token.empty()) fail(line, "frame time missing, expected 'Frame Time: seconds'");
     const NumberStatus status = internal::parse_double(p, p + token.size(), seconds);
-    if (status != NumberStatus::kOk) {
+    if (status != NumberStatus::ok) {
       fail(line, "frame time " + quote(token, "") + " " + number_problem(status) + ", expected 'Frame Time: seconds'");
     }
     if (!(seconds > 0.0)) fail(line, "Frame Time: " + std::string(token) + ", expected a positive number of seconds");
@@ -390,7 +390,7 @@ class BvhParser {
                          std::to_string(channels) + " (one per channel)");
         }
         const NumberStatus status = internal::parse_float(p, end, out[count]);
-        if (status != NumberStatus::kOk) {
+        if (status != NumberStatus::ok) {
           cursor_.set_position(p);
           fail(line, "value " + std::to_string(count + 1) + " of frame " + std::to_string(rows) + " (" + channel_label(count) +
                          ") " + quote(cursor_.token_on_line(), "") + " " + number_problem(status) +

@@ -58,7 +58,7 @@ ordered_json to_json(const jobs::SegmentEvaluation& evaluation, const EvaluateAr
     streams.push_back(std::move(entry));
   }
   ordered_json sessions = ordered_json::array();
-  for (const jobs::SessionEvaluation& s : evaluation.sessions) {
+  for (const jobs::SessionBoundaryEvaluation& s : evaluation.sessions) {
     ordered_json entry = {{"session", s.session}};
     entry.update(agreement_json(s.agreement));
     sessions.push_back(std::move(entry));
@@ -95,7 +95,7 @@ std::string format_text(const jobs::SegmentEvaluation& evaluation) {
   for (const jobs::StreamEvaluation& s : evaluation.streams) {
     rows.push_back(table_row(s.session + "/" + s.stream, std::to_string(s.tolerance_frames), s.agreement));
   }
-  for (const jobs::SessionEvaluation& s : evaluation.sessions) {
+  for (const jobs::SessionBoundaryEvaluation& s : evaluation.sessions) {
     rows.push_back(table_row("session " + s.session, "", s.agreement));
   }
   rows.push_back(table_row("overall", "", evaluation.overall));

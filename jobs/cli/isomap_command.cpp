@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "engine/numeric/stopwatch.hpp"
 #include "engine/manifold/st_isomap.hpp"
 #include "io/archive/archive_error.hpp"
 #include "io/archive/dataset_matrix.hpp"
@@ -39,10 +40,6 @@ struct IsomapArguments {
   bool summary = false;
   StIsomapOptions options;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 io::RowMatrixXd read_points(const std::string& spec) {
   const auto [file, path] = io::split_dataset_spec(spec);

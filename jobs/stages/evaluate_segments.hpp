@@ -39,7 +39,7 @@ struct StreamEvaluation {
   BoundaryAgreement agreement;
 };
 
-struct SessionEvaluation {
+struct SessionBoundaryEvaluation {
   std::string session;
   BoundaryAgreement agreement;
 };
@@ -47,7 +47,7 @@ struct SessionEvaluation {
 struct SegmentEvaluation {
   std::vector<StreamEvaluation> streams;
   /// Sessions with at least one evaluated stream, in archive order.
-  std::vector<SessionEvaluation> sessions;
+  std::vector<SessionBoundaryEvaluation> sessions;
   BoundaryAgreement overall;
   /// Labels keys that name no stream of the archive ("key: reason"), in file order.
   std::vector<std::string> unknown_keys;

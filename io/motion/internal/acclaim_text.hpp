@@ -5,15 +5,13 @@
 #include <string_view>
 #include <vector>
 
+#include "io/motion/internal/parse_number.hpp"
+#include "io/motion/internal/text_cursor.hpp"
+
 namespace mv::io::internal {
 
 /// `text` without a leading UTF-8 byte-order mark (EF BB BF).
 std::string_view strip_utf8_bom(std::string_view text);
-
-/// True for the characters that separate tokens within a line.
-constexpr bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
-/// True for the characters that end a line ('\n', or '\r' alone or before '\n').
-constexpr bool is_line_end(char c) { return c == '\n' || c == '\r'; }
 
 /// One line of text: its 1-based number and its content without terminator or comment.
 struct TextLine {
@@ -39,16 +37,10 @@ class LineReader {
 /// Tokens of `line` separated by blanks.
 std::vector<std::string_view> split_tokens(std::string_view line);
 
-/// Why a token is not a usable number.
-enum class NumberStatus { ok, not_a_number, out_of_range, not_finite };
-
 /// Parses the whole of `token` as a finite double (a leading '+' is accepted).
 NumberStatus parse_finite(std::string_view token, double& value);
 
 /// Text of a NumberStatus for error messages ("is not a number", ...).
 std::string_view describe(NumberStatus status);
-
-/// ASCII case-insensitive equality.
-bool equals_ignore_case(std::string_view a, std::string_view b);
 
 }  // namespace mv::io::internal

@@ -11,7 +11,8 @@
 
 namespace mv::io::internal {
 
-enum class NumberStatus { kOk, kNotANumber, kNotFinite, kOutOfRange };
+/// Why a token is not a usable number.
+enum class NumberStatus { ok, not_a_number, out_of_range, not_finite };
 
 namespace detail {
 
@@ -27,35 +28,35 @@ inline const char* skip_plus(const char* p, const char* end) {
 
 }  // namespace detail
 
-/// Parses the number token at `p` (no leading blanks) into `value`; on kOk `p` moves past it.
+/// Parses the number token at `p` (no leading blanks) into `value`; on ok `p` moves past it.
 /// A float underflowing to a subnormal or zero is accepted (that is its nearest float);
-/// overflow is kOutOfRange; nan/inf are kNotFinite.
+/// overflow is out_of_range; nan/inf are kNotFinite.
 inline NumberStatus parse_float(const char*& p, const char* end, float& value) {
   const char* start = detail::skip_plus(p, end);
   const auto [next, error] = std::from_chars(start, end, value);
-  if (error == std::errc::invalid_argument || !detail::ends_token(next, end)) return NumberStatus::kNotANumber;
+  if (error == std::errc::invalid_argument || !detail::ends_token(next, end)) return NumberStatus::not_a_number;
   if (error == std::errc::result_out_of_range) {
     double wide = 0.0;
     const auto [wide_next, wide_error] = std::from_chars(start, end, wide);
     if (wide_error != std::errc() || wide_next != next || !(std::fabs(wide) < 1.0)) {
-      return NumberStatus::kOutOfRange;
+      return NumberStatus::out_of_range;
     }
     value = static_cast<float>(wide);
   }
-  if (!std::isfinite(value)) return NumberStatus::kNotFinite;
+  if (!std::isfinite(value)) return NumberStatus::not_finite;
   p = next;
-  return NumberStatus::kOk;
+  return NumberStatus::ok;
 }
 
 /// As parse_float, for doubles (offsets, frame time); underflow is kOutOfRange.
 inline NumberStatus parse_double(const char*& p, const char* end, double& value) {
   const char* start = detail::skip_plus(p, end);
   const auto [next, error] = std::from_chars(start, end, value);
-  if (error == std::errc::invalid_argument || !detail::ends_token(next, end)) return NumberStatus::kNotANumber;
-  if (error == std::errc::result_out_of_range) return NumberStatus::kOutOfRange;
-  if (!std::isfinite(value)) return NumberStatus::kNotFinite;
+  if (error == std::errc::invalid_argument || !detail::ends_token(next, end)) return NumberStatus::not_a_number;
+  if (error == std::errc::result_out_of_range) return NumberStatus::out_of_range;
+  if (!std::isfinite(value)) return NumberStatus::not_finite;
   p = next;
-  return NumberStatus::kOk;
+  return NumberStatus::ok;
 }
 
 }  // namespace mv::io::internal

@@ -8,8 +8,8 @@
 
 namespace mv::io::internal {
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
-inline bool is_line_end(char c) { return c == '\n' || c == '\r'; }
+constexpr bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+constexpr bool is_line_end(char c) { return c == '\n' || c == '\r'; }
 
 /// ASCII case-insensitive equality (keywords; channel names).
 inline bool equals_ignoring_case(std::string_view a, std::string_view b) {

@@ -12,7 +12,7 @@
 #include "engine/eval/frame_labels.hpp"
 #include "engine/generator/generator.hpp"
 #include "engine/segment/segmentation.hpp"
-#include "engine/vocab/random.hpp"
+#include "engine/numeric/random.hpp"
 #include "engine/vocab/vocabulary.hpp"
 #include "io/config/profiles.hpp"
 

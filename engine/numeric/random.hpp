@@ -12,6 +12,9 @@ namespace mv {
 /// Uniform double in [0, 1) from the top 53 bits of one mt19937_64 draw.
 inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
+/// Uniform double in [-1, 1).
+inline double uniform_symmetric(std::mt19937_64& rng) { return 2.0 * uniform01(rng) - 1.0; }
+
 /// Uniform integer in [0, n) (n > 0) by rejection, without modulo bias.
 inline std::uint64_t uniform_index(std::mt19937_64& rng, std::uint64_t n) {
   const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
