@@ -10,5 +10,8 @@
 segment:
   kcs:
     tie_tolerance: 0.005
+# Behaviors come from the paper's second pass, whose parameters auto chooses; the shipped
+# default groups behaviors as regimes instead (docs/quality.md compares the two).
 derive:
   auto: true
+  behavior_grouping: second_pass

@@ -75,7 +75,33 @@ derive:
     mode: "relative"  # relative: separation = relative_separation x RMS radius of the embedding; absolute: absolute_separation
     relative_separation: 0.05  # box side as a fraction of the embedding's RMS radius, > 0
     absolute_separation: 0  # box side in embedding units (mode absolute), > 0
-  behavior_grouping: "second_pass"  # second_pass (clusters of the second ST-Isomap pass, the paper's) or transitions (communities of the primitive transition graph by greedy modularity, no parameter; the second pass still runs for its embedding)
+  behavior_grouping: "regimes"  # regimes (k-means of the segments' whole-body statistics with temporal context, the number of behaviors chosen by silhouette; the shipped default, docs/quality.md), second_pass (clusters of the second ST-Isomap pass, the paper's) or transitions (communities of the primitive transition graph by greedy modularity; the second pass still runs for its embedding)
+  # behaviors as regimes in time (behavior_grouping regimes)
+  regimes:
+    # embedding of the standardised segment statistics
+    embedding:
+      mode: "pca"  # st (spatio-temporal Isomap, the paper's method), spatial (plain Isomap) or pca (linear baseline)
+      neighborhood: "k_nearest"  # k_nearest or epsilon_ball neighbourhoods
+      k: 8  # neighbours per point (k_nearest), >= 1
+      epsilon: 0  # neighbourhood radius (epsilon_ball), input units, > 0
+      metric: "euclidean"  # euclidean, or phase_space (positions concatenated with velocities)
+      velocity_weight: 1  # weight of velocities in phase space, > 0
+      dims: 15  # embedding dimensions, >= 1
+      c_ctn: 100  # distance divisor for common temporal neighbours, >= 1
+      c_atn: 1  # distance divisor for adjacent temporal neighbours; negative keeps the spatial distance
+      trivial_window: 0  # same-sequence points this close in index are not spatial neighbours (0 for segments)
+      join_components: true  # join a disconnected graph by its shortest links (as scikit-learn does)
+      lanczos_vectors: 0  # Lanczos basis size, 0 = automatic
+      max_restarts: 1000  # Lanczos restarts before giving up
+      eigen_tolerance: 1e-10  # eigensolver relative tolerance
+      residual_variance: true  # compute the residual variance per dimension
+    min_angle_spread_deg: 1  # statistics of rotation channels that vary less than this over the segments (degrees) are left out, >= 0
+    context_segments: 1  # each embedded segment averaged with this many neighbours either side, >= 0
+    min_behaviors: 2  # fewest behaviors tried, >= 2
+    max_behaviors: 12  # most behaviors tried (capped at segments - 1), >= min_behaviors
+    silhouette_sample: 2000  # segments the silhouette is averaged over at most, >= 2
+    restarts: 10  # k-means++ starts per number of behaviors, >= 1
+    seed: 1  # seed of the k-means++ draws
   # new motions interpolated per primitive
   sampling:
     samples: 200  # samples per primitive (paper: 200), >= 1

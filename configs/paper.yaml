@@ -7,6 +7,7 @@ segment:
 derive:
   primitive_embedding: {mode: st, k: 8, c_ctn: 100, c_atn: -1, dims: 3}
   behavior_embedding: {mode: st, k: 4, c_ctn: 1000, c_atn: 10, dims: 2}
+  behavior_grouping: second_pass
   sampling:
     samples: 200
 synth:

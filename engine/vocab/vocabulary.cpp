@@ -15,6 +15,9 @@ std::string VocabularyOptions::Validate() const {
   if (std::string why = behavior_clustering.Validate(); !why.empty()) return "behavior_clustering." + why;
   if (std::string why = sampling.Validate(); !why.empty()) return "sampling." + why;
   if (std::string why = hop.Validate(); !why.empty()) return "hop." + why;
+  if (behavior_grouping == BehaviorGrouping::regimes) {
+    if (std::string why = regimes.Validate(); !why.empty()) return "regimes." + why;
+  }
   if (auto_select) {
     if (std::string why = auto_options.Validate(); !why.empty()) return "auto_options." + why;
   }
@@ -22,7 +25,19 @@ std::string VocabularyOptions::Validate() const {
 }
 
 std::string_view to_string(BehaviorGrouping grouping) {
-  return grouping == BehaviorGrouping::transitions ? "transitions" : "second_pass";
+  switch (grouping) {
+    case BehaviorGrouping::second_pass: return "second_pass";
+    case BehaviorGrouping::transitions: return "transitions";
+    case BehaviorGrouping::regimes: return "regimes";
+  }
+  return "unknown";
+}
+
+std::optional<BehaviorGrouping> behavior_grouping_from_string(std::string_view text) {
+  for (const BehaviorGrouping g : {BehaviorGrouping::second_pass, BehaviorGrouping::transitions, BehaviorGrouping::regimes}) {
+    if (text == to_string(g)) return g;
+  }
+  return std::nullopt;
 }
 
 std::vector<Eigen::Index> sequence_starts(const std::vector<int>& stream_of) {
@@ -35,14 +50,27 @@ std::vector<Eigen::Index> sequence_starts(const std::vector<int>& stream_of) {
 
 namespace {
 
-// A session with few segments still embeds: k is capped at N - 1 (recorded in the summary).
+// A session with few segments still embeds: k is capped at N − 1 and the dimensions at
+// N − 2 (what classical MDS can give), both recorded in the summary; fewer than 3 segments
+// embed at the origin (one group), with the reason in the summary's message.
 StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts, StIsomapOptions options,
                      const char* pass, const decltype(VocabularyOptions::primitive_pass)& embedder = {}) {
-  if (points.rows() < 3) {
-    throw std::invalid_argument(std::string(pass) + " embedding needs at least 3 segments; got " + std::to_string(points.rows()));
+  const Eigen::Index n = points.rows();
+  if (n < 3) {
+    StIsomapResult few;
+    few.embedding = Eigen::MatrixXd::Zero(n, 1);
+    few.summary.status = StIsomapStatus::ok;
+    few.summary.mode = options.mode;
+    few.summary.points = n;
+    few.summary.input_dims = points.cols();
+    few.summary.message = std::string(pass) + " embedding: " + std::to_string(n) +
+                          " segments are too few to embed (3 needed); they sit at the origin";
+    return few;
   }
+  options.dims = static_cast<int>(std::min<Eigen::Index>(options.dims, n - 2));
+  if (options.mode == EmbeddingMode::pca) options.dims = static_cast<int>(std::min<Eigen::Index>(options.dims, points.cols()));
   if (options.neighborhood == NeighborhoodType::k_nearest) {
-    options.k = static_cast<int>(std::min<Eigen::Index>(options.k, points.rows() - 1 - 2 * options.trivial_window));
+    options.k = static_cast<int>(std::min<Eigen::Index>(options.k, n - 1 - 2 * options.trivial_window));
     if (options.k < 1) throw std::invalid_argument(std::string(pass) + " embedding: too few segments for the trivial window");
   }
   StIsomapResult result = embedder ? embedder(std::move(points), starts, options) : st_isomap(std::move(points), starts, options);
@@ -95,7 +123,7 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   const std::vector<Eigen::Index> starts = sequence_starts(stream_of);
   Vocabulary v;
   v.primitive_k = options.primitive_embedding.k;
-  v.primitive_dims = options.primitive_embedding.dims;
+  v.primitive_dims = options.primitive_embedding.dims;  // as given; embedding1.cols() is what was used
   v.primitive_separation = options.primitive_clustering.relative_separation;
   v.behavior_k = options.behavior_embedding.k;
   v.behavior_dims = options.behavior_embedding.dims;
@@ -113,17 +141,36 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   v.primitives = build_primitive_modules(v.embedding1, v.primitive_of, v.primitive_count, segment_vectors,
                                          segments.durations_s, options.sampling);
 
-  // Pass 2: behavior feature groups, over the first embedding in the same temporal order.
-  StIsomapResult second = embed(v.embedding1, starts, options.behavior_embedding, "behavior");
-  v.embedding2 = std::move(second.embedding);
-  v.behavior_summary = second.summary;
-  v.behavior_eigenvalues = second.eigenvalues;
-  v.behavior_residual_variance = second.residual_variance;
   v.transition_counts = transition_counts(v.primitive_of, stream_of, v.primitive_count);
-  if (options.behavior_grouping == BehaviorGrouping::transitions) {
-    v.behavior_clustering = behaviors_from_transitions(v.transition_counts, v.primitive_of);
+  if (options.behavior_grouping == BehaviorGrouping::regimes) {
+    // Behaviors as regimes of the whole-body statistics in time, not from the first embedding.
+    if (segments.statistics.rows() != n) {
+      throw std::invalid_argument("derive_vocabulary: behavior_grouping regimes needs the segments' statistics (" +
+                                  std::to_string(segments.statistics.rows()) + " rows for " + std::to_string(n) + " segments)");
+    }
+    StIsomapResult regime = embed(standardized_columns(segments.statistics, segments.statistic_is_angle,
+                                                       options.regimes.min_angle_spread_deg),
+                                  starts, options.regimes.embedding, "regime");
+    v.embedding2 = temporal_context(regime.embedding, stream_of, options.regimes.context_segments);
+    v.behavior_summary = regime.summary;
+    v.behavior_eigenvalues = regime.eigenvalues;
+    v.behavior_residual_variance = regime.residual_variance;
+    RegimeChoice choice = choose_regimes(v.embedding2, options.regimes);
+    v.behavior_clustering = std::move(choice.clustering);
+    v.regime_counts = std::move(choice.counts_tried);
+    v.regime_silhouettes = std::move(choice.silhouettes);
   } else {
-    v.behavior_clustering = cluster_sweep_and_prune(v.embedding2, options.behavior_clustering);
+    // Pass 2: behavior feature groups, over the first embedding in the same temporal order.
+    StIsomapResult second = embed(v.embedding1, starts, options.behavior_embedding, "behavior");
+    v.embedding2 = std::move(second.embedding);
+    v.behavior_summary = second.summary;
+    v.behavior_eigenvalues = second.eigenvalues;
+    v.behavior_residual_variance = second.residual_variance;
+    if (options.behavior_grouping == BehaviorGrouping::transitions) {
+      v.behavior_clustering = behaviors_from_transitions(v.transition_counts, v.primitive_of);
+    } else {
+      v.behavior_clustering = cluster_sweep_and_prune(v.embedding2, options.behavior_clustering);
+    }
   }
   v.behavior_of = v.behavior_clustering.label;
   v.behavior_count = v.behavior_clustering.cluster_count;

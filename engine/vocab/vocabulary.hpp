@@ -3,9 +3,10 @@
 // the normalised segments and sweep-and-prune clustering give primitive feature groups,
 // which become primitive motion modules; a second ST-Isomap pass over the first
 // embedding collapses primitives performed in sequence into behavior feature groups,
-// which become meta-level behaviors with transition probabilities. Optionally
-// (BehaviorGrouping::transitions) the behaviors are instead the communities of the primitive
-// transition graph (transition_communities.hpp).
+// which become meta-level behaviors with transition probabilities. Optionally the behaviors
+// are instead the communities of the primitive transition graph (BehaviorGrouping::
+// transitions, transition_communities.hpp) or regimes of the segments' whole-body statistics
+// in time (BehaviorGrouping::regimes, regimes.hpp).
 
 #include <Eigen/Core>
 #include <functional>
@@ -18,6 +19,7 @@
 #include "engine/manifold/st_isomap.hpp"
 #include "engine/vocab/behavior.hpp"
 #include "engine/vocab/primitive_module.hpp"
+#include "engine/vocab/regimes.hpp"
 #include "engine/vocab/selection.hpp"
 
 namespace mv {
@@ -29,9 +31,13 @@ enum class BehaviorGrouping {
   /// Communities of the primitive transition graph (transition_communities.hpp); the second
   /// pass still runs, for its embedding, but does not group.
   transitions,
+  /// Regimes of the segments' whole-body statistics in time (regimes.hpp); the second pass
+  /// does not run, and embedding2 is the regimes' embedding with temporal context.
+  regimes,
 };
-/// "second_pass" or "transitions", as in the config.
+/// "second_pass", "transitions" or "regimes", as in the config.
 std::string_view to_string(BehaviorGrouping grouping);
+std::optional<BehaviorGrouping> behavior_grouping_from_string(std::string_view text);
 
 struct VocabularyOptions {
   /// First pass (method-notes): k = 8, c_ctn = 100, c_atn < 0 (keep the spatial distance of
@@ -70,6 +76,7 @@ struct VocabularyOptions {
     return o;
   }();
   BehaviorGrouping behavior_grouping = BehaviorGrouping::second_pass;
+  RegimeOptions regimes;
   PrimitiveSamplingOptions sampling;
   HopOptions hop;
   /// Choose both passes' k, dimensions and relative separation from the data
@@ -105,6 +112,9 @@ struct Vocabulary {
   Eigen::VectorXd behavior_eigenvalues;
   Eigen::VectorXd behavior_residual_variance;
   Clustering behavior_clustering;
+  /// With regimes: the numbers of behaviors tried and their mean silhouettes.
+  std::vector<int> regime_counts;
+  std::vector<double> regime_silhouettes;
   // Transitions between primitives.
   Eigen::MatrixXi transition_counts;
   Eigen::MatrixXd transitions;
@@ -127,6 +137,11 @@ struct SegmentSet {
   /// Duration of each segment in its stream, seconds.
   std::vector<double> durations_s;
   int normalized_frames = 100;
+  /// Whole-body statistics of each segment (segment_statistics.hpp), one row per segment;
+  /// needed by BehaviorGrouping::regimes only (empty otherwise).
+  Eigen::MatrixXd statistics;
+  /// Per statistics column: 1 when it is of a rotation channel (degrees), else 0.
+  std::vector<std::uint8_t> statistic_is_angle;
 };
 
 /// Throws std::invalid_argument on bad options or input, std::runtime_error when an

@@ -82,7 +82,13 @@ struct GlobalConfig {
 struct Config {
   IngestConfig ingest;
   SegmentConfig segment;
-  VocabularyOptions derive;
+  /// The engine's options with behaviors grouped as regimes: the best label-free reading on
+  /// the labelled takes (docs/quality.md). The engine's own default stays the paper's.
+  VocabularyOptions derive = [] {
+    VocabularyOptions o;
+    o.behavior_grouping = BehaviorGrouping::regimes;
+    return o;
+  }();
   GlobalConfig global;
   SynthConfig synth;
   /// Output directory of `run`: holds archive.h5, synthesised motion and the report.

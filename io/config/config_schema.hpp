@@ -58,9 +58,24 @@ void visit(V& v, VocabularyOptions& o) {
   v.section("behavior_clustering", "sweep-and-prune of the second embedding into behavior feature groups",
             [&](V& s) { visit(s, o.behavior_clustering); });
   v.choice("behavior_grouping", o.behavior_grouping,
-           Choices<BehaviorGrouping>{{"second_pass", BehaviorGrouping::second_pass}, {"transitions", BehaviorGrouping::transitions}},
-           "second_pass (clusters of the second ST-Isomap pass, the paper's) or transitions (communities of the primitive "
-           "transition graph by greedy modularity, no parameter; the second pass still runs for its embedding)");
+           Choices<BehaviorGrouping>{{"second_pass", BehaviorGrouping::second_pass},
+                                     {"transitions", BehaviorGrouping::transitions},
+                                     {"regimes", BehaviorGrouping::regimes}},
+           "regimes (k-means of the segments' whole-body statistics with temporal context, the number of behaviors "
+           "chosen by silhouette; the shipped default, docs/quality.md), second_pass (clusters of the second ST-Isomap "
+           "pass, the paper's) or transitions (communities of the primitive transition graph by greedy modularity; the "
+           "second pass still runs for its embedding)");
+  v.section("regimes", "behaviors as regimes in time (behavior_grouping regimes)", [&](V& s) {
+    s.section("embedding", "embedding of the standardised segment statistics", [&](V& t) { visit(t, o.regimes.embedding); });
+    s.field("min_angle_spread_deg", o.regimes.min_angle_spread_deg,
+            "statistics of rotation channels that vary less than this over the segments (degrees) are left out, >= 0");
+    s.field("context_segments", o.regimes.context_segments, "each embedded segment averaged with this many neighbours either side, >= 0");
+    s.field("min_behaviors", o.regimes.min_behaviors, "fewest behaviors tried, >= 2");
+    s.field("max_behaviors", o.regimes.max_behaviors, "most behaviors tried (capped at segments - 1), >= min_behaviors");
+    s.field("silhouette_sample", o.regimes.silhouette_sample, "segments the silhouette is averaged over at most, >= 2");
+    s.field("restarts", o.regimes.k_means.restarts, "k-means++ starts per number of behaviors, >= 1");
+    s.field("seed", o.regimes.k_means.seed, "seed of the k-means++ draws");
+  });
   v.section("sampling", "new motions interpolated per primitive", [&](V& s) {
     s.field("samples", o.sampling.samples, "samples per primitive (paper: 200), >= 1");
     s.field("seed", o.sampling.seed, "seed of the sample points");

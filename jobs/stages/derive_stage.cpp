@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "engine/eval/sequence_modularity.hpp"
+#include "engine/segment/segment_statistics.hpp"
 #include "io/archive/segmentation_store.hpp"
 #include "jobs/signals/stop_request.hpp"
 #include "jobs/stages/stage_stamp.hpp"
@@ -34,6 +35,21 @@ DeriveInput derive_input(const io::ArchiveReader& archive, const std::string& se
   for (std::size_t t = 0; t < streams.size(); ++t) {
     const StreamSegmentation& s = streams[t].stream;
     input.segments.vectors.middleRows(at, s.normalized.rows()) = s.normalized;
+    // Whole-body statistics from the stream's frames, for behaviors as regimes.
+    const Motion motion = archive.read_motion(session, info.streams[t].name);
+    const std::vector<int> channels = body_channels(motion.skeleton);
+    const std::vector<std::string> all_names = motion.skeleton.channel_names();
+    std::vector<std::string> names;
+    for (const int c : channels) names.push_back(all_names[static_cast<std::size_t>(c)]);
+    if (t == 0) {
+      input.body_channel_names = names;
+      input.segments.statistics.resize(rows, 2 * static_cast<Eigen::Index>(names.size()));
+      input.segments.statistic_is_angle = statistics_angle_columns(motion.skeleton, channels);
+    } else if (names != input.body_channel_names) {
+      throw std::invalid_argument("stream '" + info.streams[t].name + "' has other channels than stream '" +
+                                  info.streams[0].name + "'");
+    }
+    input.segments.statistics.middleRows(at, s.normalized.rows()) = segment_statistics(motion, channels, s.segments);
     at += s.normalized.rows();
     for (const Segment& seg : s.segments) {
       input.segments.stream_of.push_back(static_cast<int>(t));
@@ -73,6 +89,11 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
   j["behavior_components"] = components;
   // How the behaviors were grouped, and how well they follow the order of performance.
   j["behavior_grouping"] = std::string(to_string(config.derive.behavior_grouping));
+  if (!v.regime_counts.empty()) {
+    j["regimes"] = {{"dims", v.embedding2.cols()},
+                    {"behaviors_tried", v.regime_counts},
+                    {"silhouettes", v.regime_silhouettes}};
+  }
   j["behavior_sequence_modularity"] = sequence_modularity(v.behavior_of, input.segments.stream_of);
   j["transitions_observed"] = (v.transition_counts.array() > 0).count();
   j["transitions_valid"] = (v.valid.array() > 0).count();

@@ -18,6 +18,8 @@ struct DeriveInput {
   SegmentSet segments;
   io::SegmentOrigin origin;
   std::vector<std::string> dof_names;
+  /// Channels behind segments.statistics (segment_statistics.hpp), in column order.
+  std::vector<std::string> body_channel_names;
 };
 
 /// Assembles the session's stored segmentation (streams in order) into one segment set.

@@ -26,6 +26,7 @@ SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::
       VocabularyOptions options = derived_with(stored, session);
       options.primitive_embedding.mode = mode;
       options.behavior_embedding.mode = mode;
+      options.regimes.embedding.mode = mode;
       options.sampling.samples = 1;  // samples do not enter the scores
       out.scores.push_back(
           score_vocabulary(std::string(to_string(mode)), derive_vocabulary(input.segments, options), input.origin, truth));

@@ -115,6 +115,7 @@ TEST(EvaluateBaselines, FollowTheVocabularysSelection) {
     VocabularyOptions automatic = config.derive;
     automatic.primitive_embedding.mode = mode;
     automatic.behavior_embedding.mode = mode;
+    automatic.regimes.embedding.mode = mode;
     VocabularyOptions fixed = automatic;
     fixed.auto_select = false;
     const Vocabulary chosen = derive_vocabulary(segments, automatic);

@@ -55,6 +55,8 @@ TEST(GlobalVocabulary, AllSessionsInOneVocabularyWithMapsAndTheMethodRecorded) {
   Fixture f = segmented_archive("methods");
   const std::string root = io::layout::vocab_path(jobs::kGlobalVocabulary);
   std::vector<std::int32_t> exact_labels;
+  // Both ST-Isomap passes go through the global method (the default regimes embed by PCA).
+  f.config.derive.behavior_grouping = BehaviorGrouping::second_pass;
   for (const char* method : {"exact", "blockwise", "landmark"}) {
     f.config.global.method = *geodesic_method_from_string(method);
     f.config.global.landmarks = 20;

@@ -72,7 +72,9 @@ TEST(ReportSelection, AutoVocabularyShowsItsEvidence) {
 // Issue #12's sensitivity in the report: every derive parameter one step either side, the same
 // steps, cluster counts and stabilities as `evaluate --sensitivity` computes with labels.
 TEST(ReportSelection, SensitivityMatchesEvaluate) {
-  const fs::path dir = reported("report_sensitivity", {});
+  // The paper's second pass, whose behaviors move with the primitives' parameters (regimes,
+  // the default, do not depend on them).
+  const fs::path dir = reported("report_sensitivity", {"--set", "derive.behavior_grouping=second_pass"});
   const std::string page = test::file_bytes(dir / "report" / "session-86_01.html");
   EXPECT_NE(page.find("id=\"sensitivity-table\""), std::string::npos);
   const json shown = json::parse(test::file_bytes(dir / "report" / "report.json")).at("sessions").at(0).at("sensitivity");
@@ -104,7 +106,7 @@ TEST(ReportSelection, GivenParametersShowNoSelection) {
   EXPECT_EQ(page.find("id=\"selection-"), std::string::npos);
   const json report = json::parse(test::file_bytes(dir / "report" / "report.json"));
   EXPECT_FALSE(report.at("sessions").at(0).contains("selection"));
-  EXPECT_EQ(report.at("sessions").at(0).at("behavior_grouping"), "second_pass");
+  EXPECT_EQ(report.at("sessions").at(0).at("behavior_grouping"), "regimes");
 }
 
 }  // namespace

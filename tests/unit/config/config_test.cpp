@@ -61,12 +61,13 @@ synth: {frames: 120}
 
 // The shipped label-free config (configs/auto.yaml) turns on selection and the KCS tie
 // tolerance and leaves every other key at its default.
-TEST(Config, TheAutoConfigIsTheDefaultsWithSelectionAndTies) {
+TEST(Config, TheAutoConfigIsTheDefaultsWithSelectionTiesAndTheSecondPass) {
   const Config c = load_config(std::string(MV_CONFIGS_DIR) + "/auto.yaml");
   EXPECT_TRUE(c.derive.auto_select);
   EXPECT_DOUBLE_EQ(c.segment.options.kcs.tie_tolerance, 0.005);
   Config expected;
   expected.derive.auto_select = true;
+  expected.derive.behavior_grouping = BehaviorGrouping::second_pass;
   expected.segment.options.kcs.tie_tolerance = 0.005;
   EXPECT_EQ(config_yaml(c), config_yaml(expected));
 }
@@ -97,6 +98,25 @@ TEST(Config, OutOfRangeValuesNameTheKeyAndTheViolatedBound) {
   EXPECT_NE(error_of("segment: {kcs: {tie_tolerance: 1}}").find("key segment.kcs.tie_tolerance: invalid value"),
             std::string::npos);
   EXPECT_NE(error_of("max_sessions_in_flight: 0").find("violated: max_sessions_in_flight >= 1"), std::string::npos);
+}
+
+TEST(Config, RegimeKeysReachTheEngineAndAreValidated) {
+  const Config c = parse_config(
+      "derive:\n  behavior_grouping: regimes\n  regimes:\n    embedding: {mode: st, dims: 7}\n"
+      "    context_segments: 2\n    max_behaviors: 9\n    min_angle_spread_deg: 0.5\n    seed: 4\n",
+      "test.yaml");
+  EXPECT_EQ(c.derive.behavior_grouping, BehaviorGrouping::regimes);
+  EXPECT_EQ(c.derive.regimes.embedding.mode, EmbeddingMode::st);
+  EXPECT_EQ(c.derive.regimes.embedding.dims, 7);
+  EXPECT_EQ(c.derive.regimes.context_segments, 2);
+  EXPECT_EQ(c.derive.regimes.max_behaviors, 9);
+  EXPECT_EQ(c.derive.regimes.min_angle_spread_deg, 0.5);
+  EXPECT_EQ(c.derive.regimes.k_means.seed, 4u);
+  const Config shipped;
+  EXPECT_EQ(shipped.derive.behavior_grouping, BehaviorGrouping::regimes) << "the shipped default";
+  const std::string e = error_of("derive: {regimes: {min_behaviors: 5, max_behaviors: 3}}");
+  EXPECT_NE(e.find("violated: max_behaviors >= min_behaviors"), std::string::npos) << e;
+  EXPECT_NE(error_of("derive: {behavior_grouping: regime}").find("derive.behavior_grouping"), std::string::npos);
 }
 
 TEST(Config, SyntaxErrorsGiveTheLine) {

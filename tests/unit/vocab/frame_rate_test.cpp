@@ -28,6 +28,7 @@
 #include "cmu_86_01.hpp"
 #include "engine/eval/clustering_metrics.hpp"
 #include "engine/eval/frame_labels.hpp"
+#include "engine/segment/segment_statistics.hpp"
 #include "engine/segment/segmentation.hpp"
 #include "engine/vocab/vocabulary.hpp"
 #include "io/config/profiles.hpp"
@@ -40,7 +41,7 @@ struct Derived {
   Vocabulary vocabulary;
 };
 
-Derived derive(const Motion& m, const SegmentOptions& options) {
+Derived derive(const Motion& m, const SegmentOptions& options, BehaviorGrouping grouping) {
   Derived d;
   const SessionSegmentation s =
       segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()), options);
@@ -49,8 +50,12 @@ Derived derive(const Motion& m, const SegmentOptions& options) {
   set.vectors = d.stream.normalized;
   set.stream_of.assign(d.stream.segments.size(), 0);
   for (const Segment& seg : d.stream.segments) set.durations_s.push_back(seg.length() * m.frame_time_s);
+  const std::vector<int> channels = body_channels(m.skeleton);
+  set.statistics = segment_statistics(m, channels, d.stream.segments);
+  set.statistic_is_angle = statistics_angle_columns(m.skeleton, channels);
   VocabularyOptions o;
   o.sampling.samples = 5;
+  o.behavior_grouping = grouping;
   d.vocabulary = derive_vocabulary(set, o);
   return d;
 }
@@ -73,14 +78,14 @@ struct Comparison {
   ClusteringAgreement behaviors;
 };
 
-Comparison compare(const SegmentOptions& options) {
+Comparison compare(const SegmentOptions& options, BehaviorGrouping grouping = BehaviorGrouping::second_pass) {
   Comparison out;
   const int step = 4;
   const Motion full = test::take_86_01();
   const Motion decimated = test::take_86_01(step);
   const Eigen::Index frames_30 = decimated.frames.rows();
-  out.a = derive(full, options);
-  out.b = derive(decimated, options);
+  out.a = derive(full, options, grouping);
+  out.b = derive(decimated, options, grouping);
   const Derived& a = out.a;
   const Derived& b = out.b;
 
@@ -123,6 +128,13 @@ const Comparison& compare_rates_with_tie_tolerance() {
     return compare(o);
   }();
   return c;
+}
+
+// The shipped grouping: behaviors as regimes of the whole-body statistics.
+TEST(FrameRate, RegimesAt120And30HzAreEquivalent) {
+  static const Comparison c = compare(SegmentOptions{}, BehaviorGrouping::regimes);
+  EXPECT_EQ(c.a.vocabulary.behavior_count, c.b.vocabulary.behavior_count);
+  EXPECT_GE(c.behaviors.adjusted_rand_index, 0.9);
 }
 
 TEST(FrameRate, TakeAt120And30HzHasTheSameSegments) {
