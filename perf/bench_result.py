@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """scripts/bench.sh's result file: assembles it from a run's work directory, and renders
-README.md's performance tables from it. Standard library only.
+docs/performance.md's tables from it. Standard library only.
 
   bench_result.py assemble --work DIR --mode quick|full --root REPO --load-start "L1 L5 L15" --out R.json
-  bench_result.py readme --result R.json --readme README.md
+  bench_result.py readme --result R.json --readme docs/performance.md
 
 Result file (schema "motionvocab-bench/1"):
   machine   id (baseline file name), cpu, cores, kernel, load averages at start and end
@@ -169,7 +169,7 @@ def assemble(args):
 
 
 # ---------------------------------------------------------------------------------------
-# README tables.
+# docs/performance.md tables.
 
 def fmt_count(n):
     for unit, scale in (("G", 1e9), ("M", 1e6), ("k", 1e3)):

@@ -2,7 +2,7 @@
 # The performance regression suite: one JSON result file per run.
 #
 #   scripts/bench.sh [--quick] [-o RESULT.json] [--readme]
-#   scripts/bench.sh --readme-from RESULT.json      (only rewrite README's tables)
+#   scripts/bench.sh --readme-from RESULT.json      (only rewrite docs/performance.md tables)
 #
 # What it measures (perf/README.md has the details):
 #   kernels   perf/bench_suite, one thread: instructions per iteration under callgrind
@@ -11,7 +11,7 @@
 #             (`motionvocab generate`, 12.5 min at 30 Hz) with configs/paper.yaml, per stage;
 #   peers     (full mode) scikit-learn's Isomap on identical inputs, perf/peers/isomap_vs_sklearn.sh.
 # --quick: small sizes, fewer repetitions, no paper-scale stream, no peers (CI smoke, < 2 min).
-# --readme: afterwards rewrite the tables between the bench markers in README.md.
+# --readme: afterwards rewrite the tables between the bench markers in docs/performance.md.
 #
 # Environment: MV_BUILD_DIR (default build/), MV_BENCH_NO_BUILD=1 (use the binaries as they
 # are), MV_BENCH_SLOWDOWN (test-only, perf/harness.hpp), MV_BENCH_KERNELS (space-separated
@@ -35,7 +35,7 @@ while [ $# -gt 0 ]; do
   shift
 done
 if [ -n "$readme_from" ]; then
-  exec "$python" "$root/perf/bench_result.py" readme --result "$readme_from" --readme "$root/README.md"
+  exec "$python" "$root/perf/bench_result.py" readme --result "$readme_from" --readme "$root/docs/performance.md"
 fi
 [ -n "$out" ] || out="$root/out/bench/$mode.json"
 mkdir -p "$(dirname "$out")"
@@ -185,5 +185,5 @@ fi
   --load-start "$load_start" --out "$out"
 log "wrote $out"
 if [ "$readme" = 1 ]; then
-  "$python" "$root/perf/bench_result.py" readme --result "$out" --readme "$root/README.md"
+  "$python" "$root/perf/bench_result.py" readme --result "$out" --readme "$root/docs/performance.md"
 fi
