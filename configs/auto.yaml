@@ -1,4 +1,4 @@
-# Label-free, frame-rate-independent derivation (issue #12; README "Label-free selection"):
+# Label-free, frame-rate-independent derivation (issue #12; docs/results.md "Label-free selection"):
 # every pass's k, dimension and separation chosen per session from the data (derive.auto),
 # and KCS boundaries placed at the earliest near-maximum of a stroke's plateau instead of the
 # strict maximum that capture jitter moves (segment.kcs.tie_tolerance), so that the same take

@@ -112,7 +112,7 @@ derive:
   # joint-space continuity at seams
   hop:
     threshold_deg: 5  # largest RMS-over-DOFs posture jump at a seam, degrees, >= 0
-  auto: false  # choose both passes' k (smallest connected and stable), the primitive dims (residual-variance elbow), the behavior dims and separation (sequence modularity x stability under perturbation) and the primitive separation (primitives of consecutive segments predict their successors') from the data instead of the values above; the choice and its evidence are in the vocabulary's summary. On 86_01 within 0.05 of the tuned reading at 120 and 30 Hz; on generated sessions (README)
+  auto: false  # choose both passes' k (smallest connected and stable), the primitive dims (residual-variance elbow), the behavior dims and separation (sequence modularity x stability under perturbation) and the primitive separation (primitives of consecutive segments predict their successors') from the data instead of the values above; the choice and its evidence are in the vocabulary's summary. On 86_01 within 0.05 of the tuned reading at 120 and 30 Hz; on generated sessions (docs/results.md)
 
 # one vocabulary across all sessions of an archive (derive --global)
 global:
@@ -124,7 +124,7 @@ global:
   landmarks: 500  # landmarks of the landmark method, >= 3
   landmark_seed: 1  # seed of the first landmark
   scratch_dir: ""  # directory of the blockwise scratch file and the kept geodesics; empty = beside the archive
-  incremental: false  # keep the primitive pass's geodesics and graph (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method. Experimental: on generated capture the update measured slower than a full recompute (README)
+  incremental: false  # keep the primitive pass's geodesics and graph (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method. Experimental: on generated capture the update measured slower than a full recompute (docs/hours-scale.md)
 
 # motion synthesis from behaviors (paper 5)
 synth:

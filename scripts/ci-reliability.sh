@@ -33,7 +33,7 @@ step() {
 }
 
 # Estimates, with margin: a cold build and run of each on the 2-core machine under load,
-# 2026-12-17 (README, Reliability): asan 31 min, tsan 20 min, fuzz 9 min. A skipped step is
+# 2026-12-17 (docs/reliability.md): asan 31 min, tsan 20 min, fuzz 9 min. A skipped step is
 # reported, not failed: the nightly `scripts/ci-reliability.sh` (no deadline) runs everything.
 step asan 2400 "$root/scripts/sanitize.sh" asan
 step tsan 1600 "$root/scripts/sanitize.sh" tsan

@@ -44,6 +44,14 @@ if(MV_WITH_MPI)
   set_tests_properties(run_mpi_two_ranks PROPERTIES ENVIRONMENT "MV_MPIEXEC=${MV_MPIEXEC}" LABELS integration TIMEOUT 600)
 endif()
 
+# The quality harness on the dev set (scripts/quality.sh, docs/quality.md) under the shipped
+# defaults: a floor a little under today's reading, so a change that loses meaning fails.
+add_test(NAME Quality.DevSetUnderTheDefaults
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/quality.py --binary $<TARGET_FILE:motionvocab> --jobs 1
+    --check --min-mean-nmi 0.82 --min-mean-ari 0.75 --min-take-nmi 0.72 -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/quality.json
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Quality.DevSetUnderTheDefaults PROPERTIES LABELS integration TIMEOUT 900)
+
 # ThreadSanitizer builds: a deliberate race that scripts/sanitize.sh tsan must see reported.
 if(MV_SANITIZE STREQUAL "thread")
   add_executable(tsan_race_canary sanitizers/race_canary.cpp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string_view>
 
 #include "engine/vocab/auto_select.hpp"
 #include "engine/vocab/transition_communities.hpp"
@@ -54,7 +55,8 @@ namespace {
 // N − 2 (what classical MDS can give), both recorded in the summary; fewer than 3 segments
 // embed at the origin (one group), with the reason in the summary's message.
 StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts, StIsomapOptions options,
-                     const char* pass, const decltype(VocabularyOptions::primitive_pass)& embedder = {}) {
+                     const char* pass, std::vector<std::string>& notes,
+                     const decltype(VocabularyOptions::primitive_pass)& embedder = {}) {
   const Eigen::Index n = points.rows();
   if (n < 3) {
     StIsomapResult few;
@@ -65,10 +67,17 @@ StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts
     few.summary.input_dims = points.cols();
     few.summary.message = std::string(pass) + " embedding: " + std::to_string(n) +
                           " segments are too few to embed (3 needed); they sit at the origin";
+    notes.push_back(few.summary.message);
     return few;
   }
+  const int asked = options.dims;
   options.dims = static_cast<int>(std::min<Eigen::Index>(options.dims, n - 2));
   if (options.mode == EmbeddingMode::pca) options.dims = static_cast<int>(std::min<Eigen::Index>(options.dims, points.cols()));
+  // The regime pass asks for more dimensions than a short take has; that is no news.
+  if (options.dims < asked && std::string_view(pass) != "regime") {
+    notes.push_back(std::string(pass) + " embedding: " + std::to_string(n) + " segments give " + std::to_string(options.dims) +
+                    " of the " + std::to_string(asked) + " dimensions asked");
+  }
   if (options.neighborhood == NeighborhoodType::k_nearest) {
     options.k = static_cast<int>(std::min<Eigen::Index>(options.k, n - 1 - 2 * options.trivial_window));
     if (options.k < 1) throw std::invalid_argument(std::string(pass) + " embedding: too few segments for the trivial window");
@@ -130,7 +139,8 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   v.behavior_separation = options.behavior_clustering.relative_separation;
 
   // Pass 1: primitive feature groups.
-  StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive", options.primitive_pass);
+  StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive", v.notes,
+                               options.primitive_pass);
   v.embedding1 = std::move(first.embedding);
   v.primitive_summary = first.summary;
   v.primitive_eigenvalues = first.eigenvalues;
@@ -150,7 +160,7 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
     }
     StIsomapResult regime = embed(standardized_columns(segments.statistics, segments.statistic_is_angle,
                                                        options.regimes.min_angle_spread_deg),
-                                  starts, options.regimes.embedding, "regime");
+                                  starts, options.regimes.embedding, "regime", v.notes);
     v.embedding2 = temporal_context(regime.embedding, stream_of, options.regimes.context_segments);
     v.behavior_summary = regime.summary;
     v.behavior_eigenvalues = regime.eigenvalues;
@@ -161,7 +171,7 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
     v.regime_silhouettes = std::move(choice.silhouettes);
   } else {
     // Pass 2: behavior feature groups, over the first embedding in the same temporal order.
-    StIsomapResult second = embed(v.embedding1, starts, options.behavior_embedding, "behavior");
+    StIsomapResult second = embed(v.embedding1, starts, options.behavior_embedding, "behavior", v.notes);
     v.embedding2 = std::move(second.embedding);
     v.behavior_summary = second.summary;
     v.behavior_eigenvalues = second.eigenvalues;

@@ -119,6 +119,8 @@ struct Vocabulary {
   Eigen::MatrixXi transition_counts;
   Eigen::MatrixXd transitions;
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid;
+  /// What a short take changed (fewer dimensions than asked, segments too few to embed).
+  std::vector<std::string> notes;
   /// With auto_select: what was chosen and why.
   std::optional<ParameterSelection> selection;
   /// k, dimensions and relative separations the passes were given (with auto_select, the

@@ -89,7 +89,7 @@ void visit(V& v, VocabularyOptions& o) {
           "behavior dims and separation (sequence modularity x stability under perturbation) and the primitive "
           "separation (primitives of consecutive segments predict their successors') from the data instead of the values above; the choice and its "
           "evidence are in the vocabulary's summary. On 86_01 within 0.05 of the tuned reading at 120 and 30 Hz; "
-          "on generated sessions (README)");
+          "on generated sessions (docs/results.md)");
   v.validate(o.Validate());
 }
 
@@ -163,7 +163,7 @@ void visit(V& v, GlobalConfig& c) {
   v.field("landmark_seed", c.landmark_seed, "seed of the first landmark");
   v.field("scratch_dir", c.scratch_dir, "directory of the blockwise scratch file and the kept geodesics; empty = beside the archive");
   v.field("incremental", c.incremental,
-          "keep the primitive pass's geodesics and graph (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method. Experimental: on generated capture the update measured slower than a full recompute (README)");
+          "keep the primitive pass's geodesics and graph (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method. Experimental: on generated capture the update measured slower than a full recompute (docs/hours-scale.md)");
   v.validate(c.Validate());
 }
 

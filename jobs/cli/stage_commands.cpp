@@ -38,7 +38,7 @@ void add_stage_command(CLI::App& app, GlobalOptions& globals, Action& action, co
         ->excludes("--session");
     command->add_flag("--auto", o->auto_select,
                       "Choose k, dimensions and separations from the data (derive.auto: true; evidence in the summary; "
-                      "experimental, see README)");
+                      "experimental, see docs/hours-scale.md)");
   }
   add_config_options(*command, o->config);
   add_threads_option(*command, globals);

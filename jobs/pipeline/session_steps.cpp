@@ -139,6 +139,7 @@ void derive_step(const StepContext& context, SessionWork& work) {
     }
     const DeriveInput input = context.archive.with([&](io::ArchiveWriter& w) { return derive_input(w, session); });
     const Vocabulary v = derive_vocabulary(input.segments, context.config.derive);
+    for (const std::string& note : v.notes) spdlog::warn("{}: {}", session, note);
     const std::string summary = vocabulary_summary(session, v, input, context.config).dump();
     context.archive.with([&](io::ArchiveWriter& w) {
       io::write_vocabulary(w, session, v, input.origin, input.dof_names, input.segments.normalized_frames, stamp, summary);

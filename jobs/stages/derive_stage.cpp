@@ -94,6 +94,7 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
                     {"behaviors_tried", v.regime_counts},
                     {"silhouettes", v.regime_silhouettes}};
   }
+  if (!v.notes.empty()) j["notes"] = v.notes;
   j["behavior_sequence_modularity"] = sequence_modularity(v.behavior_of, input.segments.stream_of);
   j["transitions_observed"] = (v.transition_counts.array() > 0).count();
   j["transitions_valid"] = (v.valid.array() > 0).count();
@@ -173,6 +174,7 @@ StageSummary run_derive_stage(io::ArchiveWriter& archive, const io::Config& conf
       }
       const DeriveInput input = derive_input(archive, session);
       const Vocabulary v = derive_vocabulary(input.segments, config.derive);
+      for (const std::string& note : v.notes) spdlog::warn("{}: {}", session, note);
       const nlohmann::json json = vocabulary_summary(session, v, input, config);
       io::write_vocabulary(archive, session, v, input.origin, input.dof_names, input.segments.normalized_frames, stamp,
                            json.dump());

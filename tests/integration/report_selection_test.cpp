@@ -97,7 +97,7 @@ TEST(ReportSelection, SensitivityMatchesEvaluate) {
     EXPECT_EQ(shown[i].at("primitive_stability_ari"), evaluated[i].at("primitive_stability_ari"));
     moved = moved || shown[i].at("behavior_stability_ari").get<double>() < 0.99;
   }
-  EXPECT_TRUE(moved) << "on 86_01 some step moves the behaviors (README: the reading is fragile)";
+  EXPECT_TRUE(moved) << "on 86_01 some step moves the behaviors (docs/results.md: the reading is fragile)";
 }
 
 TEST(ReportSelection, GivenParametersShowNoSelection) {

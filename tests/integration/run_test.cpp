@@ -304,6 +304,35 @@ TEST(Run, RejectedInputIsReportedWhileTheOthersComplete) {
   EXPECT_EQ(stage_status(runs[0], "rejected-broken", "ingest"), "failed");
 }
 
+// Every take gets a vocabulary: a folder holding one short take (05_01's first 300 frames,
+// 2.5 s) runs through with exit 0, a vocabulary, and a warning that says what was adapted.
+TEST(Run, AShortTakeGetsASmallVocabularyWithAWarning) {
+  const fs::path out = fresh_dir("short");
+  const fs::path in = out.parent_path() / "short-input";
+  fs::remove_all(in);
+  fs::create_directories(in);
+  {
+    std::ifstream source(kSample / "05_01.bvh");
+    std::ofstream cut(in / "short.bvh");
+    std::string line;
+    int motion_lines = -1;
+    while (std::getline(source, line) && motion_lines < 300) {
+      if (line.rfind("Frames:", 0) == 0) line = "Frames: 300";
+      cut << line << "\n";
+      if (motion_lines >= 0) ++motion_lines;
+      if (line.rfind("Frame Time:", 0) == 0) motion_lines = 0;
+    }
+  }
+  const test::RunResult r = test::run({"run", (kConfigs / "demo.yaml").string(), "--input", in.string(), "--output",
+                                       out.string(), "--set", "derive.sampling.samples=4", "--set", "synth.frames=30",
+                                       "--no-report", "--progress", "none"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("short: primitive embedding:"), std::string::npos) << r.err;
+  io::ArchiveReader archive((out / "archive.h5").string());
+  EXPECT_TRUE(archive.exists("/vocab/short/behavior_of"));
+  EXPECT_GE(archive.read_attribute<std::int64_t>("/vocab/short", "behavior_count"), 1);
+}
+
 TEST(Run, PerDirectoryGroupingMakesOneSessionOfSeveralStreams) {
   const fs::path out = fresh_dir("grouping");
   const fs::path day = out.parent_path() / "grouping-input" / "subject05";

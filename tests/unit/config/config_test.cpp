@@ -72,6 +72,15 @@ TEST(Config, TheAutoConfigIsTheDefaultsWithSelectionTiesAndTheSecondPass) {
   EXPECT_EQ(config_yaml(c), config_yaml(expected));
 }
 
+// configs/paper.yaml is the engine's own default derivation, the one the 86_01 reference test
+// (Vocabulary86_01 in tests/unit/vocab) reads at 0.744 / 0.774.
+TEST(Config, ThePaperConfigIsTheEnginesOwnDefaults) {
+  const Config c = load_config(std::string(MV_CONFIGS_DIR) + "/paper.yaml");
+  Config expected;
+  expected.derive = VocabularyOptions{};
+  EXPECT_EQ(config_yaml(c), config_yaml(expected));
+}
+
 TEST(Config, UnknownKeysAreRejectedWithTheirPath) {
   const std::string e = error_of("derive:\n  primitive_embedding:\n    kk: 3\n");
   EXPECT_NE(e.find("test.yaml: key derive.primitive_embedding.kk: unknown key"), std::string::npos) << e;

@@ -4,7 +4,7 @@
 // against the action labels. Writes one CSV row per setting to $MV_ANALYSIS_CSV (and the
 // primitive pass's rows to $MV_ANALYSIS_CSV.primitives). The stability column uses 4 noisy
 // copies at $MV_ANALYSIS_ALPHA (default 0.2) × the median nearest-neighbour distance; it is
-// how the behavior rule of auto_select.hpp was found (README, "Label-free selection").
+// how the behavior rule of auto_select.hpp was found (docs/results.md, "Label-free selection").
 
 #include <gtest/gtest.h>
 

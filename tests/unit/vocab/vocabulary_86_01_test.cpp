@@ -270,7 +270,7 @@ TEST(Vocabulary86_01, TransitionBehaviorsBeatTheTunedReadingAtBothRates) {
   EXPECT_GE(rates.behaviors.adjusted_rand_index, 0.8);
 }
 
-// Analysis behind the README's robustness figures for auto (disabled; run with
+// Analysis behind docs/results.md's robustness figures for auto (disabled; run with
 // --gtest_also_run_disabled_tests): 86_01 at both rates under variants of the selection's
 // options and of the KCS tie tolerance, each reading against the actions and the two rates'
 // agreement.
