@@ -14,6 +14,6 @@ add_library(mv_engine INTERFACE)
 target_link_libraries(mv_engine INTERFACE mv_engine_numeric mv_engine_parallel mv_engine_skeleton mv_engine_segment mv_engine_manifold
   mv_engine_cluster mv_engine_eval mv_engine_vocab mv_engine_synth mv_engine_generator)
 
-# Unity builds (CMAKE_UNITY_BUILD, scripts/build.sh): SingleSourcePaths' state holds types of
+# Unity builds (MV_UNITY_BUILD, on by default): SingleSourcePaths' state holds types of
 # the file's anonymous namespace, which only its own translation unit may do.
 set_source_files_properties(manifold/geodesics.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

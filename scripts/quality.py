@@ -263,7 +263,8 @@ class Runner:
             for r in rows:
                 start, end = int(r[1]), int(r[2])
                 if take["decimate"] > 1:
-                    start, end = start // take["decimate"], end // take["decimate"]
+                    # decimated frame i is frame N·i: the first inside [start, end) is ceil(start / N)
+                    start, end = -(-start // take["decimate"]), -(-end // take["decimate"])
                 if end > start:
                     out.append([session["name"], start, end] + r[3:])
             write_labels(labels, header, out)

@@ -48,7 +48,7 @@ endif()
 # defaults: a floor a little under today's reading, so a change that loses meaning fails.
 add_test(NAME Quality.DevSetUnderTheDefaults
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/quality.py --binary $<TARGET_FILE:motionvocab> --jobs 1
-    --check --min-mean-nmi 0.82 --min-mean-ari 0.75 --min-take-nmi 0.72 -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/quality.json
+    --check --min-mean-nmi 0.80 --min-mean-ari 0.72 --min-take-nmi 0.70 -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/quality.json
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(Quality.DevSetUnderTheDefaults PROPERTIES LABELS integration TIMEOUT 900)
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/numeric/random.hpp"
 
@@ -45,6 +46,20 @@ Eigen::MatrixXd seed_centres(const Eigen::MatrixXd& x, int k, std::mt19937_64& r
   return centres;
 }
 
+// Nearest centre of row i (the first of equals) and its squared distance.
+std::pair<int, double> nearest_centre(const Eigen::MatrixXd& x, Eigen::Index i, const Eigen::MatrixXd& centres) {
+  int best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (Eigen::Index c = 0; c < centres.rows(); ++c) {
+    const double d = (x.row(i) - centres.row(c)).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int>(c);
+    }
+  }
+  return {best, best_d};
+}
+
 KMeansResult lloyd(const Eigen::MatrixXd& x, Eigen::MatrixXd centres, int max_iterations) {
   const Eigen::Index n = x.rows();
   const int k = static_cast<int>(centres.rows());
@@ -53,15 +68,7 @@ KMeansResult lloyd(const Eigen::MatrixXd& x, Eigen::MatrixXd centres, int max_it
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     bool changed = false;
     for (Eigen::Index i = 0; i < n; ++i) {
-      int best = 0;
-      double best_d = std::numeric_limits<double>::infinity();
-      for (int c = 0; c < k; ++c) {
-        const double d = (x.row(i) - centres.row(c)).squaredNorm();
-        if (d < best_d) {
-          best_d = d;
-          best = c;
-        }
-      }
+      const auto [best, best_d] = nearest_centre(x, i, centres);
       distance[i] = best_d;
       if (label[static_cast<std::size_t>(i)] != best) changed = true;
       label[static_cast<std::size_t>(i)] = best;
@@ -84,6 +91,12 @@ KMeansResult lloyd(const Eigen::MatrixXd& x, Eigen::MatrixXd centres, int max_it
         distance[far] = 0.0;
       }
     }
+  }
+  // The labels and inertia of the centres returned (the loop may stop after moving them).
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto [best, best_d] = nearest_centre(x, i, centres);
+    distance[i] = best_d;
+    label[static_cast<std::size_t>(i)] = best;
   }
   KMeansResult r;
   r.inertia = distance.sum();
@@ -124,10 +137,18 @@ KMeansResult k_means(const Eigen::MatrixXd& points, int k, const KMeansOptions& 
 double mean_silhouette(const Eigen::MatrixXd& points, const std::vector<int>& label, const std::vector<int>& sample) {
   const Eigen::Index n = points.rows();
   if (static_cast<Eigen::Index>(label.size()) != n) throw std::invalid_argument("mean_silhouette: one label per row");
+  if (std::any_of(label.begin(), label.end(), [](int l) { return l < 0; })) {
+    throw std::invalid_argument("mean_silhouette: labels must be >= 0");
+  }
   const int k = label.empty() ? 0 : *std::max_element(label.begin(), label.end()) + 1;
-  if (k < 2) throw std::invalid_argument("mean_silhouette: needs at least two clusters");
   std::vector<int> size(static_cast<std::size_t>(k), 0);
   for (int l : label) ++size[static_cast<std::size_t>(l)];
+  if (std::count_if(size.begin(), size.end(), [](int c) { return c > 0; }) < 2) {
+    throw std::invalid_argument("mean_silhouette: needs at least two non-empty clusters");
+  }
+  if (std::any_of(sample.begin(), sample.end(), [n](int i) { return i < 0 || i >= n; })) {
+    throw std::invalid_argument("mean_silhouette: a sampled row outside the points");
+  }
   std::vector<int> rows = sample;
   if (rows.empty()) {
     rows.resize(static_cast<std::size_t>(n));

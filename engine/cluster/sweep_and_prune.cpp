@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/numeric/disjoint_sets.hpp"
+
 namespace mv {
 
 namespace {
@@ -15,29 +17,6 @@ std::string violation(std::string_view field, double value, std::string_view con
   out << field << " = " << value << "; violated: " << condition;
   return out.str();
 }
-
-// Disjoint sets over point indices; path halving keeps find() near constant.
-class DisjointSets {
- public:
-  explicit DisjointSets(int n) : parent_(static_cast<std::size_t>(n)) {
-    std::iota(parent_.begin(), parent_.end(), 0);
-  }
-  int find(int i) {
-    while (parent_[i] != i) {
-      parent_[i] = parent_[parent_[i]];
-      i = parent_[i];
-    }
-    return i;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<int> parent_;
-};
 
 // Point indices sorted by coordinate `dim`, ties by index.
 std::vector<int> sorted_by(const Eigen::MatrixXd& points, int dim) {
@@ -102,15 +81,6 @@ int Clustering::singleton_count() const {
   return static_cast<int>(std::count(cluster_sizes.begin(), cluster_sizes.end(), 1));
 }
 
-std::string Clustering::brief_report() const {
-  std::ostringstream out;
-  out << label.size() << " points, sep " << separation_used << " (scale " << embedding_scale
-      << "): " << cluster_count << " clusters (" << singleton_count() << " singletons), "
-      << overlapping_pairs << " overlapping of " << candidate_pairs << " candidate pairs";
-  if (sweep_dimension >= 0) out << " swept on dim " << sweep_dimension;
-  return out.str();
-}
-
 double embedding_rms_radius(const Eigen::MatrixXd& points) {
   if (points.rows() == 0) return 0.0;
   const Eigen::RowVectorXd centroid = points.colwise().mean();
@@ -138,7 +108,7 @@ Clustering cluster_sweep_and_prune(const Eigen::MatrixXd& points,
                                : options.absolute_separation;
   const double sep = result.separation_used;
 
-  DisjointSets sets(n);
+  DisjointSets<int> sets(n);
   if (options.mode == SeparationMode::relative && result.embedding_scale == 0) {
     // Zero scale: every point coincides, linked at any sep > 0.
     for (int i = 1; i < n; ++i) sets.unite(0, i);

@@ -66,8 +66,6 @@ struct Clustering {
 
   /// Number of clusters holding exactly one point.
   int singleton_count() const;
-  /// One line: "N points in D dims, sep S (scale R): C clusters (K singletons), ...".
-  std::string brief_report() const;
 };
 
 /// Clusters the rows of `points` (one point per row, rows in temporal order, at least one

@@ -7,6 +7,8 @@
 
 #include "engine/manifold/internal/format.hpp"
 
+#include "engine/numeric/disjoint_sets.hpp"
+
 namespace mv {
 
 namespace {
@@ -102,30 +104,20 @@ Eigen::Index Components::non_singleton_count() const {
 
 Components link_components(Eigen::Index n,
                            const std::vector<std::pair<Eigen::Index, Eigen::Index>>& pairs) {
-  // Union-find with the smaller root kept: deterministic, and roots are smallest members.
-  std::vector<Eigen::Index> parent(static_cast<size_t>(n));
-  std::iota(parent.begin(), parent.end(), Eigen::Index{0});
-  auto find = [&](Eigen::Index v) {
-    while (parent[static_cast<size_t>(v)] != v) {
-      parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
-      v = parent[static_cast<size_t>(v)];
-    }
-    return v;
-  };
+  DisjointSets<Eigen::Index> sets(n);
   for (const auto& [a, b] : pairs) {
     if (a < 0 || a >= n || b < 0 || b >= n) {
       throw std::invalid_argument("link_components: pair (" + std::to_string(a) + ", " +
                                   std::to_string(b) + ") outside [0, " + std::to_string(n) +
                                   ")");
     }
-    const Eigen::Index ra = find(a), rb = find(b);
-    if (ra != rb) parent[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    sets.unite(a, b);
   }
   Components result;
   result.component_of.assign(static_cast<size_t>(n), -1);
   std::vector<Eigen::Index> label_of_root(static_cast<size_t>(n), -1);
   for (Eigen::Index v = 0; v < n; ++v) {
-    const Eigen::Index root = find(v);
+    const Eigen::Index root = sets.find(v);
     Eigen::Index& label = label_of_root[static_cast<size_t>(root)];
     if (label < 0) {
       label = result.count();

@@ -1,8 +1,10 @@
 #include "engine/segment/segment_statistics.hpp"
 
+#include <span>
 #include <stdexcept>
 
 #include "engine/segment/unwrap.hpp"
+#include "engine/skeleton/forward_kinematics.hpp"
 
 namespace mv {
 
@@ -26,8 +28,8 @@ std::vector<int> body_channels(const Skeleton& skeleton) {
     const Joint& joint = skeleton.joints[static_cast<std::size_t>(j)];
     for (std::size_t c = 0; c < joint.channels.size(); ++c) {
       const ChannelType type = joint.channels[c];
-      const bool place_or_heading = joint.parent < 0 && (type == ChannelType::Xposition || type == ChannelType::Zposition ||
-                                                         type == ChannelType::Yrotation);
+      const bool place_or_heading =
+          joint.parent < 0 && (type == ChannelType::Xposition || type == ChannelType::Zposition || is_rotation(type));
       if (!place_or_heading) columns.push_back(joint.first_channel + static_cast<int>(c));
     }
   }
@@ -53,11 +55,18 @@ Eigen::MatrixXd segment_statistics(const Motion& motion, const std::vector<int>&
     angles.col(static_cast<Eigen::Index>(r)) = motion.frames.col(channels[static_cast<std::size_t>(rotations[r])]).cast<double>();
   }
   unwrap_degrees(angles);
-  Eigen::MatrixXd values(motion.frames.rows(), cols);
+  Eigen::MatrixXd values(motion.frames.rows(), cols + 3);
   for (std::size_t r = 0; r < rotations.size(); ++r) values.col(rotations[r]) = angles.col(static_cast<Eigen::Index>(r));
   for (const int c : others) values.col(c) = motion.frames.col(channels[static_cast<std::size_t>(c)]).cast<double>();
+  // The up vector in the root's frame: row 1 of the root's rotation (Rᵀ·e_y).
+  const Joint& root = motion.skeleton.joints.at(0);
+  for (Eigen::Index f = 0; f < motion.frames.rows(); ++f) {
+    const Eigen::Matrix3d r = local_rotation(root, std::span<const float>(motion.frames.row(f).data(),
+                                                                           static_cast<std::size_t>(motion.frames.cols())));
+    values.block(f, cols, 1, 3) = r.row(1);
+  }
 
-  Eigen::MatrixXd out(static_cast<Eigen::Index>(segments.size()), 2 * cols);
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(segments.size()), 2 * (cols + 3));
   for (std::size_t s = 0; s < segments.size(); ++s) {
     const Segment& seg = segments[s];
     if (seg.start < 0 || seg.end > values.rows() || seg.length() < 1) {
@@ -77,8 +86,17 @@ std::vector<std::uint8_t> statistics_angle_columns(const Skeleton& skeleton, con
   std::vector<std::uint8_t> out;
   for (int pass = 0; pass < 2; ++pass) {  // the means, then the standard deviations
     for (const int c : channels) out.push_back(rotation.at(static_cast<std::size_t>(c)) ? 1 : 0);
+    out.insert(out.end(), 3, 0);  // the up vector
   }
   return out;
+}
+
+std::vector<std::string> statistic_names(const Skeleton& skeleton, const std::vector<int>& channels) {
+  const std::vector<std::string> all = skeleton.channel_names();
+  std::vector<std::string> names;
+  for (const int c : channels) names.push_back(all.at(static_cast<std::size_t>(c)));
+  for (const char* axis : {"up.x", "up.y", "up.z"}) names.push_back(axis);
+  return names;
 }
 
 }  // namespace mv

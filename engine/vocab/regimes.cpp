@@ -80,7 +80,7 @@ RegimeChoice choose_regimes(const Eigen::MatrixXd& points, const RegimeOptions& 
   const Eigen::Index n = points.rows();
   RegimeChoice choice;
   const int most = static_cast<int>(std::min<Eigen::Index>(options.max_behaviors, n - 1));
-  const bool coincide = n == 0 || (points.rowwise() - points.row(0)).cwiseAbs().maxCoeff() == 0.0;
+  const bool coincide = n == 0 || points.cols() == 0 || (points.rowwise() - points.row(0)).cwiseAbs().maxCoeff() == 0.0;
   if (n < 3 || coincide || most < options.min_behaviors) {
     choice.clustering = as_clustering(std::vector<int>(static_cast<std::size_t>(n), 0), n > 0 ? 1 : 0, points);
     return choice;

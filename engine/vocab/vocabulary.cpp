@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <string_view>
 
 #include "engine/vocab/auto_select.hpp"
 #include "engine/vocab/transition_communities.hpp"
@@ -16,9 +15,7 @@ std::string VocabularyOptions::Validate() const {
   if (std::string why = behavior_clustering.Validate(); !why.empty()) return "behavior_clustering." + why;
   if (std::string why = sampling.Validate(); !why.empty()) return "sampling." + why;
   if (std::string why = hop.Validate(); !why.empty()) return "hop." + why;
-  if (behavior_grouping == BehaviorGrouping::regimes) {
-    if (std::string why = regimes.Validate(); !why.empty()) return "regimes." + why;
-  }
+  if (std::string why = regimes.Validate(); !why.empty()) return "regimes." + why;
   if (auto_select) {
     if (std::string why = auto_options.Validate(); !why.empty()) return "auto_options." + why;
   }
@@ -34,12 +31,6 @@ std::string_view to_string(BehaviorGrouping grouping) {
   return "unknown";
 }
 
-std::optional<BehaviorGrouping> behavior_grouping_from_string(std::string_view text) {
-  for (const BehaviorGrouping g : {BehaviorGrouping::second_pass, BehaviorGrouping::transitions, BehaviorGrouping::regimes}) {
-    if (text == to_string(g)) return g;
-  }
-  return std::nullopt;
-}
 
 std::vector<Eigen::Index> sequence_starts(const std::vector<int>& stream_of) {
   std::vector<Eigen::Index> starts;
@@ -55,7 +46,7 @@ namespace {
 // N − 2 (what classical MDS can give), both recorded in the summary; fewer than 3 segments
 // embed at the origin (one group), with the reason in the summary's message.
 StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts, StIsomapOptions options,
-                     const char* pass, std::vector<std::string>& notes,
+                     const char* pass, std::vector<std::string>& notes, bool note_fewer_dims,
                      const decltype(VocabularyOptions::primitive_pass)& embedder = {}) {
   const Eigen::Index n = points.rows();
   if (n < 3) {
@@ -73,8 +64,7 @@ StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts
   const int asked = options.dims;
   options.dims = static_cast<int>(std::min<Eigen::Index>(options.dims, n - 2));
   if (options.mode == EmbeddingMode::pca) options.dims = static_cast<int>(std::min<Eigen::Index>(options.dims, points.cols()));
-  // The regime pass asks for more dimensions than a short take has; that is no news.
-  if (options.dims < asked && std::string_view(pass) != "regime") {
+  if (options.dims < asked && note_fewer_dims) {
     notes.push_back(std::string(pass) + " embedding: " + std::to_string(n) + " segments give " + std::to_string(options.dims) +
                     " of the " + std::to_string(asked) + " dimensions asked");
   }
@@ -139,7 +129,7 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   v.behavior_separation = options.behavior_clustering.relative_separation;
 
   // Pass 1: primitive feature groups.
-  StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive", v.notes,
+  StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive", v.notes, true,
                                options.primitive_pass);
   v.embedding1 = std::move(first.embedding);
   v.primitive_summary = first.summary;
@@ -156,11 +146,15 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
     // Behaviors as regimes of the whole-body statistics in time, not from the first embedding.
     if (segments.statistics.rows() != n) {
       throw std::invalid_argument("derive_vocabulary: behavior_grouping regimes needs the segments' statistics (" +
-                                  std::to_string(segments.statistics.rows()) + " rows for " + std::to_string(n) + " segments)");
+                                  (segments.statistics_missing.empty()
+                                       ? std::to_string(segments.statistics.rows()) + " rows for " + std::to_string(n) + " segments"
+                                       : segments.statistics_missing) +
+                                  ")");
     }
     StIsomapResult regime = embed(standardized_columns(segments.statistics, segments.statistic_is_angle,
                                                        options.regimes.min_angle_spread_deg),
-                                  starts, options.regimes.embedding, "regime", v.notes);
+                                  starts, options.regimes.embedding, "regime", v.notes,
+                                  false);  // asks for more dimensions than short takes have: no news
     v.embedding2 = temporal_context(regime.embedding, stream_of, options.regimes.context_segments);
     v.behavior_summary = regime.summary;
     v.behavior_eigenvalues = regime.eigenvalues;
@@ -171,7 +165,7 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
     v.regime_silhouettes = std::move(choice.silhouettes);
   } else {
     // Pass 2: behavior feature groups, over the first embedding in the same temporal order.
-    StIsomapResult second = embed(v.embedding1, starts, options.behavior_embedding, "behavior", v.notes);
+    StIsomapResult second = embed(v.embedding1, starts, options.behavior_embedding, "behavior", v.notes, true);
     v.embedding2 = std::move(second.embedding);
     v.behavior_summary = second.summary;
     v.behavior_eigenvalues = second.eigenvalues;

@@ -37,7 +37,6 @@ enum class BehaviorGrouping {
 };
 /// "second_pass", "transitions" or "regimes", as in the config.
 std::string_view to_string(BehaviorGrouping grouping);
-std::optional<BehaviorGrouping> behavior_grouping_from_string(std::string_view text);
 
 struct VocabularyOptions {
   /// First pass (method-notes): k = 8, c_ctn = 100, c_atn < 0 (keep the spatial distance of
@@ -102,8 +101,8 @@ struct Vocabulary {
   Eigen::VectorXd primitive_eigenvalues;
   Eigen::VectorXd primitive_residual_variance;
   Clustering primitive_clustering;
-  // Behaviors: the second pass (always run) and the behavior groups (its clusters, or the
-  // transition communities as a Clustering without separation).
+  // Behaviors: the second embedding (the second pass's, or the regimes') and the behavior
+  // groups (its clusters, the transition communities or the regimes, as a Clustering).
   Eigen::MatrixXd embedding2;
   std::vector<int> behavior_of;
   int behavior_count = 0;
@@ -144,6 +143,8 @@ struct SegmentSet {
   Eigen::MatrixXd statistics;
   /// Per statistics column: 1 when it is of a rotation channel (degrees), else 0.
   std::vector<std::uint8_t> statistic_is_angle;
+  /// Why there are no statistics, when there are none (e.g. streams of other channels).
+  std::string statistics_missing;
 };
 
 /// Throws std::invalid_argument on bad options or input, std::runtime_error when an

@@ -189,6 +189,9 @@ std::string session_html(const Report& report, const SessionReport& s) {
                 s.behavior_grouping == "transitions"
                     ? "Behaviors (communities of the primitive transition graph, derive.behavior_grouping: transitions) "
                       "above the primitives they are made of (cf. Fig. 4 bottom left)."
+                : s.behavior_grouping == "regimes"
+                    ? "Behaviors (regimes of the segments' whole-body statistics in time, derive.behavior_grouping: "
+                      "regimes) above the primitives their segments belong to."
                     : "Behaviors (second embedding's clusters) above the primitives they are made of (cf. Fig. 4 bottom "
                       "left).");
   out += "</section>\n";

@@ -251,7 +251,7 @@ std::string behavior_hierarchy_svg(const SessionReport& s) {
   }
   const double top_y = 58.0, bottom_y = 240.0;
   Svg svg(kWide, 300, id, title);
-  svg.text(12, 22, "behaviors (second embedding)", 12, "start", "#555", "bold");
+  svg.text(12, 22, "behaviors", 12, "start", "#555", "bold");
   svg.text(12, bottom_y + 48, "primitives (first embedding, ordered by dimension 1)", 12, "start", "#555", "bold");
   for (int b = 0; b < B; ++b) {
     for (const int c : s.behaviors[b].components) {

@@ -35,21 +35,23 @@ DeriveInput derive_input(const io::ArchiveReader& archive, const std::string& se
   for (std::size_t t = 0; t < streams.size(); ++t) {
     const StreamSegmentation& s = streams[t].stream;
     input.segments.vectors.middleRows(at, s.normalized.rows()) = s.normalized;
-    // Whole-body statistics from the stream's frames, for behaviors as regimes.
+    // Whole-body statistics from the stream's frames, for behaviors as regimes; streams
+    // captured with other channels leave them out (only regimes need them, and say why).
     const Motion motion = archive.read_motion(session, info.streams[t].name);
     const std::vector<int> channels = body_channels(motion.skeleton);
-    const std::vector<std::string> all_names = motion.skeleton.channel_names();
-    std::vector<std::string> names;
-    for (const int c : channels) names.push_back(all_names[static_cast<std::size_t>(c)]);
+    const std::vector<std::string> names = statistic_names(motion.skeleton, channels);
     if (t == 0) {
-      input.body_channel_names = names;
+      input.statistic_names = names;
       input.segments.statistics.resize(rows, 2 * static_cast<Eigen::Index>(names.size()));
       input.segments.statistic_is_angle = statistics_angle_columns(motion.skeleton, channels);
-    } else if (names != input.body_channel_names) {
-      throw std::invalid_argument("stream '" + info.streams[t].name + "' has other channels than stream '" +
-                                  info.streams[0].name + "'");
     }
-    input.segments.statistics.middleRows(at, s.normalized.rows()) = segment_statistics(motion, channels, s.segments);
+    if (names != input.statistic_names && input.segments.statistics_missing.empty()) {
+      input.segments.statistics_missing =
+          "stream '" + info.streams[t].name + "' has other channels than stream '" + info.streams[0].name + "'";
+    }
+    if (input.segments.statistics_missing.empty()) {
+      input.segments.statistics.middleRows(at, s.normalized.rows()) = segment_statistics(motion, channels, s.segments);
+    }
     at += s.normalized.rows();
     for (const Segment& seg : s.segments) {
       input.segments.stream_of.push_back(static_cast<int>(t));
@@ -58,6 +60,10 @@ DeriveInput derive_input(const io::ArchiveReader& archive, const std::string& se
       input.origin.start.push_back(seg.start);
       input.origin.end.push_back(seg.end);
     }
+  }
+  if (!input.segments.statistics_missing.empty()) {
+    input.segments.statistics.resize(0, 0);
+    input.segments.statistic_is_angle.clear();
   }
   return input;
 }

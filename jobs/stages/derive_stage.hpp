@@ -18,11 +18,12 @@ struct DeriveInput {
   SegmentSet segments;
   io::SegmentOrigin origin;
   std::vector<std::string> dof_names;
-  /// Channels behind segments.statistics (segment_statistics.hpp), in column order.
-  std::vector<std::string> body_channel_names;
+  /// Quantities behind segments.statistics (segment_statistics.hpp), in column order.
+  std::vector<std::string> statistic_names;
 };
 
-/// Assembles the session's stored segmentation (streams in order) into one segment set.
+/// Assembles the session's stored segmentation (streams in order) into one segment set, with
+/// each segment's whole-body statistics read from the stream's frames.
 DeriveInput derive_input(const io::ArchiveReader& archive, const std::string& session);
 
 /// The stamp /vocab/<session> would carry: derive parameters over the streams' segment stamps.

@@ -24,11 +24,7 @@ GlobalDeriveInput global_derive_input(const io::ArchiveReader& archive) {
         throw std::invalid_argument("segmented with other DOFs (" + std::to_string(part.dof_names.size()) + ") than session '" +
                                     g.sessions.front() + "' (" + std::to_string(parts.front().dof_names.size()) + ")");
       }
-      if (!parts.empty() && part.body_channel_names != parts.front().body_channel_names) {
-        throw std::invalid_argument("captured with other channels (" + std::to_string(part.body_channel_names.size()) +
-                                    ") than session '" + g.sessions.front() + "' (" +
-                                    std::to_string(parts.front().body_channel_names.size()) + ")");
-      }
+
       g.sessions.push_back(session);
       parts.push_back(std::move(part));
     } catch (const std::invalid_argument& e) {
@@ -41,16 +37,28 @@ GlobalDeriveInput global_derive_input(const io::ArchiveReader& archive) {
   DeriveInput& all = g.input;
   all.dof_names = parts.front().dof_names;
   all.segments.normalized_frames = parts.front().segments.normalized_frames;
-  all.body_channel_names = parts.front().body_channel_names;
+  all.statistic_names = parts.front().statistic_names;
   all.segments.vectors.resize(rows, parts.front().segments.vectors.cols());
-  all.segments.statistics.resize(rows, parts.front().segments.statistics.cols());
-  all.segments.statistic_is_angle = parts.front().segments.statistic_is_angle;
+  // Statistics only when every session has them over the same quantities (regimes need them).
+  for (std::size_t p = 0; p < parts.size() && all.segments.statistics_missing.empty(); ++p) {
+    if (!parts[p].segments.statistics_missing.empty()) {
+      all.segments.statistics_missing = "session '" + g.sessions[p] + "': " + parts[p].segments.statistics_missing;
+    } else if (parts[p].statistic_names != all.statistic_names) {
+      all.segments.statistics_missing = "session '" + g.sessions[p] + "' was captured with other channels than session '" +
+                                        g.sessions.front() + "'";
+    }
+  }
+  const bool statistics = all.segments.statistics_missing.empty();
+  if (statistics) {
+    all.segments.statistics.resize(rows, parts.front().segments.statistics.cols());
+    all.segments.statistic_is_angle = parts.front().segments.statistic_is_angle;
+  }
   Eigen::Index at = 0;
   int stream_base = 0;
   for (const DeriveInput& p : parts) {
     g.session_first.push_back(at);
     all.segments.vectors.middleRows(at, p.segments.vectors.rows()) = p.segments.vectors;
-    all.segments.statistics.middleRows(at, p.segments.statistics.rows()) = p.segments.statistics;
+    if (statistics) all.segments.statistics.middleRows(at, p.segments.statistics.rows()) = p.segments.statistics;
     at += p.segments.vectors.rows();
     int streams = 0;
     for (size_t i = 0; i < p.segments.stream_of.size(); ++i) {

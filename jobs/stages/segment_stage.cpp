@@ -93,22 +93,6 @@ void write_session_segmentation(io::ArchiveWriter& archive, const std::string& s
   }
 }
 
-SessionSegments read_session_segments(const io::ArchiveReader& archive, const std::string& session) {
-  SessionSegments out;
-  for (const io::StreamInfo& stream : archive.session(session).streams) {
-    io::StoredSegmentation stored = io::read_stream_segmentation(archive, session, stream.name);
-    if (out.streams.empty()) {
-      out.segmentation.dof_names = stored.dof_names;
-      out.segmentation.profile = stored.profile;
-    } else if (stored.dof_names != out.segmentation.dof_names) {
-      throw io::ArchiveError(archive.path() + ": session '" + session + "': streams were segmented with different DOFs");
-    }
-    out.streams.push_back(stream.name);
-    out.segmentation.streams.push_back(std::move(stored.stream));
-  }
-  return out;
-}
-
 StageSummary run_segment_stage(io::ArchiveWriter& archive, const io::Config& config,
                                const std::vector<std::string>& sessions, bool force) {
   StageSummary summary;

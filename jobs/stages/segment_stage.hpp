@@ -16,12 +16,6 @@
 
 namespace mv::jobs {
 
-/// Segments of one session, ready for the engine (what derive reads).
-struct SessionSegments {
-  std::vector<std::string> streams;
-  SessionSegmentation segmentation;
-};
-
 /// What segmenting a session reads from the archive (the pipeline reads under the archive
 /// lock, then computes without it).
 struct SegmentInput {
@@ -51,9 +45,6 @@ bool segmentation_is_current(const io::ArchiveReader& archive, const std::string
 /// Writes a session's segmentation (all streams) into the writer; the caller commits.
 void write_session_segmentation(io::ArchiveWriter& archive, const std::string& session,
                                 const SessionSegmentation& segmentation, const io::StageStamp& stamp);
-
-/// Reads a session's stored segmentation back (all streams, in order).
-SessionSegments read_session_segments(const io::ArchiveReader& archive, const std::string& session);
 
 struct StageSummary {
   int done = 0;

@@ -37,7 +37,7 @@ std::vector<TuneSetting> draw_settings(const VocabularyOptions& base, const Tune
   std::mt19937_64 rng(options.seed);
   std::vector<TuneSetting> settings;
   std::set<std::vector<double>> seen;
-  // `values`: one per knob, then derive.auto and derive.behavior_grouping (transitions) as 0 or 1.
+  // `values`: one per knob, then derive.auto and derive.behavior_grouping.transitions as 0 or 1.
   auto add = [&](const std::vector<double>& values) {
     if (!seen.insert(values).second) return;
     TuneSetting s;
@@ -48,7 +48,10 @@ std::vector<TuneSetting> draw_settings(const VocabularyOptions& base, const Tune
     }
     const double automatic = values[knobs.size()], transitions = values[knobs.size() + 1];
     s.options.auto_select = automatic != 0;
-    s.options.behavior_grouping = transitions != 0 ? BehaviorGrouping::transitions : BehaviorGrouping::second_pass;
+    // 0 keeps the config's own grouping (second_pass when that is transitions).
+    const BehaviorGrouping own_grouping =
+        base.behavior_grouping == BehaviorGrouping::transitions ? BehaviorGrouping::second_pass : base.behavior_grouping;
+    s.options.behavior_grouping = transitions != 0 ? BehaviorGrouping::transitions : own_grouping;
     s.values.emplace_back("derive.auto", automatic);
     s.values.emplace_back("derive.behavior_grouping.transitions", transitions);
     s.options.sampling.samples = 1;  // samples do not enter the scores

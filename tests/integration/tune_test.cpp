@@ -116,7 +116,8 @@ TEST(Tune, RecoversTheRegimeOfGeneratedSessionsFromAStartOutsideIt) {
   const Prepared& p = prepared();
   ASSERT_TRUE(p.ok) << "generate, ingest or segment failed";
   const fs::path start = p.dir / "no-ctn.yaml";
-  std::ofstream(start) << "derive:\n  primitive_embedding: {c_ctn: 4}\n";
+  // The paper's second pass, whose behaviors follow the primitive pass (regimes do not).
+  std::ofstream(start) << "derive:\n  primitive_embedding: {c_ctn: 4}\n  behavior_grouping: second_pass\n";
   const test::RunResult r = test::run({"--quiet", "tune", "--archive", p.archive, "--labels",
                                        (p.dir / "gen" / "labels.csv").string(), "--config", start.string(), "--budget",
                                        "24", "--steps", "4", "--json"});

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""86_01 at 120 Hz and decimated to 30 Hz through the CLI: the README's frame-rate readings
+"""86_01 at 120 Hz and decimated to 30 Hz through the CLI: docs/results.md's frame-rate readings
 that no test prints (rates agreement under a given setting, and the KCS threshold scan).
 
   tests/tools/frame_rate_readings.py readings [--config C] [--set key=value ...]

@@ -30,7 +30,7 @@ inline const char* skip_plus(const char* p, const char* end) {
 
 /// Parses the number token at `p` (no leading blanks) into `value`; on ok `p` moves past it.
 /// A float underflowing to a subnormal or zero is accepted (that is its nearest float);
-/// overflow is out_of_range; nan/inf are kNotFinite.
+/// overflow is out_of_range; nan/inf are not_finite.
 inline NumberStatus parse_float(const char*& p, const char* end, float& value) {
   const char* start = detail::skip_plus(p, end);
   const auto [next, error] = std::from_chars(start, end, value);
@@ -48,7 +48,7 @@ inline NumberStatus parse_float(const char*& p, const char* end, float& value) {
   return NumberStatus::ok;
 }
 
-/// As parse_float, for doubles (offsets, frame time); underflow is kOutOfRange.
+/// As parse_float, for doubles (offsets, frame time); underflow is out_of_range.
 inline NumberStatus parse_double(const char*& p, const char* end, double& value) {
   const char* start = detail::skip_plus(p, end);
   const auto [next, error] = std::from_chars(start, end, value);

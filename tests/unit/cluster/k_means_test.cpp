@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/numeric/random.hpp"
+
 namespace mv {
 namespace {
 
@@ -16,12 +18,14 @@ Eigen::MatrixXd blobs(std::vector<int>& truth) {
   const Eigen::RowVector2d centres[3] = {{0.0, 0.0}, {10.0, 0.0}, {0.0, 10.0}};
   const int order[] = {1, 0, 2, 0, 1, 2, 2, 0, 1, 1, 0, 2};
   std::mt19937_64 rng(7);
-  std::normal_distribution<double> noise(0.0, 0.1);
+  auto noise = [](std::mt19937_64& r) { return 0.1 * standard_normal(r); };
   Eigen::MatrixXd x(12 * 5, 2);
   truth.clear();
   for (int i = 0; i < x.rows(); ++i) {
     const int b = order[i / 5];
-    x.row(i) = centres[b] + Eigen::RowVector2d(noise(rng), noise(rng));
+    const double dx = noise(rng);
+    const double dy = noise(rng);
+    x.row(i) = centres[b] + Eigen::RowVector2d(dx, dy);
     truth.push_back(b);
   }
   return x;
@@ -65,6 +69,16 @@ TEST(KMeans, SameSeedSameResultAndOnePointPerClusterCostsNothing) {
   EXPECT_EQ(all.label, (std::vector<int>{0, 1, 2, 3, 4, 5}));
 }
 
+TEST(KMeans, RepeatedPointsGiveFewerClustersThanAsked) {
+  // Two distinct points, three clusters asked: a cluster stays empty and is not returned.
+  Eigen::MatrixXd x(5, 1);
+  x << 0, 0, 0, 5, 5;
+  const KMeansResult r = k_means(x, 3);
+  EXPECT_EQ(r.label, (std::vector<int>{0, 0, 0, 1, 1}));
+  EXPECT_EQ(r.centres.rows(), 2);
+  EXPECT_EQ(r.inertia, 0.0);
+}
+
 TEST(KMeans, RejectsBadArguments) {
   const Eigen::MatrixXd x = Eigen::MatrixXd::Random(4, 2);
   EXPECT_THROW(k_means(x, 0), std::invalid_argument);
@@ -92,6 +106,9 @@ TEST(Silhouette, HandComputedOnALine) {
   const double lone = ((b1 - a1) / std::max(a1, b1) + (b10 - a10) / b10 + (b11 - a11) / b11) / 4;
   EXPECT_NEAR(mean_silhouette(x, {0, 1, 1, 1}), lone, 1e-15);
   EXPECT_THROW(mean_silhouette(x, {0, 0, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(mean_silhouette(x, {1, 1, 3, 3}, {4}), std::invalid_argument);  // a row outside
+  EXPECT_THROW(mean_silhouette(x, {-1, 0, 0, 1}), std::invalid_argument);
+  EXPECT_THROW(mean_silhouette(x, {1, 1, 1, 1}), std::invalid_argument);  // one non-empty cluster
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ TEST(Config, TheAutoConfigIsTheDefaultsWithSelectionTiesAndTheSecondPass) {
 }
 
 // configs/paper.yaml is the engine's own default derivation, the one the 86_01 reference test
-// (Vocabulary86_01 in tests/unit/vocab) reads at 0.744 / 0.774.
+// (Vocabulary86_01 in tests/unit/vocab) checks against method-notes' reading.
 TEST(Config, ThePaperConfigIsTheEnginesOwnDefaults) {
   const Config c = load_config(std::string(MV_CONFIGS_DIR) + "/paper.yaml");
   Config expected;

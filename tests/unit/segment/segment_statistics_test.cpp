@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace mv {
 namespace {
@@ -30,8 +31,11 @@ Motion designed_motion() {
   return m;
 }
 
-TEST(SegmentStatistics, BodyChannelsLeaveOutWhereTheRootIsAndWhichWayItFaces) {
-  EXPECT_EQ(body_channels(designed_motion().skeleton), (std::vector<int>{1, 3, 5, 6, 7}));
+TEST(SegmentStatistics, BodyChannelsLeaveOutWhereTheRootIsAndItsEulerAngles) {
+  const Motion m = designed_motion();
+  EXPECT_EQ(body_channels(m.skeleton), (std::vector<int>{1, 6, 7}));
+  EXPECT_EQ(statistic_names(m.skeleton, body_channels(m.skeleton)),
+            (std::vector<std::string>{"Hips.Yposition", "Knee.Xrotation", "Knee.Zrotation", "up.x", "up.y", "up.z"}));
 }
 
 TEST(SegmentStatistics, MeanAndStandardDeviationOverEachSegmentsFrames) {
@@ -39,20 +43,39 @@ TEST(SegmentStatistics, MeanAndStandardDeviationOverEachSegmentsFrames) {
   const std::vector<int> channels = body_channels(m.skeleton);
   const Eigen::MatrixXd s = segment_statistics(m, channels, {{0, 2, 0}, {2, 6, 0}});
   ASSERT_EQ(s.rows(), 2);
-  ASSERT_EQ(s.cols(), 10);
+  ASSERT_EQ(s.cols(), 12);  // height, knee X, knee Z, up x/y/z; means then deviations
   // Height over frames 0..1: mean 90.5, sd 0.5; over 2..5: mean 93.5, sd sqrt(1.25).
   EXPECT_DOUBLE_EQ(s(0, 0), 90.5);
-  EXPECT_DOUBLE_EQ(s(0, 5), 0.5);
+  EXPECT_DOUBLE_EQ(s(0, 6), 0.5);
   EXPECT_DOUBLE_EQ(s(1, 0), 93.5);
-  EXPECT_NEAR(s(1, 5), std::sqrt(1.25), 1e-12);
+  EXPECT_NEAR(s(1, 6), std::sqrt(1.25), 1e-12);
   // The knee's X unwrapped: 178, 179, 180, 181, 182, 183 (the file says -179, -178, -177).
-  EXPECT_DOUBLE_EQ(s(0, 3), 178.5);
-  EXPECT_DOUBLE_EQ(s(1, 3), 181.5);
-  EXPECT_NEAR(s(1, 8), std::sqrt(1.25), 1e-12);
+  EXPECT_DOUBLE_EQ(s(0, 1), 178.5);
+  EXPECT_DOUBLE_EQ(s(1, 1), 181.5);
+  EXPECT_NEAR(s(1, 7), std::sqrt(1.25), 1e-12);
   // A constant channel has no spread.
-  EXPECT_DOUBLE_EQ(s(1, 4), 10.0);
-  EXPECT_DOUBLE_EQ(s(1, 9), 0.0);
-  EXPECT_EQ(statistics_angle_columns(m.skeleton, channels), (std::vector<std::uint8_t>{0, 1, 1, 1, 1, 0, 1, 1, 1, 1}));
+  EXPECT_DOUBLE_EQ(s(1, 2), 10.0);
+  EXPECT_DOUBLE_EQ(s(1, 8), 0.0);
+  EXPECT_EQ(statistics_angle_columns(m.skeleton, channels),
+            (std::vector<std::uint8_t>{0, 1, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0}));
+}
+
+TEST(SegmentStatistics, TheUpVectorIgnoresHeadingAndFollowsTilt) {
+  Motion m = designed_motion();
+  m.frames.setZero();
+  m.frames(1, 4) = 123.0f;  // frame 1: turned to another heading (yaw only)
+  m.frames(2, 4) = -75.0f;  // frame 2: another heading
+  m.frames(3, 5) = 90.0f;   // frame 3: pitched forward a quarter turn about X
+  const Eigen::MatrixXd s = segment_statistics(m, body_channels(m.skeleton), {{0, 3, 0}, {3, 4, 0}});
+  // Whatever the heading, the world's up is the root's up: (0, 1, 0) with no spread.
+  EXPECT_NEAR(s(0, 3), 0.0, 1e-12);
+  EXPECT_NEAR(s(0, 4), 1.0, 1e-12);
+  EXPECT_NEAR(s(0, 5), 0.0, 1e-12);
+  for (int c = 9; c < 12; ++c) EXPECT_NEAR(s(0, c), 0.0, 1e-7) << c;
+  // Rx(90°): the world's up lies along the root's -z.
+  EXPECT_NEAR(s(1, 3), 0.0, 1e-12);
+  EXPECT_NEAR(s(1, 4), 0.0, 1e-12);
+  EXPECT_NEAR(s(1, 5), -1.0, 1e-12);
 }
 
 TEST(SegmentStatistics, ASegmentOutsideTheStreamIsAnError) {

@@ -7,6 +7,8 @@
 #include <random>
 #include <vector>
 
+#include "engine/eval/clustering_metrics.hpp"
+#include "engine/numeric/random.hpp"
 #include "engine/vocab/vocabulary.hpp"
 
 namespace mv {
@@ -24,7 +26,7 @@ DesignedTake designed_take(double noise = 0.1) {
   const double means[3][3] = {{0, 0, 0}, {1, 0, 1}, {0, 1, -1}};
   const std::pair<int, int> runs[] = {{0, 15}, {1, 12}, {0, 10}, {2, 14}};
   std::mt19937_64 rng(3);
-  std::normal_distribution<double> gauss(0.0, noise);
+  auto gauss = [noise](std::mt19937_64& r) { return noise * standard_normal(r); };
   DesignedTake t;
   for (const auto& [regime, count] : runs) {
     for (int i = 0; i < count; ++i) t.regime.push_back(regime);
@@ -95,18 +97,13 @@ TEST(Regimes, NoisySegmentsInsideARegimeAreSmoothedByTheirNeighbours) {
   std::vector<int> streams(t.regime.size(), 0);
   RegimeOptions o;
   o.min_behaviors = o.max_behaviors = 3;
-  auto errors = [&](const std::vector<int>& label) {
-    int wrong = 0;
-    for (std::size_t i = 0; i < label.size(); ++i) {
-      const int expected = t.regime[i];  // first-appearance numbering matches A, B, C here
-      wrong += label[i] != expected;
-    }
-    return wrong;
+  auto agreement = [&](const std::vector<int>& label) {
+    return compare_clusterings(t.regime, label).adjusted_rand_index;
   };
-  const int with = errors(choose_regimes(temporal_context(z, streams, 1), o).clustering.label);
-  const int without = errors(choose_regimes(z, o).clustering.label);
-  EXPECT_LT(with, without);
-  EXPECT_LE(with, 4);
+  const double with = agreement(choose_regimes(temporal_context(z, streams, 1), o).clustering.label);
+  const double without = agreement(choose_regimes(z, o).clustering.label);
+  EXPECT_GT(with, without);
+  EXPECT_GE(with, 0.8);
 }
 
 TEST(Regimes, TooFewOrIdenticalSegmentsAreOneBehavior) {
