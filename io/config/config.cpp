@@ -199,7 +199,7 @@ std::string default_config_yaml() {
 }
 
 void GlobalConfig::apply(VocabularyOptions& options) const {
-  for (StIsomapOptions* o : {&options.primitive_embedding, &options.behavior_embedding}) {
+  for (StIsomapOptions* o : {&options.primitive_embedding, &options.behavior_embedding, &options.regimes.embedding}) {
     o->geodesic_method = method;
     o->exact_max_points = exact_max_points;
     o->blockwise_max_points = blockwise_max_points;

@@ -74,7 +74,7 @@ struct GlobalConfig {
   /// recomputing all pairs (jobs/stages/global_primitive_pass.hpp). Not with landmark.
   bool incremental = false;
 
-  /// Applies the method settings to both ST-Isomap passes of `options`.
+  /// Applies the method settings to every embedding of `options` (both passes, the regimes).
   void apply(VocabularyOptions& options) const;
   std::string Validate() const;
 };

@@ -122,6 +122,11 @@ std::string scratch_path(const io::ArchiveReader& archive, const io::GlobalConfi
   return beside_archive(archive, global, std::string(".geodesics-") + pass + ".h5");
 }
 
+// How a pass embedded: "pca", or the geodesic method of its (ST-)Isomap.
+std::string pass_method(const StIsomapSummary& s) {
+  return std::string(s.mode == EmbeddingMode::pca ? "pca" : to_string(s.geodesic_method));
+}
+
 void write_global_extras(io::ArchiveWriter& archive, const GlobalDeriveInput& g, const Vocabulary& v) {
   const std::string root = io::layout::vocab_path(kGlobalVocabulary);
   archive.write_strings(root + "/session_names", g.sessions, "session");
@@ -134,8 +139,8 @@ void write_global_extras(io::ArchiveWriter& archive, const GlobalDeriveInput& g,
   archive.write_array<std::int32_t>(root + "/segment_session", {session_of.size()}, session_of, {"segment", "", big});
   archive.write_array<std::int32_t>(root + "/segment_session_stream", {stream_in_session.size()}, stream_in_session,
                                     {"segment", "stream order within its session", big});
-  archive.write_attribute<std::string>(root, "primitive_method", std::string(to_string(v.primitive_summary.geodesic_method)));
-  archive.write_attribute<std::string>(root, "behavior_method", std::string(to_string(v.behavior_summary.geodesic_method)));
+  archive.write_attribute<std::string>(root, "primitive_method", pass_method(v.primitive_summary));
+  archive.write_attribute<std::string>(root, "behavior_method", pass_method(v.behavior_summary));
   archive.write_attribute<std::int64_t>(root, "landmarks", v.primitive_summary.landmarks);
   // Each session's primitives onto the global ones (sessions with a current vocabulary).
   for (size_t s = 0; s < g.sessions.size(); ++s) {
@@ -190,6 +195,7 @@ StageSummary run_global_derive_stage(io::ArchiveWriter& archive, const io::Confi
     };
     options.primitive_embedding.geodesic_store = factory;
     options.behavior_embedding.geodesic_store = factory;
+    options.regimes.embedding.geodesic_store = factory;  // used when the regimes embed by (ST-)Isomap
     std::unique_ptr<GlobalPrimitivePass> kept;
     if (config.global.incremental) {
       kept = std::make_unique<GlobalPrimitivePass>(archive, beside_archive(archive, config.global, ".global-geodesics.h5"),
@@ -202,8 +208,8 @@ StageSummary run_global_derive_stage(io::ArchiveWriter& archive, const io::Confi
     nlohmann::json json = vocabulary_summary(kGlobalVocabulary, v, g.input, config);
     json["sessions"] = g.sessions;
     json["sessions_left_out"] = g.skipped;
-    json["primitive_pass"]["method"] = std::string(to_string(v.primitive_summary.geodesic_method));
-    json["behavior_pass"]["method"] = std::string(to_string(v.behavior_summary.geodesic_method));
+    json["primitive_pass"]["method"] = pass_method(v.primitive_summary);
+    json["behavior_pass"]["method"] = pass_method(v.behavior_summary);
     json["primitive_pass"]["landmarks"] = v.primitive_summary.landmarks;
     json["primitive_pass"]["update"] = kept ? kept->update() : "full: global.incremental is off";
     json["behavior_pass"]["landmarks"] = v.behavior_summary.landmarks;
@@ -224,7 +230,7 @@ StageSummary run_global_derive_stage(io::ArchiveWriter& archive, const io::Confi
     }
     spdlog::info("global vocabulary: {} sessions, {} segments -> {} primitives, {} behaviors (methods {} / {})",
                  g.sessions.size(), v.primitive_of.size(), v.primitive_count, v.behavior_count,
-                 to_string(v.primitive_summary.geodesic_method), to_string(v.behavior_summary.geodesic_method));
+                 pass_method(v.primitive_summary), pass_method(v.behavior_summary));
     ++summary.done;
     if (!g.skipped.empty()) {
       summary.failed += static_cast<int>(g.skipped.size());

@@ -123,6 +123,8 @@ TEST(GlobalVocabulary, MethodChosenBySizeAndCurrentResultSkipped) {
     EXPECT_EQ(jobs::run_global_derive_stage(writer, f.config, false).skipped, 1);
   }
   EXPECT_EQ(io::ArchiveReader(f.path).read_attribute<std::string>(root, "primitive_method"), "blockwise");
+  // The default behaviors are regimes, embedded by PCA: no geodesics to choose a method for.
+  EXPECT_EQ(io::ArchiveReader(f.path).read_attribute<std::string>(root, "behavior_method"), "pca");
   f.config.global.blockwise_max_points = 10;
   f.config.global.landmarks = 20;
   {

@@ -372,7 +372,7 @@ TEST(Run, GlobalVocabularyAfterTheSessionsWithItsOwnProvenanceEntry) {
   const io::RunSession& global = runs[0].sessions.back();
   ASSERT_EQ(global.session, "_global");
   ASSERT_EQ(global.stages.size(), 4u);
-  EXPECT_EQ(global.stages[2].message, "method exact / exact");
+  EXPECT_EQ(global.stages[2].message, "method exact / pca");  // the default regimes embed by PCA
   EXPECT_EQ(stage_status(runs[0], "_global", "ingest"), "n/a");
   EXPECT_EQ(global.segments, runs[0].sessions[0].segments + runs[0].sessions[1].segments);
   EXPECT_EQ(global.primitives, static_cast<int>(archive.read_attribute<std::int64_t>("/vocab/_global", "primitive_count")));
