@@ -19,6 +19,7 @@
 #include <random>
 #include <string>
 
+#include "engine/numeric/stopwatch.hpp"
 #include "engine/manifold/blockwise_geodesics.hpp"
 #include "engine/manifold/incremental.hpp"
 #include "engine/manifold/st_isomap.hpp"
@@ -33,10 +34,6 @@ using namespace mv;
 
 using perf::Roll;
 using perf::swiss_roll_paths;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 const char* arg(int argc, char** argv, const std::string& name, const char* fallback) {
   for (int i = 1; i + 1 < argc; ++i) {

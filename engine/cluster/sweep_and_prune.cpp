@@ -5,6 +5,7 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/numeric/disjoint_sets.hpp"
 
@@ -79,6 +80,15 @@ std::string SweepAndPruneOptions::Validate() const {
 
 int Clustering::singleton_count() const {
   return static_cast<int>(std::count(cluster_sizes.begin(), cluster_sizes.end(), 1));
+}
+
+Clustering clustering_of_labels(std::vector<int> label, int count) {
+  Clustering c;
+  c.cluster_count = count;
+  c.cluster_sizes.assign(static_cast<std::size_t>(count), 0);
+  for (const int l : label) ++c.cluster_sizes[static_cast<std::size_t>(l)];
+  c.label = std::move(label);
+  return c;
 }
 
 double embedding_rms_radius(const Eigen::MatrixXd& points) {

@@ -83,6 +83,10 @@ struct Clustering {
 Clustering cluster_sweep_and_prune(const Eigen::MatrixXd& points,
                                    const SweepAndPruneOptions& options = {});
 
+/// A Clustering of given labels (0 .. count-1, numbered by first appearance) with their
+/// sizes; no separation, no sweep.
+Clustering clustering_of_labels(std::vector<int> label, int count);
+
 /// sqrt(mean over rows of the squared distance to the mean row); 0 for no rows.
 double embedding_rms_radius(const Eigen::MatrixXd& points);
 

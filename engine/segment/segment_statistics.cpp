@@ -50,11 +50,9 @@ Eigen::MatrixXd segment_statistics(const Motion& motion, const std::vector<int>&
     }
     (rotation_column[static_cast<std::size_t>(column)] ? rotations : others).push_back(c);
   }
-  Eigen::MatrixXd angles(motion.frames.rows(), static_cast<Eigen::Index>(rotations.size()));
-  for (std::size_t r = 0; r < rotations.size(); ++r) {
-    angles.col(static_cast<Eigen::Index>(r)) = motion.frames.col(channels[static_cast<std::size_t>(rotations[r])]).cast<double>();
-  }
-  unwrap_degrees(angles);
+  std::vector<int> rotation_channels;
+  for (const int r : rotations) rotation_channels.push_back(channels[static_cast<std::size_t>(r)]);
+  const Eigen::MatrixXd angles = unwrapped_columns(motion, rotation_channels);
   Eigen::MatrixXd values(motion.frames.rows(), cols + 3);
   for (std::size_t r = 0; r < rotations.size(); ++r) values.col(rotations[r]) = angles.col(static_cast<Eigen::Index>(r));
   for (const int c : others) values.col(c) = motion.frames.col(channels[static_cast<std::size_t>(c)]).cast<double>();

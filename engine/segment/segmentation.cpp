@@ -215,10 +215,7 @@ SessionSegmentation segment_session(std::span<const Motion> streams, const Resol
         break;
     }
     // Segment DOFs of this stream, in session order, unwrapped along time.
-    std::vector<int> dof_columns = columns_by_name(motion, session.dof_names, i);
-    Eigen::MatrixXd angles(motion.frame_count(), static_cast<Eigen::Index>(dof_columns.size()));
-    for (std::size_t d = 0; d < dof_columns.size(); ++d) angles.col(d) = motion.frames.col(dof_columns[d]).cast<double>();
-    unwrap_degrees(angles);
+    const Eigen::MatrixXd angles = unwrapped_columns(motion, columns_by_name(motion, session.dof_names, i));
     out.normalized = normalize_segments(angles, out.segments, options.normalized_frames);
   });
   return session;

@@ -15,4 +15,13 @@ void unwrap_degrees(Eigen::MatrixXd& angles) {
   }
 }
 
+Eigen::MatrixXd unwrapped_columns(const Motion& motion, const std::vector<int>& columns) {
+  Eigen::MatrixXd angles(motion.frames.rows(), static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    angles.col(static_cast<Eigen::Index>(c)) = motion.frames.col(columns[c]).cast<double>();
+  }
+  unwrap_degrees(angles);
+  return angles;
+}
+
 }  // namespace mv

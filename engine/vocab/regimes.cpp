@@ -64,11 +64,7 @@ Eigen::MatrixXd temporal_context(const Eigen::MatrixXd& points, const std::vecto
 namespace {
 
 Clustering as_clustering(const std::vector<int>& label, int count, const Eigen::MatrixXd& points) {
-  Clustering c;
-  c.label = label;
-  c.cluster_count = count;
-  c.cluster_sizes.assign(static_cast<std::size_t>(count), 0);
-  for (const int l : label) ++c.cluster_sizes[static_cast<std::size_t>(l)];
+  Clustering c = clustering_of_labels(label, count);
   c.embedding_scale = embedding_rms_radius(points);
   return c;
 }

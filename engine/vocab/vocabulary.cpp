@@ -85,14 +85,9 @@ StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts
 /// first temporal appearance, as a Clustering's labels must be.
 Clustering behaviors_from_transitions(const Eigen::MatrixXi& counts, const std::vector<int>& primitive_of) {
   const TransitionCommunities communities = transition_communities(counts);
-  Clustering c;
-  c.cluster_count = communities.community_count;
-  c.cluster_sizes.assign(static_cast<size_t>(c.cluster_count), 0);
-  for (const int p : primitive_of) {
-    c.label.push_back(communities.community_of[static_cast<size_t>(p)]);
-    ++c.cluster_sizes[static_cast<size_t>(c.label.back())];
-  }
-  return c;
+  std::vector<int> label;
+  for (const int p : primitive_of) label.push_back(communities.community_of[static_cast<size_t>(p)]);
+  return clustering_of_labels(std::move(label), communities.community_count);
 }
 
 }  // namespace
