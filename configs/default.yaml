@@ -131,7 +131,8 @@ synth:
   frames: 500  # frames of each synthesised stream, >= 1
   fps: 30  # frame rate of the synthesised BVH, > 0
   seed: 1  # seed of the synthesis draws
-  blend_frames: 0  # frames over which a seam's posture offset is blended out; 0 = off (the paper)
+  blend_frames: 8  # frames over which a seam's posture offset is blended out; 0 = off (the paper)
+  strict: false  # stop at the first step without a transition candidate (the paper); off: loop the primitive, then other components, linked behaviors, any primitive within the hop threshold
   every_behavior: true  # one stream per behavior of every session (else one random behavior)
   # append candidates must start this close to the stream's last frame
   hop:

@@ -14,3 +14,4 @@ synth:
   frames: 500
   fps: 30
   blend_frames: 0
+  strict: true

@@ -367,7 +367,7 @@ void BM_Synthesis(benchmark::State& state) {
   options.fps = 30.0;
   std::int64_t iteration = 0;
   mv::perf::measure(state, [&] {
-    options.behavior = static_cast<int>(iteration % behaviors);
+    options.behaviors = {static_cast<int>(iteration % behaviors)};
     options.seed = static_cast<std::uint64_t>(iteration++);
     const mv::Synthesis synthesis = mv::synthesize(derived.vocabulary, derived.normalized_frames, options);
     benchmark::DoNotOptimize(synthesis.frames.data());

@@ -1,7 +1,8 @@
 // Motion synthesis (paper §5) on a real vocabulary: 500 frames at 30 Hz from each
-// behavior of the vocabulary derived (default parameters) from data/sample/86_01.amc.
-// The archive is built and the vocabulary derived and read once, outside the timing;
-// only synthesize() is timed. Target: <= 5 ms per 500-frame stream.
+// behavior of the vocabulary derived (default parameters) from data/sample/86_01.amc, with
+// the shipped synth defaults (blended seams, going on past dead ends) and the whole body.
+// The archive is built, the vocabulary derived and read and the body curves made once,
+// outside the timing; only synthesize() is timed. Target: <= 5 ms per 500-frame stream.
 
 #include <benchmark/benchmark.h>
 #include <spdlog/spdlog.h>
@@ -17,14 +18,21 @@
 #include "jobs/ingest/ingest.hpp"
 #include "jobs/stages/derive_stage.hpp"
 #include "jobs/stages/segment_stage.hpp"
+#include "jobs/stages/synth_stage.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// The 86_01 vocabulary, derived on first use: ingest, segment, derive into a scratch archive.
-const mv::io::StoredVocabulary& vocabulary_86_01() {
-  static const std::unique_ptr<mv::io::StoredVocabulary> stored = [] {
+struct Source {
+  mv::io::StoredVocabulary stored;
+  mv::SynthesisBody body;
+};
+
+// The 86_01 vocabulary and body curves, derived on first use: ingest, segment, derive into
+// a scratch archive.
+const Source& vocabulary_86_01() {
+  static const std::unique_ptr<Source> source = [] {
     spdlog::set_level(spdlog::level::warn);
     const fs::path dir = fs::temp_directory_path() / ("mv_bench_synth_" + std::to_string(::getpid()));
     fs::create_directories(dir);
@@ -39,26 +47,33 @@ const mv::io::StoredVocabulary& vocabulary_86_01() {
       if (mv::jobs::run_segment_stage(writer, config, {}, false).failed != 0) throw std::runtime_error("segment failed");
       if (mv::jobs::run_derive_stage(writer, config, {}, false).failed != 0) throw std::runtime_error("derive failed");
     }
-    auto out = std::make_unique<mv::io::StoredVocabulary>(mv::io::read_vocabulary(mv::io::ArchiveReader(archive), "86_01"));
+    auto out = std::make_unique<Source>();
+    {
+      const mv::io::ArchiveReader reader(archive);
+      out->stored = mv::io::read_vocabulary(reader, "86_01");
+      const std::vector<mv::Motion> streams = {reader.read_motion("86_01", "86_01")};
+      out->body = mv::jobs::synthesis_body(streams, out->stored.origin, out->stored.normalized_frames);
+    }
     fs::remove_all(dir);
     return out;
   }();
-  return *stored;
+  return *source;
 }
 
 // One 500-frame stream per iteration, the behavior cycling over all of them and the seed
 // changing, so the time is an average over behaviors and draws.
 void BM_Synthesize(benchmark::State& state) {
-  const mv::io::StoredVocabulary& stored = vocabulary_86_01();
+  const Source& source = vocabulary_86_01();
+  const mv::io::StoredVocabulary& stored = source.stored;
   const int behaviors = static_cast<int>(stored.vocabulary.behaviors.size());
-  mv::SynthesisOptions options;
+  mv::SynthesisOptions options = mv::io::SynthConfig{}.options;
   options.frames = static_cast<int>(state.range(0));
   options.fps = 30.0;
   std::int64_t frames = 0, early = 0, iteration = 0;
   for (auto _ : state) {
-    options.behavior = static_cast<int>(iteration % behaviors);
+    options.behaviors = {static_cast<int>(iteration % behaviors)};
     options.seed = static_cast<std::uint64_t>(iteration++);
-    const mv::Synthesis synthesis = mv::synthesize(stored.vocabulary, stored.normalized_frames, options);
+    const mv::Synthesis synthesis = mv::synthesize(stored.vocabulary, stored.normalized_frames, options, &source.body);
     frames += synthesis.frames.rows();
     early += synthesis.stop == mv::SynthesisStop::no_candidates;
     benchmark::DoNotOptimize(synthesis.frames.data());

@@ -71,6 +71,16 @@ Eigen::VectorXf mix(const PrimitiveModule& module, Eigen::Index s, Eigen::Index 
 
 }  // namespace
 
+int distinct_sample_count(const PrimitiveModule& module) {
+  std::vector<std::vector<double>> rows;
+  for (Eigen::Index s = 0; s < module.sample_weights.rows(); ++s) {
+    const Eigen::RowVectorXd row = module.sample_weights.row(s);
+    rows.emplace_back(row.data(), row.data() + row.size());
+  }
+  std::sort(rows.begin(), rows.end());
+  return static_cast<int>(std::unique(rows.begin(), rows.end()) - rows.begin());
+}
+
 Eigen::MatrixXf sample_values(const PrimitiveModule& module, Eigen::Index first, Eigen::Index count) {
   check_values(module, first, count, "sample_values");
   Eigen::MatrixXf out(module.sample_count(), count);

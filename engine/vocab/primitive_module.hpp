@@ -51,6 +51,10 @@ struct PrimitiveModule {
 /// Throws std::out_of_range for a sample outside [0, sample_count()).
 Eigen::VectorXf sample_trajectory(const PrimitiveModule& module, int sample);
 
+/// How many samples differ: the distinct rows of sample_weights. A one-exemplar primitive has
+/// one, however many samples it holds (each is the exemplar).
+int distinct_sample_count(const PrimitiveModule& module);
+
 /// Values [first, first + count) of every sample's trajectory (samples × count), by the
 /// same arithmetic as sample_trajectory (so bit-identical to its entries): the start or end
 /// posture of every sample without making whole samples.

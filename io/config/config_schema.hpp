@@ -130,6 +130,9 @@ void visit(V& v, SynthConfig& c) {
   v.field("fps", o.fps, "frame rate of the synthesised BVH, > 0");
   v.field("seed", o.seed, "seed of the synthesis draws");
   v.field("blend_frames", o.blend_frames, "frames over which a seam's posture offset is blended out; 0 = off (the paper)");
+  v.field("strict", o.strict,
+          "stop at the first step without a transition candidate (the paper); off: loop the primitive, then other "
+          "components, linked behaviors, any primitive within the hop threshold");
   v.field("every_behavior", c.every_behavior, "one stream per behavior of every session (else one random behavior)");
   v.section("hop", "append candidates must start this close to the stream's last frame",
             [&](V& s) { s.field("threshold_deg", o.hop.threshold_deg, "degrees RMS over DOFs, >= 0"); });

@@ -29,6 +29,14 @@ struct BvhWriteOptions {
   /// fewer digits make smaller, lossy files). Offsets and the frame time are always
   /// written in the shortest form that reads back as the same double.
   int precision = 0;
+  /// Write every joint that rotates with three rotation channels, the missing axes at zero
+  /// after its own (the same rotation): readers such as Blender's take only zero or three
+  /// (ASF clavicles have two, knees one). Off: the skeleton's own channels.
+  bool three_rotation_channels = true;
+  /// Write every rotation value in (-180, 180] (the same rotation; what tools that blend
+  /// or retarget Euler curves expect). Off: values as they are. With both options off,
+  /// read -> write -> read is exact.
+  bool wrap_angles = false;
 
   /// Empty when valid, else "field = value; violated: condition".
   std::string Validate() const;

@@ -9,10 +9,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/skeleton/euler_angles.hpp"
 #include "engine/skeleton/forward_kinematics.hpp"
-#include "io/motion/bvh.hpp"
 #include "io/motion/atomic_file.hpp"
-#include "io/motion/internal/euler_angles.hpp"
+#include "io/motion/bvh.hpp"
 
 namespace mv::io {
 
@@ -25,14 +25,15 @@ std::string BvhWriteOptions::Validate() const {
 
 namespace {
 
-using internal::RotationOrder;
+using mv::RotationOrder;
 
 /// How one joint is written: its channels, and where each written value comes from.
 struct JointLayout {
   int joint = 0;
   int depth = 0;
   std::vector<ChannelType> channels;
-  /// Per written channel: the input column (>= 0), or -1 - k for angle k of `order`.
+  /// Per written channel: the input column (>= 0), -1 - k for angle k of `order`, or
+  /// kZero for a rotation axis the joint does not turn about.
   std::vector<int> source;
   /// True when the rotation is re-expressed from C * R * C^T (non-identity axis).
   bool re_expressed = false;
@@ -45,7 +46,9 @@ bool is_identity(const Eigen::Matrix3d& axis) {
 
 ChannelType rotation_channel(int axis) { return static_cast<ChannelType>(3 + axis); }
 
-JointLayout layout_of(const Joint& joint, int index, int depth) {
+constexpr int kZero = -100;
+
+JointLayout layout_of(const Joint& joint, int index, int depth, bool three_rotation_channels) {
   JointLayout layout;
   layout.joint = index;
   layout.depth = depth;
@@ -56,6 +59,17 @@ JointLayout layout_of(const Joint& joint, int index, int depth) {
   if (rotation_axes.empty() || is_identity(joint.axis)) {
     layout.channels = joint.channels;
     for (std::size_t c = 0; c < joint.channels.size(); ++c) layout.source.push_back(joint.first_channel + static_cast<int>(c));
+    if (!three_rotation_channels || rotation_axes.empty() || rotation_axes.size() >= 3) return layout;
+    // R_a R_b = R_a R_b R_c(0): the missing axes follow the joint's last rotation, at zero.
+    std::size_t after_last = 0;
+    for (std::size_t c = 0; c < joint.channels.size(); ++c) {
+      if (is_rotation(joint.channels[c])) after_last = c + 1;
+    }
+    for (int axis = 2; axis >= 0; --axis) {
+      if (std::find(rotation_axes.begin(), rotation_axes.end(), axis) != rotation_axes.end()) continue;
+      layout.channels.insert(layout.channels.begin() + static_cast<std::ptrdiff_t>(after_last), rotation_channel(axis));
+      layout.source.insert(layout.source.begin() + static_cast<std::ptrdiff_t>(after_last), kZero);
+    }
     return layout;
   }
   // C * R * C^T is a general rotation even when R turns about one or two axes only, so it
@@ -98,7 +112,7 @@ JointLayout layout_of(const Joint& joint, int index, int depth) {
 
 /// Joints in depth-first order (children by index), so that the file's column order
 /// follows the hierarchy even for a skeleton built in another order.
-std::vector<JointLayout> layouts_of(const Skeleton& skeleton) {
+std::vector<JointLayout> layouts_of(const Skeleton& skeleton, bool three_rotation_channels) {
   std::vector<std::vector<int>> children(skeleton.joints.size());
   for (int j = 1; j < skeleton.joint_count(); ++j) children[skeleton.joints[j].parent].push_back(j);
   std::vector<JointLayout> layouts;
@@ -106,7 +120,7 @@ std::vector<JointLayout> layouts_of(const Skeleton& skeleton) {
   while (!stack.empty()) {
     const auto [joint, depth] = stack.back();
     stack.pop_back();
-    layouts.push_back(layout_of(skeleton.joints[joint], joint, depth));
+    layouts.push_back(layout_of(skeleton.joints[joint], joint, depth, three_rotation_channels));
     for (auto child = children[joint].rbegin(); child != children[joint].rend(); ++child) {
       stack.emplace_back(*child, depth + 1);
     }
@@ -222,7 +236,7 @@ std::string format_bvh(const Motion& motion, const BvhWriteOptions& options) {
   }
   if (!motion.frames.allFinite()) throw std::invalid_argument("format_bvh: frames contain NaN or Inf; expected finite values");
 
-  const std::vector<JointLayout> layouts = layouts_of(skeleton);
+  const std::vector<JointLayout> layouts = layouts_of(skeleton, options.three_rotation_channels);
   std::string out;
   out.reserve(4096 + static_cast<std::size_t>(motion.frames.size()) * 10);
   NumberWriter numbers(out, options.precision);
@@ -240,15 +254,21 @@ std::string format_bvh(const Motion& motion, const BvhWriteOptions& options) {
       Eigen::Vector3d angles = Eigen::Vector3d::Zero();
       if (layout.re_expressed) {
         const Eigen::Matrix3d rotation = local_rotation(skeleton.joints[layout.joint], row);
-        angles = f == 0 ? internal::euler_angles_from_matrix(rotation, layout.order)
-                        : internal::euler_angles_near(rotation, layout.order, previous[l]);
+        angles = f == 0 ? euler_angles_from_matrix(rotation, layout.order)
+                        : euler_angles_near(rotation, layout.order, previous[l]);
         previous[l] = angles;
       }
-      for (int source : layout.source) {
+      for (std::size_t c = 0; c < layout.source.size(); ++c) {
+        const int source = layout.source[c];
         if (!first_value) out += ' ';
         first_value = false;
-        numbers.channel_value(source >= 0 ? row[static_cast<std::size_t>(source)]
-                                          : static_cast<float>(angles[-1 - source]));
+        double value = source == kZero ? 0.0 : source >= 0 ? row[static_cast<std::size_t>(source)] : angles[-1 - source];
+        float written = static_cast<float>(value);
+        if (options.wrap_angles && is_rotation(layout.channels[c])) {
+          written = static_cast<float>(wrapped_degrees(value));
+          if (written <= -180.0f) written = 180.0f;  // float rounding of a value just above -180
+        }
+        numbers.channel_value(written);
       }
     }
     out += '\n';

@@ -219,8 +219,11 @@ std::string session_html(const Report& report, const SessionReport& s) {
   for (int p = 0; p < static_cast<int>(s.primitives.size()); ++p) {
     const PrimitiveEntry& m = s.primitives[p];
     out += fmt::format("<div class=\"card\" id=\"primitive-{}\"><h3><span class=\"swatch\" style=\"background:{}\"></span>"
-                       "Primitive {}</h3><p class=\"muted\">{} exemplars · mean duration {} s · {} samples",
-                       p, category_color(p), p, m.exemplars.size(), seconds(m.mean_exemplar_duration_s), m.sample_count);
+                       "Primitive {}</h3><p class=\"muted\">{} exemplars · mean duration {} s · {}",
+                       p, category_color(p), p, m.exemplars.size(), seconds(m.mean_exemplar_duration_s),
+                       m.distinct_samples < m.sample_count
+                           ? fmt::format("{} distinct of {} samples", m.distinct_samples, m.sample_count)
+                           : fmt::format("{} samples", m.sample_count));
     if (report.player_available && has_source(s, fmt::format("sample-p{}-s0", p))) {
       out += fmt::format(" · <button type=\"button\" class=\"play\" data-play=\"sample-p{}-s0\">play a sample</button>", p);
     }

@@ -99,6 +99,7 @@ json report_json(const Report& report) {
                             {"box_min", p.box_min},
                             {"box_max", p.box_max},
                             {"sample_count", p.sample_count},
+                            {"distinct_samples", p.distinct_samples},
                             {"mean_exemplar_duration_s", p.mean_exemplar_duration_s},
                             {"hand_paths", {{"exemplars", paths_json(p.exemplar_paths)}, {"samples", paths_json(p.sample_paths)}}}});
     }

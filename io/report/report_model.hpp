@@ -61,6 +61,8 @@ struct PrimitiveEntry {
   std::vector<double> box_min;
   std::vector<double> box_max;
   int sample_count = 0;
+  /// Samples that differ (one for a one-exemplar primitive).
+  int distinct_samples = 0;
   double mean_exemplar_duration_s = 0.0;
   /// Hand paths drawn (capped: see SessionReport::caps).
   std::vector<HandPaths> exemplar_paths;

@@ -12,7 +12,8 @@
 #include <sstream>
 
 #include "engine/skeleton/forward_kinematics.hpp"
-#include "engine/synth/synthesized_motion.hpp"
+#include "engine/synth/body_curves.hpp"
+#include "engine/synth/synthesis.hpp"
 #include "io/archive/archive_layout.hpp"
 #include "io/archive/run_store.hpp"
 #include "io/archive/segmentation_store.hpp"
@@ -22,6 +23,7 @@
 #include "io/report/report_files.hpp"
 #include "jobs/report/three_bundle.hpp"
 #include "jobs/stages/parameter_sensitivity.hpp"
+#include "jobs/stages/synth_stage.hpp"
 
 namespace mv::jobs {
 
@@ -231,6 +233,7 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
       rp::PrimitiveEntry e;
       e.exemplars = m.exemplars;
       e.sample_count = m.sample_count();
+      e.distinct_samples = distinct_sample_count(m);
       if (m.exemplar_coordinates.rows() > 0) {
         const Eigen::VectorXd lo = m.exemplar_coordinates.colwise().minCoeff(), hi = m.exemplar_coordinates.colwise().maxCoeff();
         e.box_min.assign(lo.data(), lo.data() + lo.size());
@@ -248,31 +251,24 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
   }
   if (in.motions.empty()) return s;
 
-  // Hand paths (Fig. 3): exemplars from their stream's frames, samples on the session's
-  // skeleton with every other channel at the mean pose (as synthesis does).
+  // Hand paths (Fig. 3): exemplars from their stream's frames, samples played on the
+  // session's skeleton with their whole body, as synthesis writes them.
   const Skeleton& skeleton = in.motions.front().skeleton;
   const auto [left, right] = hand_joints(skeleton, s.profile, profiles);
-  std::vector<int> dof_columns;
-  Eigen::RowVectorXf base_pose;
+  SynthesisBody body;
   if (s.has_vocabulary) {
-    const std::vector<std::string> names = skeleton.channel_names();
-    for (const std::string& dof : stored.dof_names) {
-      const auto it = std::find(names.begin(), names.end(), dof);
-      if (it == names.end()) throw io::ArchiveError(archive.path() + ": vocabulary DOF '" + dof + "' is not a channel of " + info.name);
-      dof_columns.push_back(static_cast<int>(it - names.begin()));
+    try {
+      body = jobs::synthesis_body(in.motions, stored.origin, stored.normalized_frames);
+    } catch (const std::invalid_argument& e) {
+      throw io::ArchiveError(archive.path() + ": session " + info.name + ": " + e.what());
     }
-    std::vector<const Motion*> pointers;
-    for (const Motion& m : in.motions) pointers.push_back(&m);
-    base_pose = mean_pose(pointers, in.first_frames);
   }
+  const Skeleton played = with_heading_first(skeleton);
   const int nf = stored.normalized_frames;
-  const int dofs = static_cast<int>(dof_columns.size());
   auto sample_motion = [&](const PrimitiveModule& m, int k) {
-    const Eigen::VectorXf row = sample_trajectory(m, k);
-    const Eigen::MatrixXd angles =
-        Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(row.data(), nf, dofs).cast<double>();
     const double duration = m.sample_durations_s.size() > k ? m.sample_durations_s(k) : 1.0;
-    return synthesized_motion(skeleton, dof_columns, base_pose, angles, std::max(nf - 1, 1) / std::max(duration, 1e-6));
+    const double fps = std::max(nf - 1, 1) / std::max(duration, 1e-6);
+    return Motion{played, play_body_curves(played, body.layout, sample_body_curves(m, k, body), fps), 1.0 / fps};
   };
   if (left >= 0 && right >= 0) {
     s.left_hand = skeleton.joints[left].name;
@@ -286,7 +282,8 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
         Motion piece{source.skeleton, source.frames.middleRows(g.start, std::max(1, g.end - g.start)), source.frame_time_s};
         e.exemplar_paths.push_back(hand_paths(piece, left, right, options.path_points));
       }
-      for (const int k : spread(e.sample_count, options.max_path_samples)) {
+      for (const int k : spread(e.distinct_samples < e.sample_count ? e.distinct_samples : e.sample_count,
+                                options.max_path_samples)) {
         e.sample_paths.push_back(hand_paths(sample_motion(m, k), left, right, options.path_points));
       }
     }
@@ -333,7 +330,7 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
   }
   for (int p = 0; p < s.primitive_count; ++p) {
     const PrimitiveModule& m = stored.vocabulary.primitives[p];
-    for (int k = 0; k < std::min<int>(options.player_samples, m.sample_count()); ++k) {
+    for (int k = 0; k < std::min<int>(options.player_samples, distinct_sample_count(m)); ++k) {
       const std::string key = fmt::format("sample-p{}-s{}", p, k);
       const std::string text = io::format_bvh(sample_motion(m, k), {.precision = 6});
       io::report::write_text_file((fs::path(data_dir) / (key + ".bvh")).string(), text);
@@ -367,6 +364,13 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
           const nlohmann::json j = nlohmann::json::parse(read_text(record));
           label = fmt::format("synthesised · behavior {} · {} frames · {} pieces", j.at("behavior").get<int>(),
                               j.at("frames").get<int>(), j.at("pieces").size());
+          if (j.contains("seams") && j.contains("foot_sliding")) {
+            label += fmt::format(" · seams ≤ {:.1f}° (capture p99 {:.1f}°) · feet slide {:.3f} (capture {:.3f}) heights/s",
+                                 j["seams"].at("max_turn_rms_deg").get<double>(),
+                                 j["seams"].at("capture_turn_rms_p99_deg").get<double>(),
+                                 j["foot_sliding"].at("output_heights_per_s").get<double>(),
+                                 j["foot_sliding"].at("capture_heights_per_s").get<double>());
+          }
         } catch (const nlohmann::json::exception& e) {
           spdlog::warn("{}: unreadable synthesis record ({}); listed by file name", record.string(), e.what());
         }

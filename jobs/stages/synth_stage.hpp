@@ -8,6 +8,7 @@
 #include "engine/synth/synthesis.hpp"
 #include "io/archive/archive.hpp"
 #include "io/archive/segmentation_store.hpp"
+#include "io/archive/vocabulary_store.hpp"
 #include "io/config/config.hpp"
 
 namespace mv::jobs {
@@ -17,6 +18,11 @@ struct SynthesizedFile {
   std::string json_path;
   Synthesis synthesis;
 };
+
+/// Whole-body curves (engine/synth/body_curves.hpp) of every segment of `origin`, from the
+/// session's streams in stream order. Throws std::invalid_argument when the streams differ
+/// in channels (synthesis plays one skeleton).
+SynthesisBody synthesis_body(const std::vector<Motion>& streams, const io::SegmentOrigin& origin, int normalized_frames);
 
 /// Synthesises one stream of `session` and writes `bvh_path` and `<bvh_path minus .bvh>.json`.
 /// Throws std::invalid_argument for a bad request (behavior or primitive out of range)

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -18,7 +19,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/skeleton/forward_kinematics.hpp"
 #include "io/motion/bvh.hpp"
+#include "io/motion/motion_file.hpp"
 #include "run_binary.hpp"
 
 namespace mv {
@@ -247,11 +250,86 @@ void check_pieces_respect_hops_and_transitions() {
         EXPECT_GT(piece["end_frame"].get<int>(), piece["start_frame"].get<int>()) << "piece " << i;
         at = piece["end_frame"].get<int>();
         EXPECT_LE(piece["seam_hop_deg"].get<double>(), threshold) << "piece " << i;
-        EXPECT_GT(piece["transition_probability"].get<double>(), 0.0) << "piece " << i;
+        // Observed transitions carry their probability; the other ways on say why they were taken.
+        const std::string reason = piece["reason"];
+        if (i == 0) {
+          EXPECT_EQ(reason, "start");
+        }
+        if (reason == "transition") {
+          EXPECT_GT(piece["transition_probability"].get<double>(), 0.0) << "piece " << i;
+        }
+        EXPECT_TRUE(std::set<std::string>({"start", "transition", "loop", "within_behavior", "linked_behavior", "nearest",
+                                           "enter_exemplar", "cut_back"})
+                        .contains(reason))
+            << reason;
+        EXPECT_GE(piece["transition_probability"].get<double>(), 0.0) << "piece " << i;
         EXPECT_LE(piece["transition_probability"].get<double>(), 1.0) << "piece " << i;
       }
       EXPECT_EQ(at, frames);
       EXPECT_EQ(pieces[0]["seam_hop_deg"].get<double>(), 0.0);
+    }
+  }
+}
+
+// How far the body (feet midpoint to head) leans from vertical in each frame, degrees.
+std::vector<double> body_tilts_deg(const Motion& motion) {
+  int head = -1;
+  std::vector<int> feet;
+  for (int j = 0; j < motion.skeleton.joint_count(); ++j) {
+    std::string name = motion.skeleton.joints[static_cast<std::size_t>(j)].name;
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (name == "head") head = j;
+    if (name.find("foot") != std::string::npos) feet.push_back(j);
+  }
+  std::vector<int> joints = feet;
+  joints.push_back(head);
+  const Eigen::MatrixXd p = joint_positions(motion, joints);
+  std::vector<double> tilts;
+  for (Eigen::Index f = 0; f < p.rows(); ++f) {
+    Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < feet.size(); ++k) mid += p.row(f).segment(3 * static_cast<Eigen::Index>(k), 3).transpose();
+    const Eigen::Vector3d body = p.row(f).tail(3).transpose() - mid / static_cast<double>(feet.size());
+    tilts.push_back(std::acos(std::clamp(body.normalized().y(), -1.0, 1.0)) * 180.0 / 3.14159265358979);
+  }
+  return tilts;
+}
+
+// What Blender, three.js and game engines need, and a body that looks like the capture's.
+void check_files_tools_read_with_a_plausible_body() {
+  const std::map<std::string, fs::path> captures = {{"86_01", kSample / "86_01.amc"},
+                                                    {"cmu-13_26", kSample / "cmu-13_26.bvh"}};
+  for (const Session& session : sessions()) {
+    const Motion capture = io::read_motion_file(captures.at(session.name).string());
+    const std::vector<double> capture_tilts = body_tilts_deg(capture);
+    const double capture_most = *std::max_element(capture_tilts.begin(), capture_tilts.end());
+    for (const auto& [bvh, record] : streams(session.name)) {
+      SCOPED_TRACE(bvh.string());
+      const Motion motion = io::read_bvh(bvh.string());
+      for (const Joint& joint : motion.skeleton.joints) {
+        const auto rotations = std::count_if(joint.channels.begin(), joint.channels.end(), is_rotation);
+        EXPECT_TRUE(rotations == 0 || rotations == 3) << joint.name << " has " << rotations << " rotation channels";
+        for (std::size_t c = 0; c < joint.channels.size(); ++c) {
+          if (!is_rotation(joint.channels[c])) continue;
+          const auto column = motion.frames.col(joint.first_channel + static_cast<int>(c));
+          EXPECT_GT(column.minCoeff(), -180.0f) << joint.name;
+          EXPECT_LE(column.maxCoeff(), 180.0f) << joint.name;
+        }
+      }
+      // As upright as the capture ever is (within 5 degrees), on every frame.
+      const std::vector<double> tilts = body_tilts_deg(motion);
+      EXPECT_LE(*std::max_element(tilts.begin(), tilts.end()), std::max(20.0, capture_most + 5.0));
+      // The legs move (whole-body pieces), not only the upper body.
+      for (const std::string leg : {"lfemur", "LeftUpLeg"}) {
+        const int j = motion.skeleton.find_joint(leg);
+        if (j < 0) continue;
+        const int column = motion.skeleton.joints[static_cast<std::size_t>(j)].first_channel;
+        const auto angles = motion.frames.middleCols(column, 3).cast<double>();
+        EXPECT_GT((angles.rowwise() - angles.colwise().mean()).cwiseAbs().maxCoeff(), 2.0) << leg << " never moves";
+      }
+      // Seams and feet are measured against the capture.
+      EXPECT_GT(record["seams"]["capture_turn_rms_p99_deg"].get<double>(), 0.0);
+      EXPECT_GE(record["foot_sliding"]["capture_heights_per_s"].get<double>(), 0.0);
+      EXPECT_GE(record["steps"]["capture_max_turn_deg"].get<double>(), record["seams"]["max_turn_rms_deg"].get<double>());
     }
   }
 }
@@ -270,6 +348,10 @@ TEST(SynthBvh, StreamsLoadInOurReaderAndThreeJsAreReproducibleAndRespectTheHops)
   {
     SCOPED_TRACE("pieces");
     check_pieces_respect_hops_and_transitions();
+  }
+  {
+    SCOPED_TRACE("tools and body");
+    check_files_tools_read_with_a_plausible_body();
   }
   // Last, as it may skip: the independent parser needs Node and tests/js/node_modules.
   if (shell("command -v node >/dev/null 2>&1").first != 0) GTEST_SKIP() << "node not found";

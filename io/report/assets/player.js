@@ -119,6 +119,16 @@
     }
     var size = box.getSize(new T.Vector3());
     var centre = box.getCenter(new T.Vector3());
+    // The root's path on the floor: where the figure travels (synthesised walks move).
+    var path = [];
+    for (var f = figure.start; f < figure.end; ++f) {
+      setFrame(f);
+      var p = figure.root.getWorldPosition(new T.Vector3());
+      path.push(new T.Vector3(p.x, box.min.y, p.z));
+    }
+    if (figure.path) scene.remove(figure.path);
+    figure.path = new T.Line(new T.BufferGeometry().setFromPoints(path), new T.LineBasicMaterial({ color: 0xd06030 }));
+    scene.add(figure.path);
     var extent = Math.max(size.x, size.y, size.z, 1e-3);
     figure.radius = Math.max(size.y, extent * 0.4) / 70;
     if (figure.grid) scene.remove(figure.grid);
@@ -138,6 +148,7 @@
     if (!figure) return;
     scene.remove(figure.group);
     if (figure.grid) scene.remove(figure.grid);
+    if (figure.path) scene.remove(figure.path);
     figure.mixer.stopAllAction();
     figure = null;
   }

@@ -78,6 +78,7 @@ TEST(Config, ThePaperConfigIsTheEnginesOwnDefaults) {
   const Config c = load_config(std::string(MV_CONFIGS_DIR) + "/paper.yaml");
   Config expected;
   expected.derive = VocabularyOptions{};
+  expected.synth.options = SynthesisOptions{};
   EXPECT_EQ(config_yaml(c), config_yaml(expected));
 }
 

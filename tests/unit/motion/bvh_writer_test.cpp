@@ -16,14 +16,14 @@
 #include "engine/skeleton/forward_kinematics.hpp"
 #include "io/motion/asf_amc.hpp"
 #include "io/motion/bvh.hpp"
-#include "io/motion/internal/euler_angles.hpp"
+#include "engine/skeleton/euler_angles.hpp"
 #include "io/motion/motion_file.hpp"
 
 namespace mv::io {
 namespace {
 
 namespace fs = std::filesystem;
-using internal::RotationOrder;
+using mv::RotationOrder;
 
 const std::vector<RotationOrder> kAllOrders = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
 
@@ -108,7 +108,7 @@ TEST(EulerAngles, RecoverTheAnglesOfEveryOrder) {
   for (const RotationOrder& order : kAllOrders) {
     for (int trial = 0; trial < 500; ++trial) {
       const std::array<float, 3> angles = {outer(random), middle(random), outer(random)};
-      const Eigen::Vector3d recovered = internal::euler_angles_from_matrix(compose(order, angles), order);
+      const Eigen::Vector3d recovered = euler_angles_from_matrix(compose(order, angles), order);
       for (int a = 0; a < 3; ++a) {
         EXPECT_NEAR(recovered[a], angles[a], 1e-8) << "order " << order[0] << order[1] << order[2];
       }
@@ -120,10 +120,10 @@ TEST(EulerAngles, HandComputedRotations) {
   // Rz(90) in ZXY is (90, 0, 0); in XYZ it is (0, 0, 90); Rx(90) * Ry(90) in XYZ is (90, 90, 0)
   // at gimbal lock, where the last angle is set to 0.
   const Eigen::Matrix3d rz = compose({2, 0, 1}, {90.0f, 0.0f, 0.0f});
-  EXPECT_TRUE(internal::euler_angles_from_matrix(rz, {2, 0, 1}).isApprox(Eigen::Vector3d(90, 0, 0), 1e-12));
-  EXPECT_TRUE(internal::euler_angles_from_matrix(rz, {0, 1, 2}).isApprox(Eigen::Vector3d(0, 0, 90), 1e-12));
+  EXPECT_TRUE(euler_angles_from_matrix(rz, {2, 0, 1}).isApprox(Eigen::Vector3d(90, 0, 0), 1e-12));
+  EXPECT_TRUE(euler_angles_from_matrix(rz, {0, 1, 2}).isApprox(Eigen::Vector3d(0, 0, 90), 1e-12));
   const Eigen::Matrix3d locked = compose({0, 1, 2}, {90.0f, 90.0f, 0.0f});
-  const Eigen::Vector3d angles = internal::euler_angles_from_matrix(locked, {0, 1, 2});
+  const Eigen::Vector3d angles = euler_angles_from_matrix(locked, {0, 1, 2});
   EXPECT_NEAR(angles[0], 90.0, 1e-9);
   EXPECT_NEAR(angles[1], 90.0, 1e-9);
   EXPECT_EQ(angles[2], 0.0);
@@ -136,7 +136,7 @@ TEST(EulerAngles, GimbalLockStillReproducesTheRotation) {
     for (float middle : {90.0f, -90.0f}) {
       for (int trial = 0; trial < 50; ++trial) {
         const Eigen::Matrix3d r = compose(order, {outer(random), middle, outer(random)});
-        const Eigen::Vector3d angles = internal::euler_angles_from_matrix(r, order);
+        const Eigen::Vector3d angles = euler_angles_from_matrix(r, order);
         EXPECT_NEAR(std::abs(angles[1]), 90.0, 1e-6);
         const Eigen::Matrix3d back = compose(order, {float(angles[0]), float(angles[1]), float(angles[2])});
         EXPECT_LT((back - r).cwiseAbs().maxCoeff(), 1e-6);
@@ -150,7 +150,7 @@ TEST(EulerAngles, AnyRotationInEveryOrder) {
   for (const RotationOrder& order : kAllOrders) {
     for (int trial = 0; trial < 300; ++trial) {
       const Eigen::Matrix3d r = random_rotation(random);
-      const Eigen::Vector3d angles = internal::euler_angles_from_matrix(r, order);
+      const Eigen::Vector3d angles = euler_angles_from_matrix(r, order);
       EXPECT_LE(std::abs(angles[1]), 90.0);
       EXPECT_LE(std::abs(angles[0]), 180.0);
       EXPECT_LE(std::abs(angles[2]), 180.0);
@@ -168,17 +168,17 @@ TEST(EulerAngles, NearestSolutionStaysContinuous) {
   const RotationOrder zxy = {2, 0, 1};
   // Past +180: the principal angles jump to -170, the nearest ones continue to 190.
   const Eigen::Matrix3d r = compose(zxy, {190.0f, 20.0f, -190.0f});
-  EXPECT_TRUE(internal::euler_angles_from_matrix(r, zxy).isApprox(Eigen::Vector3d(-170, 20, 170), 1e-6));
-  EXPECT_TRUE(internal::euler_angles_near(r, zxy, Eigen::Vector3d(185, 19, -185)).isApprox(Eigen::Vector3d(190, 20, -190), 1e-6));
+  EXPECT_TRUE(euler_angles_from_matrix(r, zxy).isApprox(Eigen::Vector3d(-170, 20, 170), 1e-6));
+  EXPECT_TRUE(euler_angles_near(r, zxy, Eigen::Vector3d(185, 19, -185)).isApprox(Eigen::Vector3d(190, 20, -190), 1e-6));
   // A middle angle beyond 90 is the second solution (a0 + 180, 180 - a1, a2 + 180).
   const Eigen::Matrix3d bent = compose(zxy, {10.0f, 100.0f, 20.0f});
-  EXPECT_TRUE(internal::euler_angles_near(bent, zxy, Eigen::Vector3d(12, 98, 21)).isApprox(Eigen::Vector3d(10, 100, 20), 1e-6));
-  EXPECT_TRUE(internal::euler_angles_from_matrix(bent, zxy).isApprox(Eigen::Vector3d(-170, 80, -160), 1e-6));
+  EXPECT_TRUE(euler_angles_near(bent, zxy, Eigen::Vector3d(12, 98, 21)).isApprox(Eigen::Vector3d(10, 100, 20), 1e-6));
+  EXPECT_TRUE(euler_angles_from_matrix(bent, zxy).isApprox(Eigen::Vector3d(-170, 80, -160), 1e-6));
 }
 
 TEST(EulerAngles, RejectsAnOrderThatIsNotAPermutation) {
-  EXPECT_THROW(internal::euler_angles_from_matrix(Eigen::Matrix3d::Identity(), {0, 0, 2}), std::invalid_argument);
-  EXPECT_THROW(internal::euler_angles_from_matrix(Eigen::Matrix3d::Identity(), {0, 1, 3}), std::invalid_argument);
+  EXPECT_THROW(euler_angles_from_matrix(Eigen::Matrix3d::Identity(), {0, 0, 2}), std::invalid_argument);
+  EXPECT_THROW(euler_angles_from_matrix(Eigen::Matrix3d::Identity(), {0, 1, 3}), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------- the written text
@@ -210,9 +210,17 @@ Motion small_motion() {
   return motion;
 }
 
+// Both options off: the skeleton's own channels and values, so a read gives them back.
+BvhWriteOptions exact() {
+  BvhWriteOptions options;
+  options.three_rotation_channels = false;
+  options.wrap_angles = false;
+  return options;
+}
+
 TEST(BvhWriter, WritesTheStandardLayout) {
   // Tabs, End Site inside its joint, shortest float forms, a frame time that reads back
-  // as the same double.
+  // as the same double; the one-axis knee with all three rotation channels (Y and Z at 0).
   const std::string expected =
       "HIERARCHY\n"
       "ROOT hip\n"
@@ -222,7 +230,7 @@ TEST(BvhWriter, WritesTheStandardLayout) {
       "\tJOINT knee\n"
       "\t{\n"
       "\t\tOFFSET 0 -10.25 0.001\n"
-      "\t\tCHANNELS 1 Xrotation\n"
+      "\t\tCHANNELS 3 Xrotation Yrotation Zrotation\n"
       "\t\tEnd Site\n"
       "\t\t{\n"
       "\t\t\tOFFSET 0 -5 0\n"
@@ -237,19 +245,34 @@ TEST(BvhWriter, WritesTheStandardLayout) {
       "MOTION\n"
       "Frames: 2\n"
       "Frame Time: 0.008333333333333333\n"
-      "1 2 3 0.1 -0.5 100 1e-07\n"
-      "-1 -2 -3 0.33333334 0 -0 12345678\n";
+      "1 2 3 0.1 -0.5 100 1e-07 0 0\n"
+      "-1 -2 -3 0.33333334 0 -0 12345678 0 0\n";
   EXPECT_EQ(format_bvh(small_motion()), expected);
+}
+
+TEST(BvhWriter, WrapsAnglesOnlyWhenAsked) {
+  Motion motion = small_motion();
+  motion.frames(0, 3) = 540.0f;     // the same as 180
+  motion.frames(1, 6) = -180.0f;    // the same as 180
+  motion.frames(0, 0) = 1000.0f;    // a position: never wrapped
+  BvhWriteOptions options = exact();
+  options.wrap_angles = true;
+  const Motion back = parse_bvh(format_bvh(motion, options), "wrapped.bvh");
+  EXPECT_EQ(back.frames(0, 3), 180.0f);
+  EXPECT_EQ(back.frames(1, 6), 180.0f);
+  EXPECT_EQ(back.frames(0, 0), 1000.0f);
+  EXPECT_EQ(back.frames(0, 6), 1e-7f);
+  EXPECT_EQ(parse_bvh(format_bvh(motion, exact()), "as.bvh").frames(0, 3), 540.0f);
 }
 
 TEST(BvhWriter, RoundTripsTheDesignedMotionExactly) {
   const Motion motion = small_motion();
-  expect_same_motion(parse_bvh(format_bvh(motion), "written.bvh"), motion);
+  expect_same_motion(parse_bvh(format_bvh(motion, exact()), "written.bvh"), motion);
 }
 
 TEST(BvhWriter, FixedPrecisionWritesThatManyDigits) {
   Motion motion = small_motion();
-  BvhWriteOptions options;
+  BvhWriteOptions options = exact();
   options.precision = 3;
   const Motion lossy = parse_bvh(format_bvh(motion, options), "lossy.bvh");
   EXPECT_EQ(lossy.frames(1, 3), 0.333f);
@@ -390,7 +413,7 @@ TEST(BvhWriter, ReexpressesRotationsAboutAnAxisInTheChannelOrder) {
   Eigen::Vector3d previous = Eigen::Vector3d::Zero();
   for (int f = 0; f < n_frames; ++f) {
     const std::span<const float> row(motion.frames.row(f).data(), motion.frames.cols());
-    const Eigen::Vector3d angles = internal::euler_angles_from_matrix(local_rotation(last, row), order);
+    const Eigen::Vector3d angles = euler_angles_from_matrix(local_rotation(last, row), order);
     if (f > 0) largest_principal_step = std::max(largest_principal_step, (angles - previous).cwiseAbs().maxCoeff());
     previous = angles;
   }
@@ -445,10 +468,10 @@ TEST(BvhWriter, WriteBvhReplacesTheFileAndLeavesNoTemporary) {
   const fs::path dir = fresh_directory("bvh_writer_replace");
   const std::string path = (dir / "take.bvh").string();
   Motion motion = small_motion();
-  write_bvh(motion, path);
+  write_bvh(motion, path, exact());
   expect_same_motion(read_bvh(path), motion);
   motion.frames(0, 0) = 42.0f;
-  write_bvh(motion, path);  // over an existing file
+  write_bvh(motion, path, exact());  // over an existing file
   EXPECT_EQ(read_bvh(path).frames(0, 0), 42.0f);
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());

@@ -7,9 +7,7 @@
 #include <algorithm>
 
 #include "engine/segment/segmentation.hpp"
-#include "engine/synth/synthesized_motion.hpp"
 #include "io/config/profiles.hpp"
-#include "io/motion/bvh.hpp"
 #include "io/motion/motion_file.hpp"
 
 namespace mv {
@@ -59,7 +57,7 @@ TEST(Synthesis, SeamsRespectTheHopAndStepsFollowTransitions) {
   ASSERT_FALSE(growing.empty());
   for (int b = 0; b < static_cast<int>(v.behaviors.size()); ++b) {
     SynthesisOptions o;
-    o.behavior = b;
+    o.behaviors = {b};
     o.frames = 500;
     o.seed = 7 + b;
     const Synthesis s = synthesize(v, 100, o);
@@ -85,14 +83,14 @@ TEST(Synthesis, SeamsRespectTheHopAndStepsFollowTransitions) {
   }
   // A behavior with valid transitions grows past its first piece.
   SynthesisOptions o;
-  o.behavior = growing.front();
+  o.behaviors = {growing.front()};
   EXPECT_GT(synthesize(v, 100, o).pieces.size(), 1u);
 }
 
 TEST(Synthesis, SameSeedSameMotionOtherSeedOtherMotion) {
   const Vocabulary& v = fixture().vocabulary;
   SynthesisOptions o;
-  o.behavior = behaviors_with_transitions(v).front();
+  o.behaviors = {behaviors_with_transitions(v).front()};
   o.seed = 99;
   const Synthesis a = synthesize(v, 100, o);
   const Synthesis b = synthesize(v, 100, o);
@@ -105,7 +103,7 @@ TEST(Synthesis, SameSeedSameMotionOtherSeedOtherMotion) {
 TEST(Synthesis, BlendingRemovesTheSeamOffsetGradually) {
   const Vocabulary& v = fixture().vocabulary;
   SynthesisOptions o;
-  o.behavior = behaviors_with_transitions(v).front();
+  o.behaviors = {behaviors_with_transitions(v).front()};
   o.seed = 3;
   const Synthesis plain = synthesize(v, 100, o);
   o.blend_frames = 4;
@@ -122,34 +120,11 @@ TEST(Synthesis, BlendingRemovesTheSeamOffsetGradually) {
 TEST(Synthesis, RejectsBadRequests) {
   const Vocabulary& v = fixture().vocabulary;
   SynthesisOptions o;
-  o.behavior = static_cast<int>(v.behaviors.size());
+  o.behaviors = {static_cast<int>(v.behaviors.size())};
   EXPECT_THROW(synthesize(v, 100, o), std::invalid_argument);
   o = {};
   o.frames = 0;
   EXPECT_THROW(synthesize(v, 100, o), std::invalid_argument);
-}
-
-TEST(SynthesizedMotion, WritesDofsIntoTheSkeletonAndHoldsTheRest) {
-  const Fixture& f = fixture();
-  const Vocabulary& v = f.vocabulary;
-  SynthesisOptions o;
-  o.behavior = behaviors_with_transitions(v).front();
-  const Synthesis s = synthesize(v, 100, o);
-  const std::vector<std::string> names = f.motion.skeleton.channel_names();
-  std::vector<int> columns;
-  for (const std::string& dof : f.segmentation.dof_names) {
-    columns.push_back(static_cast<int>(std::find(names.begin(), names.end(), dof) - names.begin()));
-  }
-  const Eigen::RowVectorXf base = mean_pose({&f.motion}, {0});
-  const Motion out = synthesized_motion(f.motion.skeleton, columns, base, s.frames, 30.0);
-  EXPECT_EQ(out.frame_count(), s.frames.rows());
-  EXPECT_NEAR(out.fps(), 30.0, 1e-9);
-  EXPECT_FLOAT_EQ(out.frames(0, 0), base[0]);  // root translation held at the mean
-  EXPECT_FLOAT_EQ(out.frames(5, columns[3]), static_cast<float>(s.frames(5, 3)));
-  // And it is a BVH our reader takes back.
-  const Motion back = io::parse_bvh(io::format_bvh(out), "synth.bvh");
-  EXPECT_EQ(back.frame_count(), out.frame_count());
-  EXPECT_EQ(back.skeleton.joint_count(), out.skeleton.joint_count());
 }
 
 }  // namespace

@@ -7,7 +7,10 @@
 #include <Eigen/Core>
 #include <array>
 
-namespace mv::io::internal {
+namespace mv {
+
+/// `degrees` plus whole turns, in (-180, 180].
+double wrapped_degrees(double degrees);
 
 /// Axes as 0, 1, 2 for X, Y, Z; `axes` must be a permutation of {0, 1, 2}.
 using RotationOrder = std::array<int, 3>;
@@ -24,4 +27,4 @@ Eigen::Vector3d euler_angles_from_matrix(const Eigen::Matrix3d& rotation, const 
 Eigen::Vector3d euler_angles_near(const Eigen::Matrix3d& rotation, const RotationOrder& axes,
                                   const Eigen::Vector3d& previous);
 
-}  // namespace mv::io::internal
+}  // namespace mv

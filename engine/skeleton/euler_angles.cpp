@@ -1,4 +1,4 @@
-#include "io/motion/internal/euler_angles.hpp"
+#include "engine/skeleton/euler_angles.hpp"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace mv::io::internal {
+namespace mv {
 
 namespace {
 
@@ -18,6 +18,12 @@ double nearest_turn(double angle, double reference) {
 }
 
 }  // namespace
+
+double wrapped_degrees(double degrees) {
+  const double wrapped = degrees - 360.0 * std::ceil((degrees - 180.0) / 360.0);
+  // Rounding can land on -180 itself: the same angle is 180.
+  return wrapped <= -180.0 ? wrapped + 360.0 : wrapped;
+}
 
 Eigen::Vector3d euler_angles_from_matrix(const Eigen::Matrix3d& m, const RotationOrder& axes) {
   const int i = axes[0];
@@ -63,4 +69,4 @@ Eigen::Vector3d euler_angles_near(const Eigen::Matrix3d& rotation, const Rotatio
   return best;
 }
 
-}  // namespace mv::io::internal
+}  // namespace mv

@@ -1,0 +1,112 @@
+#include "engine/synth/motion_quality.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "engine/skeleton/euler_angles.hpp"
+#include "engine/skeleton/forward_kinematics.hpp"
+
+namespace mv {
+
+namespace {
+
+std::span<const float> row_of(const Motion& motion, Eigen::Index f) {
+  return {motion.frames.row(f).data(), static_cast<std::size_t>(motion.frames.cols())};
+}
+
+double turn_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  const double cosine = std::clamp(((a.transpose() * b).trace() - 1.0) / 2.0, -1.0, 1.0);
+  return std::acos(cosine) * 180.0 / std::numbers::pi;
+}
+
+bool is_foot(std::string name) {
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+  return name.find("foot") != std::string::npos || name.find("toe") != std::string::npos;
+}
+
+}  // namespace
+
+FrameSteps frame_steps(const Motion& motion, int stride) {
+  const Skeleton& skeleton = motion.skeleton;
+  std::vector<int> rotations;
+  std::vector<int> rotating;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const Joint& joint = skeleton.joints[static_cast<std::size_t>(j)];
+    for (std::size_t c = 0; c < joint.channels.size(); ++c) {
+      if (is_rotation(joint.channels[c])) rotations.push_back(joint.first_channel + static_cast<int>(c));
+    }
+    if (std::any_of(joint.channels.begin(), joint.channels.end(), is_rotation)) rotating.push_back(j);
+  }
+  stride = std::max(stride, 1);
+  const Eigen::Index steps = std::max<Eigen::Index>((motion.frames.rows() - 1) / stride, 0);
+  FrameSteps out;
+  out.channel_rms_deg = Eigen::VectorXd::Zero(steps);
+  out.turn_rms_deg = Eigen::VectorXd::Zero(steps);
+  out.max_turn_deg = Eigen::VectorXd::Zero(steps);
+  const auto rms = [](double sum, std::size_t n) { return n == 0 ? 0.0 : std::sqrt(sum / static_cast<double>(n)); };
+  for (Eigen::Index s = 0; s < steps; ++s) {
+    const Eigen::Index a = s * stride;
+    const Eigen::Index b = a + stride;
+    double sum = 0.0;
+    for (int c : rotations) {
+      const double d = wrapped_degrees(static_cast<double>(motion.frames(b, c)) - motion.frames(a, c));
+      sum += d * d;
+    }
+    out.channel_rms_deg[s] = rms(sum, rotations.size());
+    double turns = 0.0, largest = 0.0;
+    for (int j : rotating) {
+      const Joint& joint = skeleton.joints[static_cast<std::size_t>(j)];
+      const double turn = turn_deg(local_rotation(joint, row_of(motion, a)), local_rotation(joint, row_of(motion, b)));
+      turns += turn * turn;
+      largest = std::max(largest, turn);
+    }
+    out.turn_rms_deg[s] = rms(turns, rotating.size());
+    out.max_turn_deg[s] = largest;
+  }
+  return out;
+}
+
+FootSliding foot_sliding(const Motion& motion) {
+  FootSliding out;
+  std::vector<int> feet;
+  for (int j = 0; j < motion.skeleton.joint_count(); ++j) {
+    if (is_foot(motion.skeleton.joints[static_cast<std::size_t>(j)].name)) feet.push_back(j);
+  }
+  const Eigen::Index n = motion.frames.rows();
+  if (feet.empty() || n < 2) return out;
+  JointPositionsOptions options;
+  options.use_end_sites = true;
+  const Eigen::MatrixXd positions = joint_positions(motion, feet, options);
+  Pose pose;
+  forward_kinematics(motion.skeleton, row_of(motion, 0), pose);
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (std::size_t j = 0; j < pose.position.size(); ++j) {
+    for (const Eigen::Vector3d& p : {pose.position[j], pose.end_site[j]}) {
+      low = std::min(low, p.y());
+      high = std::max(high, p.y());
+    }
+  }
+  const double height = std::max(high - low, 1e-9);
+  double floor = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < feet.size(); ++k) floor = std::min(floor, positions.col(3 * static_cast<Eigen::Index>(k) + 1).minCoeff());
+  double distance = 0.0;
+  for (std::size_t k = 0; k < feet.size(); ++k) {
+    const Eigen::Index x = 3 * static_cast<Eigen::Index>(k);
+    for (Eigen::Index f = 0; f + 1 < n; ++f) {
+      if (std::max(positions(f, x + 1), positions(f + 1, x + 1)) > floor + 0.05 * height) continue;
+      distance += std::hypot(positions(f + 1, x) - positions(f, x), positions(f + 1, x + 2) - positions(f, x + 2));
+      ++out.contacts;
+    }
+  }
+  if (out.contacts > 0) out.speed = distance / (out.contacts * motion.frame_time_s);
+  out.heights_per_s = out.speed / height;
+  return out;
+}
+
+}  // namespace mv
