@@ -53,21 +53,6 @@ using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 
 bool contains(const std::vector<int>& sorted, int x) { return std::binary_search(sorted.begin(), sorted.end(), x); }
 
-// The hop between two postures, degrees RMS over DOFs, each difference taken modulo whole
-// turns: unwrapping can leave a segment's angles turns away from another's in the same pose.
-// Stops adding once the hop exceeds `limit` (and returns a value above it).
-template <class A, class B>
-double posture_hop(const A& a, const B& b, double limit = std::numeric_limits<double>::infinity()) {
-  const double most = limit * limit * static_cast<double>(a.size());
-  double sum = 0.0;
-  for (Eigen::Index d = 0; d < a.size() && sum <= most; ++d) {
-    double difference = a[d] - b[d];
-    if (std::abs(difference) > 180.0) difference = wrapped_degrees(difference);
-    sum += difference * difference;
-  }
-  return std::sqrt(sum / static_cast<double>(a.size()));
-}
-
 // Moves every column of `frames` by the whole turns that bring its first row within 180
 // degrees of `last`, so that a piece continues the angles it is appended to.
 void continue_turns(const Eigen::RowVectorXd& last, Eigen::MatrixXd& frames, const std::vector<std::uint8_t>* is_angle) {

@@ -55,9 +55,7 @@ std::string HopOptions::Validate() const {
 double hop_distance(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b,
                     int frames) {
   const Eigen::Index dofs = a.size() / frames;
-  const auto end_of_a = a.segment((frames - 1) * dofs, dofs).cast<double>();
-  const auto start_of_b = b.segment(0, dofs).cast<double>();
-  return std::sqrt((end_of_a - start_of_b).squaredNorm() / static_cast<double>(dofs));
+  return posture_hop(a.segment((frames - 1) * dofs, dofs), b.segment(0, dofs));
 }
 
 Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid_transitions(

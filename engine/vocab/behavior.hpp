@@ -4,7 +4,9 @@
 // those moves are possible without a large hop in joint space.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -39,13 +41,30 @@ struct HopOptions {
   std::string Validate() const;
 };
 
-/// RMS over DOFs between frame `last` of `a` and frame 0 of `b` (frame-major vectors of
+/// The hop between two postures (as many values each): RMS over DOFs of their difference,
+/// each difference taken modulo whole turns (unwrapping can leave a segment's angles turns
+/// away from another's in the same pose), degrees. Stops adding once the hop exceeds `limit`
+/// and then returns a value above it.
+template <class A, class B>
+double posture_hop(const A& a, const B& b, double limit = std::numeric_limits<double>::infinity()) {
+  const double most = limit * limit * static_cast<double>(a.size());
+  double sum = 0.0;
+  for (Eigen::Index d = 0; d < a.size() && sum <= most; ++d) {
+    double difference = static_cast<double>(a[d]) - static_cast<double>(b[d]);
+    if (std::abs(difference) > 180.0) difference -= 360.0 * std::round(difference / 360.0);
+    sum += difference * difference;
+  }
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+/// posture_hop between frame `last` of `a` and frame 0 of `b` (frame-major vectors of
 /// `frames` × dofs values).
 double hop_distance(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b,
                     int frames);
 
 /// valid(a, b) = 1 when some sample of a ends within the hop threshold of the start of some
-/// sample of b. Only the pairs with `tested(a, b) != 0` are checked (others stay 0): the
+/// sample of b (by plain differences, without posture_hop's whole-turn allowance: the box
+/// bound that settles most pairs needs them). Only the pairs with `tested(a, b) != 0` are checked (others stay 0): the
 /// pairs that share a behavior or were observed, since synthesis never asks for the rest.
 Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> valid_transitions(
     const std::vector<PrimitiveModule>& modules, int frames,

@@ -67,5 +67,12 @@ TEST(HopDistance, IsTheRmsOverDofsAtTheSeam) {
   EXPECT_NEAR(hop_distance(a, b, 2), std::sqrt(4.0 / 3.0), 1e-12);
 }
 
+TEST(Behavior, PosturesWholeTurnsApartAreTheSamePosture) {
+  const Eigen::Vector3d a(10.0, 370.0, -175.0);
+  const Eigen::Vector3d b(13.0, 10.0, 185.0);  // 3 degrees, a whole turn, and -175 = 185 - 360
+  EXPECT_NEAR(posture_hop(a, b), std::sqrt(9.0 / 3.0), 1e-12);
+  EXPECT_GT(posture_hop(a, Eigen::Vector3d(100.0, 10.0, 185.0), 5.0), 5.0);  // stops early, still above the limit
+}
+
 }  // namespace
 }  // namespace mv
