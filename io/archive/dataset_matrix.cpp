@@ -1,10 +1,13 @@
 #include "io/archive/dataset_matrix.hpp"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <span>
 #include <utility>
@@ -88,33 +91,67 @@ RowMatrixXd read_matrix_dataset(const std::string& file, const std::string& path
   return m;
 }
 
-void write_matrix_dataset(const std::string& file, const std::string& path,
-                          const Eigen::Ref<const RowMatrixXd>& matrix, bool as_float32) {
+bool has_matrix_dataset(const std::string& file, const std::string& path) {
   const QuietErrors quiet;
-  const Handle f(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-  if (!f.valid()) throw ArchiveError(file, "", "cannot create HDF5 file");
-  const hsize_t dims[2] = {static_cast<hsize_t>(matrix.rows()),
-                           static_cast<hsize_t>(matrix.cols())};
-  const Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
-  const Handle links(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
-  H5Pset_create_intermediate_group(links.get(), 1);
-  const hid_t file_type = as_float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
-  const Handle d(H5Dcreate2(f.get(), path.c_str(), file_type, space.get(), links.get(),
-                            H5P_DEFAULT, H5P_DEFAULT),
-                 H5Dclose);
-  if (!d.valid()) throw ArchiveError(file, path, "cannot create dataset");
-  // Rows may have padding (a Ref to a block): copy only then.
-  RowMatrixXd copy;
-  const double* data = matrix.data();
-  if (matrix.outerStride() != matrix.cols()) {
-    copy = matrix;
-    data = copy.data();
+  if (H5Fis_hdf5(file.c_str()) <= 0) throw ArchiveError(file, "", "exists and is not an HDF5 file; not overwritten");
+  const Handle f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!f.valid()) throw ArchiveError(file, "", "cannot open HDF5 file");
+  return H5Lexists(f.get(), path.c_str(), H5P_DEFAULT) > 0;
+}
+
+void write_matrix_dataset(const std::string& file, const std::string& path,
+                          const Eigen::Ref<const RowMatrixXd>& matrix, bool as_float32, ExistingDataset existing) {
+  namespace fs = std::filesystem;
+  const QuietErrors quiet;
+  const std::string partial = file + ".partial";
+  std::error_code error;
+  const bool exists = fs::exists(file, error);
+  if (exists && H5Fis_hdf5(file.c_str()) <= 0) {
+    throw ArchiveError(file, "", "exists and is not an HDF5 file; not overwritten");
   }
-  if (matrix.size() > 0 &&
-      H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
-    throw ArchiveError(file, path, "cannot write dataset");
+  const auto fail = [&](const std::string& what) {
+    fs::remove(partial, error);
+    throw ArchiveError(file, path, what);
+  };
+  {
+    if (exists && !fs::copy_file(file, partial, fs::copy_options::overwrite_existing, error)) {
+      fail("cannot copy to " + partial + ": " + error.message());
+    }
+    const Handle f(exists ? H5Fopen(partial.c_str(), H5F_ACC_RDWR, H5P_DEFAULT)
+                          : H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                   H5Fclose);
+    if (!f.valid()) fail(exists ? "cannot open a copy for writing" : "cannot create HDF5 file");
+    if (H5Lexists(f.get(), path.c_str(), H5P_DEFAULT) > 0) {
+      if (existing == ExistingDataset::refuse) fail("exists; not replaced (--force replaces it)");
+      if (H5Ldelete(f.get(), path.c_str(), H5P_DEFAULT) < 0) fail("cannot remove the dataset it replaces");
+    }
+    const hsize_t dims[2] = {static_cast<hsize_t>(matrix.rows()), static_cast<hsize_t>(matrix.cols())};
+    const Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+    const Handle links(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+    H5Pset_create_intermediate_group(links.get(), 1);
+    const hid_t file_type = as_float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
+    const Handle d(H5Dcreate2(f.get(), path.c_str(), file_type, space.get(), links.get(), H5P_DEFAULT, H5P_DEFAULT),
+                   H5Dclose);
+    if (!d.valid()) fail("cannot create dataset");
+    // Rows may have padding (a Ref to a block): copy only then.
+    RowMatrixXd copy;
+    const double* data = matrix.data();
+    if (matrix.outerStride() != matrix.cols()) {
+      copy = matrix;
+      data = copy.data();
+    }
+    if (matrix.size() > 0 && H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+      fail("cannot write dataset");
+    }
+    if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");
   }
-  if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0) throw ArchiveError(file, "", "cannot flush");
+  // On disk before it takes the file's name, so a crash leaves the old file or the new one.
+  const int descriptor = ::open(partial.c_str(), O_RDONLY);
+  const bool synced = descriptor >= 0 && ::fsync(descriptor) == 0;
+  if (descriptor >= 0) ::close(descriptor);
+  if (!synced) fail("cannot sync " + partial + " to disk");
+  fs::rename(partial, file, error);
+  if (error) fail("cannot rename " + partial + " over it: " + error.message());
 }
 
 }  // namespace mv::io

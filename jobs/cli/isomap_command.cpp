@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -38,6 +39,8 @@ struct IsomapArguments {
   std::string metric = "euclidean";
   double epsilon = 0.0;
   bool summary = false;
+  /// Replace an existing output CSV, or an existing dataset of an output HDF5 file.
+  bool force = false;
   StIsomapOptions options;
 };
 
@@ -47,12 +50,28 @@ io::RowMatrixXd read_points(const std::string& spec) {
   return io::read_matrix_csv(spec);
 }
 
-void write_embedding(const std::string& spec, const Eigen::MatrixXd& embedding) {
+// Throws when `spec` names what exists and --force was not given: an output CSV, a dataset
+// of an output HDF5 file, or a file in its place that is not HDF5.
+void refuse_existing_output(const std::string& spec, bool force) {
+  const auto [file, path] = io::split_dataset_spec(spec);
+  if (file.empty()) {
+    if (!force && std::filesystem::exists(spec)) throw io::ParseError(spec, 0, "exists; not overwritten (--force replaces it)");
+    return;
+  }
+  if (std::filesystem::exists(file) && io::has_matrix_dataset(file, path) && !force) {
+    throw io::ArchiveError(file, path, "exists; not replaced (--force replaces it)");
+  }
+}
+
+// An HDF5 output keeps the rest of its file; what exists is replaced only with --force.
+void write_embedding(const std::string& spec, const Eigen::MatrixXd& embedding, bool force) {
   const io::RowMatrixXd rows = embedding;
   const auto [file, path] = io::split_dataset_spec(spec);
   if (!file.empty()) {
-    io::write_matrix_dataset(file, path, rows);
+    io::write_matrix_dataset(file, path, rows, /*as_float32=*/false,
+                             force ? io::ExistingDataset::replace : io::ExistingDataset::refuse);
   } else {
+    refuse_existing_output(spec, force);
     io::write_matrix_csv(spec, rows);
   }
 }
@@ -150,6 +169,7 @@ int run_isomap_command(IsomapArguments& arguments) {
   io::RowMatrixXd points;
   std::vector<Eigen::Index> breaks;
   try {
+    refuse_existing_output(arguments.output, arguments.force);  // before any work is done
     points = read_points(arguments.input);
     if (!arguments.breaks.empty()) {
       for (const long b : io::read_index_csv(arguments.breaks)) breaks.push_back(b);
@@ -180,7 +200,7 @@ int run_isomap_command(IsomapArguments& arguments) {
     case StIsomapStatus::ok: {
       const auto write_start = std::chrono::steady_clock::now();
       try {
-        write_embedding(arguments.output, result.embedding);
+        write_embedding(arguments.output, result.embedding, arguments.force);
       } catch (const io::ParseError& e) {
         spdlog::error("{}", e.what());
         return kInputRejected;
@@ -220,8 +240,9 @@ void add_isomap_command(CLI::App& app, GlobalOptions& globals, Action& action) {
                       "Points, one per row: CSV without header, or an HDF5 dataset file.h5:/path")
       ->required();
   command->add_option("--output", arguments->output,
-                      "Embedding, one row per point (CSV, or file.h5:/path)")
+                      "Embedding, one row per point (CSV, or file.h5:/path: added to the file, which keeps the rest)")
       ->required();
+  command->add_flag("--force", arguments->force, "Replace an existing output CSV or dataset");
   CLI::Option* k = command->add_option("--k", o.k, "Nearest neighbours per point")
                        ->capture_default_str();
   command->add_option("--epsilon", arguments->epsilon,

@@ -6,6 +6,7 @@
 
 #include "io/archive/archive.hpp"
 #include "io/config/config.hpp"
+#include "io/motion/parse_error.hpp"
 #include "jobs/cli/commands.hpp"
 #include "jobs/stages/synth_stage.hpp"
 
@@ -16,6 +17,8 @@ void add_synth_command(CLI::App& app, GlobalOptions& globals, Action& action) {
     std::string archive;
     std::string session;
     std::string output;
+    std::string record;
+    bool force = false;
     bool every_behavior = false;
     SynthesisOptions synthesis = io::SynthConfig{}.options;
   };
@@ -39,22 +42,30 @@ void add_synth_command(CLI::App& app, GlobalOptions& globals, Action& action) {
                     "Stop at the first step without a transition candidate, as the paper (default: go on)");
   command->add_option("--hop", o->synthesis.hop.threshold_deg, "Hop threshold, degrees RMS over DOFs");
   command->add_flag("--every-behavior", o->every_behavior, "One stream per behavior into the directory given by -o");
-  command->add_option("-o,--output", o->output, "Output BVH (a JSON record is written beside it), or a directory")->required();
+  command->add_option("-o,--output", o->output,
+                      "Output BVH (a JSON record is written beside it; - = standard output), or a directory")
+      ->required();
+  command->add_option("--record", o->record, "Write the JSON record here instead (with -o -, the only record)");
+  command->add_flag("--force", o->force, "Replace files that exist and were not written by synth");
   add_threads_option(*command, globals);
   command->callback([o, &action] {
     action = [o]() -> int {
       const io::ArchiveReader archive(o->archive);
       try {
         if (o->every_behavior) {
-          jobs::synthesize_every_behavior(archive, o->session, o->synthesis, o->output);
+          jobs::synthesize_every_behavior(archive, o->session, o->synthesis, o->output, o->force);
           return kOk;
         }
-        const jobs::SynthesizedFile file = jobs::synthesize_to_file(archive, o->session, o->synthesis, o->output);
+        const jobs::SynthesizedFile file =
+            jobs::synthesize_to_file(archive, o->session, o->synthesis, {o->output, o->record, o->force});
         spdlog::info("{}: behavior {}, {} frames in {} pieces ({}) -> {}", o->session,
                      fmt::join(file.synthesis.behaviors, ","),
                      file.synthesis.frames.rows(), file.synthesis.pieces.size(), to_string(file.synthesis.stop), file.bvh_path);
       } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
+      } catch (const io::ParseError& e) {
+        spdlog::error("{}", e.what());
+        return kInputRejected;
       }
       return kOk;
     };

@@ -82,7 +82,7 @@ Parsed parse_one(const std::string& path, const IngestOptions& options,
   } catch (const io::ParseError& e) {
     result.rejection = e.what();
   } catch (const std::exception& e) {
-    result.rejection = path + ":0: " + e.what();
+    result.rejection = path + ": " + e.what();
   }
   return result;
 }

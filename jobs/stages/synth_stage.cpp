@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -12,6 +13,7 @@
 #include "io/archive/vocabulary_store.hpp"
 #include "io/motion/atomic_file.hpp"
 #include "io/motion/bvh.hpp"
+#include "io/motion/parse_error.hpp"
 #include "jobs/stages/stage_stamp.hpp"
 
 namespace mv::jobs {
@@ -171,8 +173,26 @@ nlohmann::json quality_record(const SynthesisSource& source, const Synthesis& sy
   return j;
 }
 
+// True when `record` is a synthesis record (what synth writes beside its BVH).
+bool is_synthesis_record(const fs::path& record) {
+  std::ifstream in(record);
+  if (!in) return false;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return j.is_object() && j.contains("pieces") && j.contains("hop_threshold_deg");
+}
+
+// Refuses to replace `bvh` or `record` when either exists and is not synth's own.
+void refuse_foreign_files(const fs::path& bvh, const fs::path& record) {
+  const bool ours = is_synthesis_record(record);
+  for (const fs::path& path : {bvh, record}) {
+    if (!path.empty() && fs::exists(path) && !ours) {
+      throw io::ParseError(path.string(), 0, "exists and was not written by synth; not overwritten (--force replaces it)");
+    }
+  }
+}
+
 SynthesizedFile write_synthesis(const SynthesisSource& source, const std::string& session, const SynthesisOptions& options,
-                                const std::string& bvh_path) {
+                                const SynthesisTarget& target) {
   SynthesizedFile out;
   out.synthesis = synthesize(source.stored.vocabulary, source.stored.normalized_frames, options, &source.body);
   Motion motion;
@@ -186,34 +206,47 @@ SynthesizedFile write_synthesis(const SynthesisSource& source, const std::string
                  "({} degrees) of where the motion ended",
                  session, out.synthesis.pieces.back().behavior, motion.frame_count(), requested, options.hop.threshold_deg);
   }
-  out.bvh_path = bvh_path;
-  out.json_path = (fs::path(bvh_path).replace_extension(".json")).string();
-  if (!fs::path(bvh_path).parent_path().empty()) fs::create_directories(fs::path(bvh_path).parent_path());
+  const bool to_stdout = target.bvh == "-";
+  out.bvh_path = target.bvh;
+  out.json_path = !target.record.empty() ? target.record
+                  : to_stdout          ? std::string()
+                                       : fs::path(target.bvh).replace_extension(".json").string();
+  if (!target.force) refuse_foreign_files(to_stdout ? fs::path() : fs::path(out.bvh_path), out.json_path);
   io::BvhWriteOptions write;
   write.wrap_angles = true;
-  io::write_bvh(motion, bvh_path, write);
-  nlohmann::json record = synthesis_record(session, out.synthesis, options);
-  record.update(quality_record(source, out.synthesis, motion));
-  io::write_file_atomically(out.json_path, record.dump(2) + "\n");
+  if (to_stdout) {
+    const std::string text = io::format_bvh(motion, write);
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    std::fflush(stdout);
+  } else {
+    if (!fs::path(out.bvh_path).parent_path().empty()) fs::create_directories(fs::path(out.bvh_path).parent_path());
+    io::write_bvh(motion, out.bvh_path, write);
+  }
+  if (!out.json_path.empty()) {
+    nlohmann::json record = synthesis_record(session, out.synthesis, options);
+    record.update(quality_record(source, out.synthesis, motion));
+    io::write_file_atomically(out.json_path, record.dump(2) + "\n");
+  }
   return out;
 }
 
 }  // namespace
 
 SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::string& session,
-                                   const SynthesisOptions& options, const std::string& bvh_path) {
-  return write_synthesis(read_synthesis_source(archive, session, options.fps), session, options, bvh_path);
+                                   const SynthesisOptions& options, const SynthesisTarget& target) {
+  return write_synthesis(read_synthesis_source(archive, session, options.fps), session, options, target);
 }
 
 std::vector<SynthesizedFile> synthesize_every_behavior(const io::ArchiveReader& archive, const std::string& session,
-                                                      const SynthesisOptions& options, const std::string& directory) {
+                                                      const SynthesisOptions& options, const std::string& directory,
+                                                      bool force) {
   const SynthesisSource source = read_synthesis_source(archive, session, options.fps);
   std::vector<SynthesizedFile> files;
   for (int b = 0; b < source.stored.vocabulary.behavior_count; ++b) {
     SynthesisOptions o = options;
     o.behaviors = {b};
     const std::string path = (fs::path(directory) / session / ("behavior_" + std::to_string(b) + ".bvh")).string();
-    files.push_back(write_synthesis(source, session, o, path));
+    files.push_back(write_synthesis(source, session, o, {path, "", force}));
     spdlog::info("{}: behavior {} -> {} ({} frames, {} pieces, {})", session, b, path, files.back().synthesis.frames.rows(),
                  files.back().synthesis.pieces.size(), to_string(files.back().synthesis.stop));
   }
@@ -249,9 +282,10 @@ std::vector<SynthesizedFile> synthesize_session(const io::ArchiveReader& archive
   fs::remove_all(session_dir);
   std::vector<SynthesizedFile> files;
   if (config.synth.every_behavior) {
-    files = synthesize_every_behavior(archive, session, config.synth.options, directory);
+    files = synthesize_every_behavior(archive, session, config.synth.options, directory, /*force=*/true);
   } else {
-    files.push_back(synthesize_to_file(archive, session, config.synth.options, (session_dir / "synthesized.bvh").string()));
+    files.push_back(
+        synthesize_to_file(archive, session, config.synth.options, {(session_dir / "synthesized.bvh").string(), "", true}));
   }
   nlohmann::json manifest;
   manifest["session"] = session;

@@ -24,15 +24,26 @@ struct SynthesizedFile {
 /// in channels (synthesis plays one skeleton).
 SynthesisBody synthesis_body(const std::vector<Motion>& streams, const io::SegmentOrigin& origin, int normalized_frames);
 
-/// Synthesises one stream of `session` and writes `bvh_path` and `<bvh_path minus .bvh>.json`.
-/// Throws std::invalid_argument for a bad request (behavior or primitive out of range)
-/// and io::ArchiveError when the session has no vocabulary.
+/// Where one synthesised stream goes: `bvh` ("-" = standard output) and its JSON record
+/// (`record`; default `<bvh minus .bvh>.json`, none for standard output). A BVH or record
+/// that exists and was not written by synth (no synthesis record beside it) is replaced only
+/// with `force`.
+struct SynthesisTarget {
+  std::string bvh;
+  std::string record;
+  bool force = false;
+};
+
+/// Synthesises one stream of `session` to `target`. Throws std::invalid_argument for a bad
+/// request (behavior or primitive out of range), io::ParseError naming a file it will not
+/// replace, and io::ArchiveError when the session has no vocabulary.
 SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::string& session,
-                                   const SynthesisOptions& options, const std::string& bvh_path);
+                                   const SynthesisOptions& options, const SynthesisTarget& target);
 
 /// One stream per behavior of `session` into `directory/<session>/behavior_<b>.bvh`.
 std::vector<SynthesizedFile> synthesize_every_behavior(const io::ArchiveReader& archive, const std::string& session,
-                                                      const SynthesisOptions& options, const std::string& directory);
+                                                      const SynthesisOptions& options, const std::string& directory,
+                                                      bool force = false);
 
 /// The stamp a session's synthesised motion carries: synth parameters over the vocabulary's stamp.
 io::StageStamp synth_stamp(const io::ArchiveReader& archive, const std::string& session, const io::Config& config);

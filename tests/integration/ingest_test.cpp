@@ -200,7 +200,7 @@ TEST(Ingest, RejectedFilesAreReportedAndTheOthersGoIn) {
   // file:line: reason, for each rejected file.
   EXPECT_NE(ingest.err.find("b_truncated.bvh:"), std::string::npos) << ingest.err;
   EXPECT_NE(ingest.err.find("d_empty.bvh:"), std::string::npos) << ingest.err;
-  EXPECT_NE(ingest.err.find("missing.bvh:0: no such file"), std::string::npos) << ingest.err;
+  EXPECT_NE(ingest.err.find("missing.bvh: no such file"), std::string::npos) << ingest.err;
   const json model = inspect_json(archive);
   EXPECT_EQ(session_names(model), (std::vector<std::string>{"a_good", "c_good"}));
   EXPECT_EQ(streams_by_session(model).at("a_good/a_good")["frames"], 599);

@@ -23,6 +23,18 @@ namespace fs = std::filesystem;
 
 const fs::path kDir = fs::path(MV_TEST_TMP_DIR) / "isomap_command";
 
+// This test's own directory, emptied when it starts: ctest runs the tests in parallel, and
+// outputs left by an earlier run must not stand in the way (commands refuse to overwrite).
+fs::path test_dir() {
+  static const fs::path dir = [] {
+    const fs::path d = kDir / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
 struct CommandRun {
   int exit_code = -1;
   std::string out;
@@ -37,8 +49,7 @@ std::string slurp(const fs::path& path) {
 }
 
 CommandRun run(const std::string& arguments) {
-  fs::create_directories(kDir);
-  const fs::path out = kDir / "stdout.txt", err = kDir / "stderr.txt";
+    const fs::path out = test_dir() / "stdout.txt", err = test_dir() / "stderr.txt";
   const std::string command = std::string(MV_BINARY) + " " + arguments + " >" + out.string() +
                               " 2>" + err.string();
   const int status = std::system(command.c_str());
@@ -63,23 +74,22 @@ io::RowMatrixXd s_curve_traversals(int samples) {
 }
 
 TEST(IsomapCommand, CsvAndHdf5InputsGiveIdenticalBytesForOneAndTwoThreads) {
-  fs::create_directories(kDir);
-  const io::RowMatrixXd points = s_curve_traversals(100);
-  const std::string csv = (kDir / "traversals.csv").string();
-  const std::string h5 = (kDir / "traversals.h5").string();
+    const io::RowMatrixXd points = s_curve_traversals(100);
+  const std::string csv = (test_dir() / "traversals.csv").string();
+  const std::string h5 = (test_dir() / "traversals.h5").string();
   io::write_matrix_csv(csv, points);
   io::write_matrix_dataset(h5, "/points", points);
   const std::string common = " --k 4 --trivial-window 12 --dims 2 --mode st";
-  const CommandRun one = run("isomap --input " + csv + " --output " + (kDir / "one.csv").string() +
+  const CommandRun one = run("isomap --input " + csv + " --output " + (test_dir() / "one.csv").string() +
                       common + " --threads 1");
   ASSERT_EQ(one.exit_code, 0) << one.err;
   const CommandRun two = run("isomap --input " + h5 + ":/points --output " +
-                      (kDir / "two.csv").string() + common + " --threads 2 --summary");
+                      (test_dir() / "two.csv").string() + common + " --threads 2 --summary");
   ASSERT_EQ(two.exit_code, 0) << two.err;
-  const std::string a = slurp(kDir / "one.csv"), b = slurp(kDir / "two.csv");
+  const std::string a = slurp(test_dir() / "one.csv"), b = slurp(test_dir() / "two.csv");
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, b);
-  const io::RowMatrixXd embedding = io::read_matrix_csv((kDir / "one.csv").string());
+  const io::RowMatrixXd embedding = io::read_matrix_csv((test_dir() / "one.csv").string());
   EXPECT_EQ(embedding.rows(), 400);
   EXPECT_EQ(embedding.cols(), 2);
 
@@ -100,7 +110,7 @@ TEST(IsomapCommand, CsvAndHdf5InputsGiveIdenticalBytesForOneAndTwoThreads) {
 
 TEST(IsomapCommand, SpatialModeAgreesWithScikitLearn) {
   const std::string fixture = std::string(MV_TEST_DATA_DIR) + "/isomap/s_curve";
-  const std::string out = (kDir / "s_curve.csv").string();
+  const std::string out = (test_dir() / "s_curve.csv").string();
   const CommandRun r = run("isomap --input " + fixture + ".points.csv --output " + out +
                     " --mode spatial --k 10 --dims 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -114,10 +124,9 @@ TEST(IsomapCommand, SpatialModeAgreesWithScikitLearn) {
 }
 
 TEST(IsomapCommand, ExitCodesAndMessages) {
-  fs::create_directories(kDir);
-  const std::string bad = (kDir / "bad.csv").string();
+  const std::string bad = (test_dir() / "bad.csv").string();
   std::ofstream(bad) << "1,2\n3,4\n5,x\n";
-  CommandRun r = run("isomap --input " + bad + " --output " + (kDir / "o.csv").string());
+  CommandRun r = run("isomap --input " + bad + " --output " + (test_dir() / "o.csv").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(bad + ":3: column 2: expected a finite number, got 'x'"), std::string::npos)
       << r.err;
@@ -125,29 +134,70 @@ TEST(IsomapCommand, ExitCodesAndMessages) {
   // Two far clouds: a disconnected graph is rejected input, unless joined.
   io::RowMatrixXd p(40, 2);
   for (int i = 0; i < 40; ++i) p.row(i) << (i < 20 ? 0.0 : 100.0) + std::cos(i), std::sin(i);
-  const std::string clouds = (kDir / "clouds.csv").string();
+  const std::string clouds = (test_dir() / "clouds.csv").string();
   io::write_matrix_csv(clouds, p);
-  r = run("isomap --mode spatial --k 3 --input " + clouds + " --output " + (kDir / "o.csv").string());
+  r = run("isomap --mode spatial --k 3 --input " + clouds + " --output " + (test_dir() / "o.csv").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("2 connected components (sizes 20, 20)"), std::string::npos) << r.err;
   r = run("isomap --mode spatial --k 3 --join-components --input " + clouds + " --output " +
-          (kDir / "o.csv").string());
+          (test_dir() / "joined.csv").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
 
-  r = run("isomap --c-atn 0 --input " + clouds + " --output " + (kDir / "o.csv").string());
+  r = run("isomap --c-atn 0 --input " + clouds + " --output " + (test_dir() / "o.csv").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("c_atn = 0; violated"), std::string::npos) << r.err;
-  r = run("isomap --k 3 --epsilon 1 --input " + clouds + " --output " + (kDir / "o.csv").string());
+  r = run("isomap --k 3 --epsilon 1 --input " + clouds + " --output " + (test_dir() / "o.csv").string());
   EXPECT_EQ(r.exit_code, 1);
-  r = run("isomap --input " + (kDir / "missing.h5").string() + ":/points --output " +
-          (kDir / "o.csv").string());
+  r = run("isomap --input " + (test_dir() / "missing.h5").string() + ":/points --output " +
+          (test_dir() / "o.csv").string());
   EXPECT_EQ(r.exit_code, 2);
-  const std::string breaks = (kDir / "breaks.csv").string();
+  const std::string breaks = (test_dir() / "breaks.csv").string();
   std::ofstream(breaks) << "10\n90\n";  // 90 is past the 40 points
   r = run("isomap --k 3 --breaks " + breaks + " --input " + clouds + " --output " +
-          (kDir / "o.csv").string());
+          (test_dir() / "o.csv").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("sequence break 90"), std::string::npos) << r.err;
+}
+
+// The embedding goes into the input's own HDF5 file beside what it holds; nothing that
+// exists is replaced without --force, and a refused write changes no byte.
+TEST(IsomapCommand, WritesIntoAnHdf5FileWithoutLosingWhatItHolds) {
+  const io::RowMatrixXd points = s_curve_traversals(30);
+  const std::string h5 = (test_dir() / "t.h5").string();
+  io::write_matrix_dataset(h5, "/keep", io::RowMatrixXd::Constant(2, 2, 7.0));
+  io::write_matrix_dataset(h5, "/X", points);
+  const std::string common = " --k 4 --trivial-window 12 --mode st";
+  CommandRun r = run("isomap --input " + h5 + ":/X --output " + h5 + ":/emb" + common + " --dims 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(io::read_matrix_dataset(h5, "/keep"), io::RowMatrixXd::Constant(2, 2, 7.0));
+  EXPECT_EQ(io::read_matrix_dataset(h5, "/X"), points);
+  const io::RowMatrixXd embedding = io::read_matrix_dataset(h5, "/emb");
+  EXPECT_EQ(embedding.rows(), points.rows());
+
+  const std::string before = slurp(h5);
+  r = run("isomap --input " + h5 + ":/X --output " + h5 + ":/emb" + common + " --dims 3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(h5 + ":/emb: exists; not replaced (--force replaces it)"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(h5), before);
+
+  r = run("isomap --input " + h5 + ":/X --output " + h5 + ":/emb" + common + " --dims 3 --force");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(io::read_matrix_dataset(h5, "/emb").cols(), 3);
+  EXPECT_EQ(io::read_matrix_dataset(h5, "/keep"), io::RowMatrixXd::Constant(2, 2, 7.0));
+  EXPECT_EQ(io::read_matrix_dataset(h5, "/X"), points);
+  EXPECT_FALSE(fs::exists(h5 + ".partial"));
+
+  // A CSV that exists, and a file that is not HDF5, are refused just the same.
+  const std::string csv = (test_dir() / "mine.csv").string(), text = (test_dir() / "notes.h5").string();
+  std::ofstream(csv) << "my notes\n";
+  std::ofstream(text) << "not hdf5\n";
+  r = run("isomap --input " + h5 + ":/X --output " + csv + common);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(slurp(csv), "my notes\n");
+  r = run("isomap --input " + h5 + ":/X --output " + text + ":/emb" + common + " --force");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not an HDF5 file"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(text), "not hdf5\n");
 }
 
 }  // namespace

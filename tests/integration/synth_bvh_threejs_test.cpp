@@ -12,6 +12,7 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -334,6 +335,35 @@ void check_files_tools_read_with_a_plausible_body() {
   }
 }
 
+// `-o -` writes the BVH to standard output (the same bytes as a file) and logs to stderr;
+// a file synth did not write is refused without --force and kept as it was.
+void check_standard_output_and_refusals() {
+  const std::string archive = (kDir / "a.h5").string();
+  const std::vector<std::string> request = {"synth", "--archive", archive, "--session", "86_01", "--behavior", "0",
+                                            "--frames", "60", "--seed", "7"};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = request;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args);
+  };
+  const fs::path file = kDir / "one.bvh";
+  ASSERT_EQ(with({"-o", file.string()}).code, 0);
+  const RunResult piped = with({"-o", "-"});
+  ASSERT_EQ(piped.code, 0) << piped.err;
+  EXPECT_EQ(piped.out, file_bytes(file));
+  EXPECT_EQ(with({"-o", file.string()}).code, 0);  // its own file, with its record beside it: replaced
+
+  const fs::path mine = kDir / "mine.bvh";
+  { std::ofstream(mine) << "my own take\n"; }
+  const RunResult refused = with({"-o", mine.string()});
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find(mine.string() + ": exists and was not written by synth"), std::string::npos) << refused.err;
+  EXPECT_EQ(file_bytes(mine), "my own take\n");
+  EXPECT_FALSE(fs::exists(kDir / "mine.json"));
+  EXPECT_EQ(with({"-o", mine.string(), "--force"}).code, 0);
+  EXPECT_EQ(file_bytes(mine), file_bytes(file));
+}
+
 // One test, so that the pipeline runs once per process (ctest runs each test in its own).
 TEST(SynthBvh, StreamsLoadInOurReaderAndThreeJsAreReproducibleAndRespectTheHops) {
   ASSERT_NO_FATAL_FAILURE(build_archive_and_synthesise());
@@ -352,6 +382,10 @@ TEST(SynthBvh, StreamsLoadInOurReaderAndThreeJsAreReproducibleAndRespectTheHops)
   {
     SCOPED_TRACE("tools and body");
     check_files_tools_read_with_a_plausible_body();
+  }
+  {
+    SCOPED_TRACE("standard output and refusals");
+    check_standard_output_and_refusals();
   }
   // Last, as it may skip: the independent parser needs Node and tests/js/node_modules.
   if (shell("command -v node >/dev/null 2>&1").first != 0) GTEST_SKIP() << "node not found";

@@ -7,6 +7,7 @@
 #include <hdf5.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "io/archive/archive_error.hpp"
 
@@ -25,6 +26,7 @@ TEST(DatasetMatrix, RoundTripsAndCreatesGroups) {
   RowMatrixXd m(3, 2);
   m << 1.0 / 3.0, -2, 1e-300, 4, 5, 6.25;
   const std::string file = temp_file("round_trip.h5");
+  fs::remove(file);
   write_matrix_dataset(file, "/bench/points", m);
   EXPECT_EQ(read_matrix_dataset(file, "/bench/points"), m);
   write_matrix_dataset(file, "/p", m, /*as_float32=*/true);
@@ -52,7 +54,7 @@ TEST(DatasetMatrix, ConvertsIntegersAndReadsOneDimensionalAsAColumn) {
 
 TEST(DatasetMatrix, ErrorsNameFileAndObject) {
   const std::string file = temp_file("errors.h5");
-  write_matrix_dataset(file, "/points", RowMatrixXd::Zero(2, 2));
+  write_matrix_dataset(file, "/points", RowMatrixXd::Zero(2, 2), false, ExistingDataset::replace);
   try {
     read_matrix_dataset(file, "/missing");
     FAIL();
@@ -62,13 +64,44 @@ TEST(DatasetMatrix, ErrorsNameFileAndObject) {
   EXPECT_THROW(read_matrix_dataset(temp_file("absent.h5"), "/points"), ArchiveError);
   RowMatrixXd bad = RowMatrixXd::Zero(3, 2);
   bad(1, 1) = std::nan("");
-  write_matrix_dataset(file, "/points", bad);
+  write_matrix_dataset(file, "/points", bad, false, ExistingDataset::replace);
   try {
     read_matrix_dataset(file, "/points");
     FAIL();
   } catch (const ArchiveError& e) {
     EXPECT_EQ(std::string(e.what()), file + ":/points: row 1 holds a non-finite value");
   }
+}
+
+TEST(DatasetMatrix, AddsToAFileAndReplacesOnlyWhenAsked) {
+  const std::string file = temp_file("adds.h5");
+  fs::remove(file);
+  write_matrix_dataset(file, "/keep", RowMatrixXd::Constant(1, 3, 2.0));
+  write_matrix_dataset(file, "/g/new", RowMatrixXd::Constant(2, 1, 5.0));
+  EXPECT_EQ(read_matrix_dataset(file, "/keep"), RowMatrixXd::Constant(1, 3, 2.0));
+  EXPECT_EQ(read_matrix_dataset(file, "/g/new"), RowMatrixXd::Constant(2, 1, 5.0));
+  EXPECT_TRUE(has_matrix_dataset(file, "/g/new"));
+  EXPECT_FALSE(has_matrix_dataset(file, "/g/other"));
+
+  const std::uintmax_t size = fs::file_size(file);
+  try {
+    write_matrix_dataset(file, "/keep", RowMatrixXd::Zero(1, 1));
+    FAIL();
+  } catch (const ArchiveError& e) {
+    EXPECT_EQ(std::string(e.what()), file + ":/keep: exists; not replaced (--force replaces it)");
+  }
+  EXPECT_EQ(fs::file_size(file), size);
+  EXPECT_EQ(read_matrix_dataset(file, "/keep"), RowMatrixXd::Constant(1, 3, 2.0));
+  EXPECT_FALSE(fs::exists(file + ".partial"));
+
+  write_matrix_dataset(file, "/keep", RowMatrixXd::Zero(1, 1), false, ExistingDataset::replace);
+  EXPECT_EQ(read_matrix_dataset(file, "/keep"), RowMatrixXd::Zero(1, 1));
+  EXPECT_EQ(read_matrix_dataset(file, "/g/new"), RowMatrixXd::Constant(2, 1, 5.0));
+
+  const std::string text = temp_file("text.h5");
+  { std::ofstream(text) << "not hdf5"; }
+  EXPECT_THROW(write_matrix_dataset(text, "/p", RowMatrixXd::Zero(1, 1), false, ExistingDataset::replace), ArchiveError);
+  EXPECT_EQ(fs::file_size(text), 8u);
 }
 
 TEST(DatasetMatrix, SplitsDatasetSpecs) {

@@ -64,7 +64,7 @@ TEST(MatrixCsv, ErrorsSayFileAndLine) {
   EXPECT_EQ(error_of(empty_field), empty_field + ":1: column 2: expected a finite number, got ''");
   const std::string empty = write_text("empty.csv", "\n\n");
   EXPECT_EQ(error_of(empty), empty + ":2: no rows: expected one point per line");
-  EXPECT_EQ(error_of("/nonexistent/x.csv"), "/nonexistent/x.csv:0: cannot open file");
+  EXPECT_EQ(error_of("/nonexistent/x.csv"), "/nonexistent/x.csv: cannot open file");
 }
 
 TEST(IndexCsv, ReadsIndicesAndRejectsTheRest) {

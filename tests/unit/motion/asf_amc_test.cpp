@@ -91,7 +91,8 @@ void expect_parse_error(Parse&& parse, long line, std::string_view fragment) {
   } catch (const ParseError& error) {
     const std::string what = error.what();
     EXPECT_EQ(error.line(), line) << what;
-    EXPECT_EQ(what.rfind("test:" + std::to_string(line) + ": ", 0), 0u) << what;
+    const std::string where = line > 0 ? "test:" + std::to_string(line) + ": " : "test: ";  // no line for the whole file
+    EXPECT_EQ(what.rfind(where, 0), 0u) << what;
     EXPECT_NE(what.find(fragment), std::string::npos) << what << "\n  expected: " << fragment;
   }
 }
