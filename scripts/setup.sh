@@ -12,7 +12,7 @@ packages=(
   clang libclang-rt-14-dev
   openmpi-bin libopenmpi-dev
   esbuild chromium chromium-driver
-  python3 python3-numpy python3-sklearn python3-h5py libopenblas0-pthread
+  python3 python3-numpy python3-sklearn python3-h5py python3-pandas python3-pytest libopenblas0-pthread
 )
 
 missing=()

@@ -52,6 +52,14 @@ add_test(NAME Quality.DevSetUnderTheDefaults
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(Quality.DevSetUnderTheDefaults PROPERTIES LABELS integration TIMEOUT 900)
 
+# The Python package (python/motionvocab) under pytest, on archives the binary makes; needs
+# Debian's python3-pytest (scripts/setup.sh installs it).
+add_test(NAME Python.ArchivePackage
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Python.ArchivePackage PROPERTIES LABELS integration TIMEOUT 600
+  ENVIRONMENT "MV_BINARY=$<TARGET_FILE:motionvocab>;MV_TEST_TMP_DIR=${CMAKE_CURRENT_BINARY_DIR}/tmp/python;PYTHONPATH=${PROJECT_SOURCE_DIR}/python")
+
 # ThreadSanitizer builds: a deliberate race that scripts/sanitize.sh tsan must see reported.
 if(MV_SANITIZE STREQUAL "thread")
   add_executable(tsan_race_canary sanitizers/race_canary.cpp)
