@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string_view>
 #include <system_error>
 
@@ -51,9 +52,9 @@ std::string shown(std::string_view field) {
 
 }  // namespace
 
-RowMatrixXd read_matrix_csv(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ParseError(file, 0, "cannot open file");
+namespace {
+
+RowMatrixXd read_matrix_csv(std::istream& in, const std::string& file) {
   std::vector<double> values;
   Eigen::Index width = -1;
   Eigen::Index rows = 0;
@@ -96,6 +97,15 @@ RowMatrixXd read_matrix_csv(const std::string& file) {
   return m;
 }
 
+}  // namespace
+
+RowMatrixXd read_matrix_csv(const std::string& file) {
+  if (file == "-") return read_matrix_csv(std::cin, "standard input");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ParseError(file, 0, "cannot open file");
+  return read_matrix_csv(in, file);
+}
+
 std::vector<long> read_index_csv(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ParseError(file, 0, "cannot open file");
@@ -122,9 +132,10 @@ std::vector<long> read_index_csv(const std::string& file) {
 }
 
 void write_matrix_csv(const std::string& file, const Eigen::Ref<const RowMatrixXd>& matrix) {
-  const std::string partial = file + ".partial";
+  const bool to_stdout = file == "-";
+  const std::string partial = to_stdout ? file : file + ".partial";
   {
-    std::FILE* out = std::fopen(partial.c_str(), "wb");
+    std::FILE* out = to_stdout ? stdout : std::fopen(partial.c_str(), "wb");
     if (!out) throw ParseError(file, 0, "cannot create " + partial);
     std::string line;
     char buffer[32];
@@ -139,12 +150,13 @@ void write_matrix_csv(const std::string& file, const Eigen::Ref<const RowMatrixX
       line += '\n';
       ok = std::fwrite(line.data(), 1, line.size(), out) == line.size();
     }
-    ok = (std::fclose(out) == 0) && ok;
+    ok = (to_stdout ? std::fflush(out) == 0 : std::fclose(out) == 0) && ok;
     if (!ok) {
-      std::remove(partial.c_str());
+      if (!to_stdout) std::remove(partial.c_str());
       throw ParseError(file, 0, "cannot write " + partial);
     }
   }
+  if (to_stdout) return;
   std::error_code error;
   std::filesystem::rename(partial, file, error);
   if (error) {

@@ -12,7 +12,7 @@ namespace mv::io {
 /// Row-major, so a row (a point) is contiguous, as in engine/manifold.
 using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-/// Reads a matrix; blank lines are skipped. Throws ParseError ("file:line: ...") for a file
+/// Reads a matrix ("-" = standard input); blank lines are skipped. Throws ParseError ("file:line: ...") for a file
 /// that cannot be opened, a value that is not a finite number, a row whose width differs
 /// from the first row's, or a file without rows.
 RowMatrixXd read_matrix_csv(const std::string& file);
@@ -21,8 +21,9 @@ RowMatrixXd read_matrix_csv(const std::string& file);
 /// sequence breaks. Throws ParseError on anything else. An empty file gives no indices.
 std::vector<long> read_index_csv(const std::string& file);
 
-/// Writes the matrix with the shortest digits that read back to the same doubles. Writes
-/// `file.partial` and renames it over `file`, so a reader never sees half a file. Throws
+/// Writes the matrix with the shortest digits that read back to the same doubles ("-" =
+/// standard output). Writes `file.partial` and renames it over `file`, so a reader never
+/// sees half a file. Throws
 /// ParseError (line 0) when the file cannot be written.
 void write_matrix_csv(const std::string& file, const Eigen::Ref<const RowMatrixXd>& matrix);
 

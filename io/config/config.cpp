@@ -4,6 +4,8 @@
 
 #include <charconv>
 #include <functional>
+#include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include "io/config/config_schema.hpp"
@@ -185,11 +187,11 @@ Config parse_config(const std::string& yaml_text, const std::string& source, con
 Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
   std::string text;
   try {
-    text = read_file_bytes(path);
+    text = path == "-" ? std::string(std::istreambuf_iterator<char>(std::cin), {}) : read_file_bytes(path);
   } catch (const std::exception& e) {
     throw ConfigError(std::string(e.what()));
   }
-  return parse_config(text, path, overrides);
+  return parse_config(text, path == "-" ? "standard input" : path, overrides);
 }
 
 std::string default_config_yaml() {

@@ -53,6 +53,7 @@ io::RowMatrixXd read_points(const std::string& spec) {
 // Throws when `spec` names what exists and --force was not given: an output CSV, a dataset
 // of an output HDF5 file, or a file in its place that is not HDF5.
 void refuse_existing_output(const std::string& spec, bool force) {
+  if (spec == "-") return;
   const auto [file, path] = io::split_dataset_spec(spec);
   if (file.empty()) {
     if (!force && std::filesystem::exists(spec)) throw io::ParseError(spec, 0, "exists; not overwritten (--force replaces it)");
@@ -165,6 +166,9 @@ int run_isomap_command(IsomapArguments& arguments) {
   if (const std::string why = options.Validate(); !why.empty()) {
     throw UsageError("isomap: " + why);
   }
+  if (arguments.output == "-" && arguments.summary) {
+    throw UsageError("isomap: --output - and --summary both write to standard output; choose one");
+  }
 
   io::RowMatrixXd points;
   std::vector<Eigen::Index> breaks;
@@ -237,10 +241,10 @@ void add_isomap_command(CLI::App& app, GlobalOptions& globals, Action& action) {
   CLI::App* command = app.add_subcommand(
       "isomap", "Embed points given in temporal order with spatio-temporal Isomap (or Isomap, PCA)");
   command->add_option("--input", arguments->input,
-                      "Points, one per row: CSV without header, or an HDF5 dataset file.h5:/path")
+                      "Points, one per row: CSV without header (- = standard input), or an HDF5 dataset file.h5:/path")
       ->required();
   command->add_option("--output", arguments->output,
-                      "Embedding, one row per point (CSV, or file.h5:/path: added to the file, which keeps the rest)")
+                      "Embedding, one row per point (CSV, - = standard output, or file.h5:/path: added beside what the file holds)")
       ->required();
   command->add_flag("--force", arguments->force, "Replace an existing output CSV or dataset");
   CLI::Option* k = command->add_option("--k", o.k, "Nearest neighbours per point")

@@ -48,10 +48,14 @@ std::string slurp(const fs::path& path) {
   return ss.str();
 }
 
-CommandRun run(const std::string& arguments) {
-    const fs::path out = test_dir() / "stdout.txt", err = test_dir() / "stderr.txt";
-  const std::string command = std::string(MV_BINARY) + " " + arguments + " >" + out.string() +
-                              " 2>" + err.string();
+CommandRun run(const std::string& arguments, const std::string& input = "") {
+  const fs::path out = test_dir() / "stdout.txt", err = test_dir() / "stderr.txt";
+  std::string command = std::string(MV_BINARY) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+  if (!input.empty()) {
+    const fs::path in = test_dir() / "stdin.txt";
+    std::ofstream(in, std::ios::binary) << input;
+    command += " <" + in.string();
+  }
   const int status = std::system(command.c_str());
   CommandRun r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -198,6 +202,25 @@ TEST(IsomapCommand, WritesIntoAnHdf5FileWithoutLosingWhatItHolds) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("not an HDF5 file"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(text), "not hdf5\n");
+}
+
+// "-" reads standard input and writes standard output: the same numbers as through files.
+TEST(IsomapCommand, DashIsStandardInputAndOutput) {
+  const io::RowMatrixXd points = s_curve_traversals(30);
+  const std::string csv = (test_dir() / "points.csv").string(), out = (test_dir() / "out.csv").string();
+  io::write_matrix_csv(csv, points);
+  const std::string common = " --k 4 --trivial-window 12 --dims 2 --mode st";
+  ASSERT_EQ(run("isomap --input " + csv + " --output " + out + common).exit_code, 0);
+  const CommandRun piped = run("isomap --input - --output -" + common, slurp(csv));
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.out, slurp(out));
+  EXPECT_FALSE(fs::exists(test_dir() / "-"));
+  const CommandRun both = run("isomap --input " + csv + " --output - --summary" + common);
+  EXPECT_EQ(both.exit_code, 1);
+  const CommandRun config = run("config --check -", "synth: {frames: 0}\n");
+  EXPECT_EQ(config.exit_code, 1);
+  EXPECT_NE(config.err.find("key synth.frames"), std::string::npos) << config.err;
+  EXPECT_EQ(run("config --check -", "synth: {frames: 10}\n").exit_code, 0);
 }
 
 }  // namespace
