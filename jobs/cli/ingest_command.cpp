@@ -7,6 +7,7 @@
 #include "io/archive/archive.hpp"
 #include "jobs/cli/commands.hpp"
 #include "jobs/ingest/ingest.hpp"
+#include "jobs/ingest/session_grouping.hpp"
 
 namespace mv::cli {
 
@@ -15,7 +16,27 @@ namespace {
 struct IngestArguments {
   std::string archive_path;
   jobs::IngestOptions options;
+  std::string grouping = "per_file";
+  std::string session_pattern;
 };
+
+// The files grouped into sessions as `run` groups them (ingest.grouping), each group one
+// session: per_directory makes a folder of streams (`generate`'s) one session of its name.
+std::vector<jobs::SessionInputs> grouped_sessions(const IngestArguments& arguments) {
+  io::IngestConfig config;
+  config.inputs = arguments.options.inputs;
+  config.asf = arguments.options.asf_path;
+  config.session_pattern = arguments.session_pattern;
+  config.grouping = arguments.grouping == "per_directory" ? io::SessionGrouping::per_directory
+                                                          : io::SessionGrouping::per_pattern;
+  try {
+    jobs::GroupedInputs grouped = jobs::group_inputs(config);
+    for (const std::string& rejection : grouped.rejections) spdlog::warn("ingest: {}", rejection);
+    return grouped.sessions;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
 
 int run_ingest_command(IngestArguments& arguments) {
   jobs::IngestOptions& options = arguments.options;
@@ -30,9 +51,21 @@ int run_ingest_command(IngestArguments& arguments) {
   } catch (const io::ArchiveError& e) {
     throw UsageError(e.what());  // busy, or not an archive: nothing was touched
   }
-  const jobs::IngestSummary summary = jobs::run_ingest(options, *archive);
-  spdlog::info("ingest: {}", summary.BriefReport());
-  return summary.rejected > 0 ? kInputRejected : kOk;
+  if (arguments.grouping == "per_file") {
+    const jobs::IngestSummary summary = jobs::run_ingest(options, *archive);
+    spdlog::info("ingest: {}", summary.BriefReport());
+    return summary.rejected > 0 ? kInputRejected : kOk;
+  }
+  int rejected = 0;
+  for (const jobs::SessionInputs& group : grouped_sessions(arguments)) {
+    jobs::IngestOptions one = options;
+    one.inputs = group.files;
+    one.session = group.session;
+    const jobs::IngestSummary summary = jobs::run_ingest(one, *archive);
+    spdlog::info("ingest: {}: {}", group.session, summary.BriefReport());
+    rejected += summary.rejected;
+  }
+  return rejected > 0 ? kInputRejected : kOk;
 }
 
 }  // namespace
@@ -46,6 +79,14 @@ void add_ingest_command(CLI::App& app, GlobalOptions& globals, Action& action) {
   command->add_option("--session", arguments->options.session,
                       "Make all files streams of one new session of this name (file-name order); "
                       "default: each file is its own session named by its stem");
+  command->add_option("--grouping", arguments->grouping,
+                      "Sessions: per_file (each file by its stem), per_directory (a folder of streams, as generate "
+                      "writes them, is one session named by the folder) or per_pattern (--session-pattern)")
+      ->check(CLI::IsMember({"per_file", "per_directory", "per_pattern"}))
+      ->excludes("--session")
+      ->capture_default_str();
+  command->add_option("--session-pattern", arguments->session_pattern,
+                      "With --grouping per_pattern: regex on file stems whose group 1 names the session");
   command->add_option("--asf", arguments->options.asf_path,
                       "ASF skeleton for the AMC files (default: the single .asf beside each)");
   command->add_option("--fps", arguments->options.amc_fps, "Frame rate recorded for AMC files")

@@ -255,6 +255,32 @@ TEST(Ingest, SessionGroupingAndClashSuffixes) {
   EXPECT_EQ(streams.at("twins/twin_2")["source_path"], fs::absolute(dir / "y" / "twin.bvh").lexically_normal().string());
 }
 
+// What generate writes, ingest reads as it means: each folder a session of its name, so the
+// generator's own labels (session/stream) score with evaluate as they are.
+TEST(Ingest, GeneratedFoldersAreSessionsWhoseLabelsScore) {
+  const fs::path dir = fresh_dir("generated");
+  const fs::path archive = dir / "a.h5";
+  ASSERT_EQ(run({"generate", "--out", (dir / "G").string(), "--sessions", "2", "--minutes", "0.2"}).code, 0);
+  const RunResult ingest = run({"ingest", "--archive", archive.string(), "--grouping", "per_directory", (dir / "G").string()});
+  ASSERT_EQ(ingest.code, 0) << ingest.err;
+  const json model = inspect_json(archive);
+  EXPECT_EQ(session_names(model), (std::vector<std::string>{"session_01", "session_02"}));
+  EXPECT_TRUE(streams_by_session(model).contains("session_02/stream_01"));
+  ASSERT_EQ(run({"segment", "--archive", archive.string()}).code, 0);
+  ASSERT_EQ(run({"derive", "--archive", archive.string()}).code, 0);
+  const RunResult scored =
+      run({"evaluate", "--archive", archive.string(), "--labels", (dir / "G" / "labels.csv").string(), "--json"});
+  ASSERT_EQ(scored.code, 0) << scored.err;
+  const json scores = json::parse(scored.out);
+  ASSERT_EQ(scores.size(), 2u) << scored.out;
+  EXPECT_EQ(scores[0]["session"], "session_01");
+  EXPECT_GT(scores[1]["scores"][0]["behaviors"]["items"].get<int>(), 0);
+  EXPECT_EQ(run({"ingest", "--archive", archive.string(), "--grouping", "per_directory", "--session", "x",
+                 (dir / "G").string()})
+                .code,
+            1);  // one way of naming sessions at a time
+}
+
 TEST(Ingest, ASecondWriterIsRefusedWithTheHolderPid) {
   const fs::path archive = fresh_dir("busy") / "a.h5";
   ASSERT_EQ(run({"ingest", "--archive", archive.string(), (kSample / "05_01.bvh").string()}).code, 0);
