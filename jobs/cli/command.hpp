@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/config/config.hpp"
+#include "jobs/stages/usage_error.hpp"
 
 namespace mv::cli {
 
@@ -31,9 +32,7 @@ using Action = std::function<int()>;
 void add_threads_option(CLI::App& command, GlobalOptions& globals);
 
 /// Thrown for a usage or configuration error the user must fix (exit code 1).
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using jobs::UsageError;
 
 /// Options of the commands that read a config: `--config FILE` and `--set key=value`.
 struct ConfigOptions {

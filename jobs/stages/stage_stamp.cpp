@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "io/archive/sha256.hpp"
-#include "jobs/cli/command.hpp"
+#include "jobs/stages/usage_error.hpp"
 
 namespace mv::jobs {
 
@@ -18,7 +18,7 @@ std::vector<std::string> select_sessions(const io::ArchiveReader& archive, const
   if (requested.empty()) return all;
   for (const std::string& name : requested) {
     if (std::find(all.begin(), all.end(), name) == all.end()) {
-      throw cli::UsageError("session '" + name + "' is not in " + archive.path() + " (it has " +
+      throw UsageError("session '" + name + "' is not in " + archive.path() + " (it has " +
                             std::to_string(all.size()) + " sessions; see motionvocab inspect)");
     }
   }
