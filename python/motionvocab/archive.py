@@ -75,8 +75,10 @@ class Skeleton:
         self.channel_count = labelled(group["channel_count"])
         self.channel_types = [CHANNEL_TYPES[int(c)] for c in group["channel_types"][()]]
         info = attributes(group)
-        #: Metres per skeleton unit where the source says (ASF); None otherwise.
+        #: Metres per skeleton unit, and where the number comes from: the file (ASF), or an
+        #: estimate from the rest pose's height (BVH carries no unit).
         self.metres_per_unit = info.get("metres_per_unit")
+        self.metres_per_unit_source = info.get("metres_per_unit_source", "")
         self.rotation_convention = info.get("rotation_convention", "")
 
     def __repr__(self):

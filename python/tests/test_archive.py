@@ -69,6 +69,9 @@ def test_sessions_streams_and_strings(archive):
     for name, kind in zip(stream.channels, skeleton.channel_types):
         assert name.endswith("." + kind)
     assert skeleton.metres_per_unit == pytest.approx(0.0254 / 0.45)
+    assert skeleton.metres_per_unit_source.startswith("the file")
+    bvh = archive.sessions["05_01"].streams["05_01"].skeleton
+    assert bvh.metres_per_unit > 0 and bvh.metres_per_unit_source.startswith("estimated")
     assert isinstance(stream.source_path, str) and stream.source_path.endswith("86_01.amc")
     assert "86_01" in repr(archive) and "primitives" in repr(archive)
 

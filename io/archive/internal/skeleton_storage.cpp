@@ -1,14 +1,36 @@
 #include "io/archive/internal/skeleton_storage.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
+
+#include "engine/skeleton/forward_kinematics.hpp"
 
 namespace mv::io::internal {
 
 namespace {
 
 constexpr char kUnits[] = "skeleton units (see metres_per_unit)";
+constexpr char kUnitFromFile[] = "the file (ASF :units length)";
+constexpr char kUnitEstimated[] = "estimated: the rest pose's height (joints and end sites, Y up) taken as 1.70 m";
+constexpr double kAssumedHeight_m = 1.70;
+
+// Height of the figure in its rest pose (all channels at zero), skeleton units.
+double rest_height(const Skeleton& skeleton) {
+  if (skeleton.joints.empty()) return 0.0;
+  const std::vector<float> zeros(static_cast<std::size_t>(skeleton.channel_count()), 0.0f);
+  Pose pose;
+  forward_kinematics(skeleton, zeros, pose);
+  double low = pose.position[0].y(), high = low;
+  for (std::size_t j = 0; j < pose.position.size(); ++j) {
+    for (const Eigen::Vector3d& p : {pose.position[j], pose.end_site[j]}) {
+      low = std::min(low, p.y());
+      high = std::max(high, p.y());
+    }
+  }
+  return high - low;
+}
 constexpr char kChannelCodes[] =
     "0=Xposition 1=Yposition 2=Zposition 3=Xrotation 4=Yrotation 5=Zrotation";
 constexpr char kRotationConvention[] =
@@ -70,8 +92,14 @@ void write_skeleton(Hdf5File& file, const std::string& group_path, const Skeleto
   file.write_array(group_path + "/first_channel", {n}, view(first_channel), small("joint"));
   file.write_array(group_path + "/channel_count", {n}, view(channel_count), small("joint"));
   file.write_attribute<std::string>(group_path, "rotation_convention", kRotationConvention);
+  // Every skeleton says how big its unit is: the file's own (ASF), else a guess from the
+  // figure's rest height, marked as one so that reading it back does not take it as given.
   if (skeleton.metres_per_unit) {
     file.write_attribute<double>(group_path, "metres_per_unit", *skeleton.metres_per_unit);
+    file.write_attribute<std::string>(group_path, "metres_per_unit_source", kUnitFromFile);
+  } else if (const double height = rest_height(skeleton); height > 0.0) {
+    file.write_attribute<double>(group_path, "metres_per_unit", kAssumedHeight_m / height);
+    file.write_attribute<std::string>(group_path, "metres_per_unit_source", kUnitEstimated);
   }
 }
 
@@ -127,7 +155,9 @@ Skeleton read_skeleton(const Hdf5File& file, const std::string& group_path) {
     }
     skeleton.joints.push_back(std::move(joint));
   }
-  if (file.has_attribute(group_path, "metres_per_unit")) {
+  const bool estimated = file.has_attribute(group_path, "metres_per_unit_source") &&
+                         file.read_attribute<std::string>(group_path, "metres_per_unit_source") == kUnitEstimated;
+  if (file.has_attribute(group_path, "metres_per_unit") && !estimated) {
     skeleton.metres_per_unit = file.read_attribute<double>(group_path, "metres_per_unit");
   }
   try {

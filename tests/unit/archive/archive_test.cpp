@@ -204,7 +204,7 @@ TEST(Archive, MotionRoundTripsExactly) {
   EXPECT_EQ(back.skeleton.channel_names(), original.skeleton.channel_names());
 }
 
-TEST(Archive, SkeletonWithoutUnitHasNoMetresPerUnit) {
+TEST(Archive, SkeletonWithoutUnitGetsAnEstimateMarkedAsOne) {
   const fs::path path = fresh_dir("no_unit") / "a.h5";
   Motion motion = designed_motion();
   motion.skeleton.metres_per_unit.reset();
@@ -214,9 +214,14 @@ TEST(Archive, SkeletonWithoutUnitHasNoMetresPerUnit) {
     writer.add_stream("s", "t", motion, source_for("t"));
     writer.commit();
   }
+  // Read back, the skeleton still has no unit of its own ...
   EXPECT_FALSE(ArchiveReader(path.string()).read_motion("s", "t").skeleton.metres_per_unit.has_value());
-  RawFile raw(path);
-  EXPECT_EQ(H5Aexists_by_name(raw.id, "/sessions/s/streams/t/skeleton", "metres_per_unit", H5P_DEFAULT), 0);
+  // ... but the archive says how big one is, guessed from the rest pose: the lowerback at
+  // 1/3 above the root, rfemur's end site 2 + 17 below it, so 19 1/3 units taken as 1.70 m.
+  const ArchiveReader reader(path.string());
+  const std::string skeleton = "/sessions/s/streams/t/skeleton";
+  EXPECT_NEAR(reader.read_attribute<double>(skeleton, "metres_per_unit"), 1.70 / (19.0 + 1.0 / 3.0), 1e-12);
+  EXPECT_EQ(reader.read_attribute<std::string>(skeleton, "metres_per_unit_source").rfind("estimated: ", 0), 0u);
 }
 
 // ---- Layout, read back through the raw C API ----
