@@ -355,6 +355,15 @@ Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const 
   const auto components = [&](int b) -> const std::vector<int>& {
     return vocabulary.behaviors[static_cast<std::size_t>(b)].components;
   };
+  // A candidate found outside the behavior asked for belongs to the first behavior that has
+  // its primitive.
+  const auto own = [&](std::vector<Candidate>& found) {
+    for (Candidate& c : found) {
+      for (int b = 0; c.behavior < 0 && b < behavior_count; ++b) {
+        if (contains(components(b), c.primitive)) c.behavior = b;
+      }
+    }
+  };
   int current = options.start_primitive;
   if (current >= 0 && !contains(components(behavior), current)) {
     throw std::invalid_argument("synthesize: primitive " + std::to_string(current) + " is not a component of behavior " +
@@ -413,14 +422,8 @@ Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const 
           reason = PieceReason::nearest;
           if (const auto best = synth.nearest(current, sample, all_primitives, -1);
               best && best->hop <= options.hop.threshold_deg) {
-            Candidate c = *best;
-            for (int b = 0; b < behavior_count; ++b) {
-              if (contains(components(b), c.primitive)) {
-                c.behavior = b;
-                break;
-              }
-            }
-            candidates.push_back(c);
+            candidates.push_back(*best);
+            own(candidates);
           }
         }
       }
@@ -429,11 +432,7 @@ Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const 
       // A dead end: go on into an exemplar where some frame of it lies near (a motion
       // graph's transition into a clip mid-way).
       candidates = synth.entries(pieces.back().dofs.bottomRows(1), all_primitives, components(behavior), behavior);
-      for (Candidate& c : candidates) {
-        for (int b = 0; c.behavior < 0 && b < behavior_count; ++b) {
-          if (contains(components(b), c.primitive)) c.behavior = b;
-        }
-      }
+      own(candidates);
       if (!candidates.empty()) reason = PieceReason::enter_exemplar;
     }
     if (candidates.empty() && !options.strict) {
@@ -459,11 +458,7 @@ Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const 
         length = start + t + 1;
         out.pieces.back().end_frame = length;
         current = out.pieces.back().primitive;
-        for (Candidate& c : found) {
-          for (int b = 0; c.behavior < 0 && b < behavior_count; ++b) {
-            if (contains(components(b), c.primitive)) c.behavior = b;
-          }
-        }
+        own(found);
         reason = PieceReason::cut_back;
         candidates = std::move(found);
       }
