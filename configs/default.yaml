@@ -133,6 +133,7 @@ synth:
   seed: 1  # seed of the synthesis draws
   blend_frames: 8  # frames over which a seam's posture offset is blended out; 0 = off (the paper)
   strict: false  # stop at the first step without a transition candidate (the paper); off: loop the primitive, then other components, linked behaviors, any primitive within the hop threshold
+  plant_feet: true  # hold feet on the floor still by moving the root instead (off: the paper)
   every_behavior: true  # one stream per behavior of every session (else one random behavior)
   # append candidates must start this close to the stream's last frame
   hop:

@@ -15,3 +15,4 @@ synth:
   fps: 30
   blend_frames: 0
   strict: true
+  plant_feet: false

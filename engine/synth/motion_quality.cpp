@@ -72,17 +72,16 @@ FrameSteps frame_steps(const Motion& motion, int stride) {
   return out;
 }
 
-FootSliding foot_sliding(const Motion& motion) {
-  FootSliding out;
-  std::vector<int> feet;
+FootContacts foot_contacts(const Motion& motion) {
+  FootContacts out;
   for (int j = 0; j < motion.skeleton.joint_count(); ++j) {
-    if (is_foot(motion.skeleton.joints[static_cast<std::size_t>(j)].name)) feet.push_back(j);
+    if (is_foot(motion.skeleton.joints[static_cast<std::size_t>(j)].name)) out.feet.push_back(j);
   }
   const Eigen::Index n = motion.frames.rows();
-  if (feet.empty() || n < 2) return out;
+  if (out.feet.empty() || n < 2) return out;
   JointPositionsOptions options;
   options.use_end_sites = true;
-  const Eigen::MatrixXd positions = joint_positions(motion, feet, options);
+  out.positions = joint_positions(motion, out.feet, options);
   Pose pose;
   forward_kinematics(motion.skeleton, row_of(motion, 0), pose);
   double low = std::numeric_limits<double>::infinity(), high = -low;
@@ -92,21 +91,68 @@ FootSliding foot_sliding(const Motion& motion) {
       high = std::max(high, p.y());
     }
   }
-  const double height = std::max(high - low, 1e-9);
+  out.figure_height = std::max(high - low, 1e-9);
+  const Eigen::Index feet = static_cast<Eigen::Index>(out.feet.size());
   double floor = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < feet.size(); ++k) floor = std::min(floor, positions.col(3 * static_cast<Eigen::Index>(k) + 1).minCoeff());
-  double distance = 0.0;
-  for (std::size_t k = 0; k < feet.size(); ++k) {
-    const Eigen::Index x = 3 * static_cast<Eigen::Index>(k);
+  for (Eigen::Index k = 0; k < feet; ++k) floor = std::min(floor, out.positions.col(3 * k + 1).minCoeff());
+  out.on_floor.resize(n - 1, feet);
+  for (Eigen::Index k = 0; k < feet; ++k) {
     for (Eigen::Index f = 0; f + 1 < n; ++f) {
-      if (std::max(positions(f, x + 1), positions(f + 1, x + 1)) > floor + 0.05 * height) continue;
-      distance += std::hypot(positions(f + 1, x) - positions(f, x), positions(f + 1, x + 2) - positions(f, x + 2));
+      out.on_floor(f, k) =
+          std::max(out.positions(f, 3 * k + 1), out.positions(f + 1, 3 * k + 1)) <= floor + 0.05 * out.figure_height;
+    }
+  }
+  return out;
+}
+
+FootSliding foot_sliding(const Motion& motion) {
+  FootSliding out;
+  const FootContacts contacts = foot_contacts(motion);
+  if (contacts.feet.empty() || contacts.on_floor.rows() == 0) return out;
+  const Eigen::MatrixXd& p = contacts.positions;
+  double distance = 0.0;
+  for (Eigen::Index k = 0; k < contacts.on_floor.cols(); ++k) {
+    for (Eigen::Index f = 0; f < contacts.on_floor.rows(); ++f) {
+      if (!contacts.on_floor(f, k)) continue;
+      distance += std::hypot(p(f + 1, 3 * k) - p(f, 3 * k), p(f + 1, 3 * k + 2) - p(f, 3 * k + 2));
       ++out.contacts;
     }
   }
   if (out.contacts > 0) out.speed = distance / (out.contacts * motion.frame_time_s);
-  out.heights_per_s = out.speed / height;
+  out.heights_per_s = out.speed / contacts.figure_height;
   return out;
+}
+
+void plant_feet(Motion& motion) {
+  const Joint& root = motion.skeleton.joints.at(0);
+  int x_column = -1, z_column = -1;
+  for (std::size_t c = 0; c < root.channels.size(); ++c) {
+    if (root.channels[c] == ChannelType::Xposition) x_column = root.first_channel + static_cast<int>(c);
+    if (root.channels[c] == ChannelType::Zposition) z_column = root.first_channel + static_cast<int>(c);
+  }
+  if (x_column < 0 || z_column < 0) return;
+  const FootContacts contacts = foot_contacts(motion);
+  if (contacts.feet.empty() || contacts.on_floor.rows() == 0) return;
+  // Moving the root moves every foot alike, so the shift that holds the feet on the floor
+  // still is the running sum of their mean slide, taken on the motion as it was.
+  const Eigen::MatrixXd& p = contacts.positions;
+  double shift_x = 0.0, shift_z = 0.0;
+  for (Eigen::Index f = 0; f < contacts.on_floor.rows(); ++f) {
+    double slide_x = 0.0, slide_z = 0.0;
+    int planted = 0;
+    for (Eigen::Index k = 0; k < contacts.on_floor.cols(); ++k) {
+      if (!contacts.on_floor(f, k)) continue;
+      slide_x += p(f + 1, 3 * k) - p(f, 3 * k);
+      slide_z += p(f + 1, 3 * k + 2) - p(f, 3 * k + 2);
+      ++planted;
+    }
+    if (planted > 0) {
+      shift_x -= slide_x / planted;
+      shift_z -= slide_z / planted;
+    }
+    motion.frames(f + 1, x_column) += static_cast<float>(shift_x);
+    motion.frames(f + 1, z_column) += static_cast<float>(shift_z);
+  }
 }
 
 }  // namespace mv

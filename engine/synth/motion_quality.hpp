@@ -1,9 +1,10 @@
 #pragma once
 // How much a motion looks like capture, measured the same way on synthesised and captured
 // streams: how far the joints turn from one frame to the next, and how much the feet slide
-// while they are on the floor.
+// while they are on the floor; and the fix for the sliding, planting the feet.
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "engine/skeleton/skeleton.hpp"
 
@@ -24,6 +25,21 @@ struct FrameSteps {
 /// Steps between frames f and f + stride, for f = 0, stride, 2·stride, ...
 FrameSteps frame_steps(const Motion& motion, int stride = 1);
 
+/// The feet of a motion and when they are on the floor.
+struct FootContacts {
+  /// Joints whose names contain "foot" or "toe" (any case).
+  std::vector<int> feet;
+  /// frames × 3·feet: where each foot is (its End Site where it has one), x y z.
+  Eigen::MatrixXd positions;
+  /// (frames − 1) × feet: the foot is within 5 % of the figure's height of the lowest any
+  /// foot gets, in both frames of the step.
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> on_floor;
+  /// The figure's extent in frame 0, skeleton units.
+  double figure_height = 0.0;
+};
+
+FootContacts foot_contacts(const Motion& motion);
+
 struct FootSliding {
   /// Mean horizontal speed of the feet over the frames where they are within 5 % of the
   /// figure's height of the lowest any foot gets, skeleton units per second.
@@ -34,8 +50,13 @@ struct FootSliding {
   int contacts = 0;
 };
 
-/// Feet are the joints whose names contain "foot" or "toe" (any case), at their End Sites
-/// where they have one.
+/// Over foot_contacts' steps on the floor.
 FootSliding foot_sliding(const Motion& motion);
+
+/// Moves the root horizontally, frame by frame, by the opposite of what the feet on the
+/// floor would slide, so that a planted foot stays put and the body travels by its stance as
+/// a walker does. Leaves the motion as it is when the root has no X and Z position channels
+/// or no joint is named like a foot.
+void plant_feet(Motion& motion);
 
 }  // namespace mv

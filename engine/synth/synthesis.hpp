@@ -42,6 +42,9 @@ struct SynthesisOptions {
   /// The paper's rule: stop at the first step where no component the current primitive has
   /// transitions to starts within the hop threshold.
   bool strict = true;
+  /// Hold the feet that are on the floor still, moving the root instead (plant_feet in
+  /// motion_quality.hpp), when the stream is written with its whole body.
+  bool plant_feet = false;
   HopOptions hop;
   std::string Validate() const;
 };

@@ -45,12 +45,14 @@ struct SegmentConfig {
 };
 
 struct SynthConfig {
-  /// The engine's options with seams blended over 8 frames and synthesis going on past the
-  /// paper's dead ends (SynthesisOptions::strict off); configs/paper.yaml has the paper's.
+  /// The engine's options with seams blended over 8 frames, synthesis going on past the
+  /// paper's dead ends (SynthesisOptions::strict off) and the feet planted;
+  /// configs/paper.yaml has the paper's.
   SynthesisOptions options = [] {
     SynthesisOptions o;
     o.blend_frames = 8;
     o.strict = false;
+    o.plant_feet = true;
     return o;
   }();
   /// Synthesise one stream for every behavior of every session (else one random behavior).

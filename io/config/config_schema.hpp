@@ -133,6 +133,7 @@ void visit(V& v, SynthConfig& c) {
   v.field("strict", o.strict,
           "stop at the first step without a transition candidate (the paper); off: loop the primitive, then other "
           "components, linked behaviors, any primitive within the hop threshold");
+  v.field("plant_feet", o.plant_feet, "hold feet on the floor still by moving the root instead (off: the paper)");
   v.field("every_behavior", c.every_behavior, "one stream per behavior of every session (else one random behavior)");
   v.section("hop", "append candidates must start this close to the stream's last frame",
             [&](V& s) { s.field("threshold_deg", o.hop.threshold_deg, "degrees RMS over DOFs, >= 0"); });

@@ -41,6 +41,8 @@ void add_synth_command(CLI::App& app, GlobalOptions& globals, Action& action) {
   command->add_flag("--strict", o->synthesis.strict,
                     "Stop at the first step without a transition candidate, as the paper (default: go on)");
   command->add_option("--hop", o->synthesis.hop.threshold_deg, "Hop threshold, degrees RMS over DOFs");
+  command->add_option("--plant-feet", o->synthesis.plant_feet, "Hold feet on the floor still, moving the root instead")
+      ->capture_default_str();
   command->add_flag("--every-behavior", o->every_behavior, "One stream per behavior into the directory given by -o");
   command->add_option("-o,--output", o->output,
                       "Output BVH (a JSON record is written beside it; - = standard output), or a directory")

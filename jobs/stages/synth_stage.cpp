@@ -199,6 +199,7 @@ SynthesizedFile write_synthesis(const SynthesisSource& source, const std::string
   motion.skeleton = source.skeleton;
   motion.frame_time_s = 1.0 / options.fps;
   motion.frames = play_body_curves(source.skeleton, source.body.layout, out.synthesis.body_frames, options.fps);
+  if (options.plant_feet) plant_feet(motion);
   const int requested = options.frames_each > 0 ? options.frames_each * static_cast<int>(out.synthesis.behaviors.size())
                                                 : options.frames;
   if (out.synthesis.stop == SynthesisStop::no_candidates) {
