@@ -43,5 +43,10 @@ void BM_TransitionCommunities(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_TransitionCommunities)->ArgName("primitives")->Arg(200)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TransitionCommunities)
+    ->ArgName("primitives")
+    ->Arg(200)
+    ->Arg(1000)
+    ->Arg(4000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -23,7 +23,8 @@ const std::vector<std::string> kSampleFiles = {"14_07.bvh", "05_01.bvh", "cmu-13
 const std::string& sample_text(const std::string& name) {
   static std::map<std::string, std::string> cache;
   auto it = cache.find(name);
-  if (it == cache.end()) it = cache.emplace(name, mv::io::read_file_bytes(std::string(MV_SAMPLE_DATA_DIR) + "/" + name)).first;
+  if (it == cache.end())
+    it = cache.emplace(name, mv::io::read_file_bytes(std::string(MV_SAMPLE_DATA_DIR) + "/" + name)).first;
   return it->second;
 }
 
@@ -55,9 +56,8 @@ void BM_ParseBvhParallel(benchmark::State& state) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   for (auto _ : state) {
     std::vector<int> frames(texts.size());
-    tbb::parallel_for(std::size_t{0}, texts.size(), [&](std::size_t i) {
-      frames[i] = mv::io::parse_bvh(*texts[i], "parallel.bvh").frame_count();
-    });
+    tbb::parallel_for(std::size_t{0}, texts.size(),
+                      [&](std::size_t i) { frames[i] = mv::io::parse_bvh(*texts[i], "parallel.bvh").frame_count(); });
     benchmark::DoNotOptimize(frames.data());
   }
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * bytes);

@@ -17,9 +17,7 @@
 namespace {
 
 // Uniform in (0, 1]: never 0, so log() below is finite.
-double uniform_open(std::mt19937_64& rng) {
-  return (static_cast<double>(rng() >> 11) + 1.0) * 0x1.0p-53;
-}
+double uniform_open(std::mt19937_64& rng) { return (static_cast<double>(rng() >> 11) + 1.0) * 0x1.0p-53; }
 
 // 40 blobs with centres uniform in [0, 10]^3 and spreads 0.1 .. 0.5; each point picks a blob.
 Eigen::MatrixXd gaussian_blobs(int n, std::uint64_t seed) {

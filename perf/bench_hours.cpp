@@ -46,9 +46,12 @@ int run_method(const Roll& roll, const std::string& method, const LandmarkOption
                const std::string& out) {
   StIsomapOptions o = perf::roll_options();
   o.landmark = landmark;
-  if (method == "exact") o.geodesic_method = GeodesicMethod::exact;
-  else if (method == "blockwise") o.geodesic_method = GeodesicMethod::blockwise;
-  else if (method == "landmark") o.geodesic_method = GeodesicMethod::landmark;
+  if (method == "exact")
+    o.geodesic_method = GeodesicMethod::exact;
+  else if (method == "blockwise")
+    o.geodesic_method = GeodesicMethod::blockwise;
+  else if (method == "landmark")
+    o.geodesic_method = GeodesicMethod::landmark;
   else {
     std::fprintf(stderr, "unknown method %s\n", method.c_str());
     return 1;
@@ -63,10 +66,12 @@ int run_method(const Roll& roll, const std::string& method, const LandmarkOption
     std::fprintf(stderr, "%s\n", r.summary.BriefReport().c_str());
     return 2;
   }
-  std::printf("method %s N %lld wall_s %.2f graph_s %.2f geodesics_s %.2f eigensolve_s %.2f products %lld\n", method.c_str(),
-              static_cast<long long>(roll.points.rows()), wall, r.summary.times.neighbors_s + r.summary.times.graph_s +
-              std::max(0.0, r.summary.times.temporal_neighbors_s), r.summary.times.geodesics_s, r.summary.times.eigensolve_s,
-              static_cast<long long>(r.summary.eigensolver.matrix_vector_products));
+  std::printf(
+      "method %s N %lld wall_s %.2f graph_s %.2f geodesics_s %.2f eigensolve_s %.2f products %lld\n", method.c_str(),
+      static_cast<long long>(roll.points.rows()), wall,
+      r.summary.times.neighbors_s + r.summary.times.graph_s + std::max(0.0, r.summary.times.temporal_neighbors_s),
+      r.summary.times.geodesics_s, r.summary.times.eigensolve_s,
+      static_cast<long long>(r.summary.eigensolver.matrix_vector_products));
   if (!out.empty()) {
     std::ofstream file(out, std::ios::binary);
     const Eigen::MatrixXd y = r.embedding;  // column-major N×d doubles
@@ -118,21 +123,26 @@ int run_append(const Roll& all, int sequences, int samples, double fraction, con
   const Eigen::ArrayXXf rel = (updated - full.distances).array().abs() / full.distances.array().max(1e-30f);
   const double embed_rel = (warm.embedding - cold.embedding).norm() / cold.embedding.norm();
   std::printf("append N_old %lld N_new %lld (%.1f %%)\n", static_cast<long long>(n_old),
-              static_cast<long long>(all.points.rows() - n_old), 100.0 * (all.points.rows() - n_old) / all.points.rows());
+              static_cast<long long>(all.points.rows() - n_old),
+              100.0 * (all.points.rows() - n_old) / all.points.rows());
   std::printf("  graph (both) %.2f s\n", graph_s);
   std::printf("  full:        geodesics %.2f s + Lanczos %.2f s (%lld products) = %.2f s\n", full_geo_s, cold_s,
               static_cast<long long>(cold.summary.matrix_vector_products), full_geo_s + cold_s);
-  std::printf("  incremental: geodesics %.3f s + warm block Krylov %.3f s (%lld passes, basis of %lld columns%s) = %.3f s  (%.1f %% of full)\n",
-              inc_geo_s, warm_s, static_cast<long long>(warm_block.passes), static_cast<long long>(warm.summary.lanczos_vectors),
-              warm_block.fell_back ? ", fell back to cold Lanczos" : "", inc_geo_s + warm_s,
-              100.0 * (inc_geo_s + warm_s) / (full_geo_s + cold_s));
+  std::printf(
+      "  incremental: geodesics %.3f s + warm block Krylov %.3f s (%lld passes, basis of %lld columns%s) = %.3f s  "
+      "(%.1f %% of full)\n",
+      inc_geo_s, warm_s, static_cast<long long>(warm_block.passes),
+      static_cast<long long>(warm.summary.lanczos_vectors), warm_block.fell_back ? ", fell back to cold Lanczos" : "",
+      inc_geo_s + warm_s, 100.0 * (inc_geo_s + warm_s) / (full_geo_s + cold_s));
   std::printf("  old sources updated %lld, recomputed %lld; raised edges %lld, lowered %lld; shortened entries %lld\n",
               static_cast<long long>(inc.updated_sources), static_cast<long long>(inc.recomputed_sources),
               static_cast<long long>(inc.raised_edges), static_cast<long long>(inc.lowered_edges),
               static_cast<long long>(inc.shortened_entries));
-  std::printf("  incremental geodesics: new rows %.3f s, old rows %.3f s, store reads/writes %.3f s; lost entries %lld\n",
-              inc.new_rows_s, inc.old_rows_s, inc.store_s, static_cast<long long>(inc.lost_entries));
-  std::printf("  agreement: distances max rel %.2e, embedding rel %.2e\n", static_cast<double>(rel.maxCoeff()), embed_rel);
+  std::printf(
+      "  incremental geodesics: new rows %.3f s, old rows %.3f s, store reads/writes %.3f s; lost entries %lld\n",
+      inc.new_rows_s, inc.old_rows_s, inc.store_s, static_cast<long long>(inc.lost_entries));
+  std::printf("  agreement: distances max rel %.2e, embedding rel %.2e\n", static_cast<double>(rel.maxCoeff()),
+              embed_rel);
   return 0;
 }
 
@@ -153,7 +163,8 @@ int main(int argc, char** argv) {
   LandmarkOptions landmark;
   landmark.landmarks = std::atoi(arg(argc, argv, "--landmarks", "500"));
   const std::string weights = arg(argc, argv, "--landmark-weights", "voronoi");
-  if (weights == "uniform") landmark.weights = LandmarkWeights::uniform;
+  if (weights == "uniform")
+    landmark.weights = LandmarkWeights::uniform;
   else if (weights != "voronoi") {
     std::fprintf(stderr, "unknown landmark weights %s\n", weights.c_str());
     return 1;

@@ -64,7 +64,11 @@ void ThreadAndSessionArguments(benchmark::internal::Benchmark* benchmark) {
   }
 }
 
-BENCHMARK(BM_Ingest)->Apply(ThreadAndSessionArguments)->ArgNames({"threads", "grouped"})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Ingest)
+    ->Apply(ThreadAndSessionArguments)
+    ->ArgNames({"threads", "grouped"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

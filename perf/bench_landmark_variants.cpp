@@ -72,8 +72,8 @@ struct Variants {
   int d;
   bool quick = false;
   void report(const char* name, const Mat& y, double t) const {
-    std::printf("%-48s procrustes %6.3f %%  affine %6.3f %%  norm ratio %.4f  (%.3f s)\n", name, procrustes(y, exact), affine(y, exact),
-                (y.rowwise() - y.colwise().mean()).norm() / exact.norm(), t);
+    std::printf("%-48s procrustes %6.3f %%  affine %6.3f %%  norm ratio %.4f  (%.3f s)\n", name, procrustes(y, exact),
+                affine(y, exact), (y.rowwise() - y.colwise().mean()).norm() / exact.norm(), t);
   }
   // dl: m × N distances from landmarks L.
   void run(const std::vector<Eigen::Index>& L, const Mat& dl, const char* tag) const {
@@ -91,7 +91,7 @@ struct Variants {
     const Eigen::SelfAdjointEigenSolver<Mat> eig(b);
     if (!quick) std::printf("[%s] landmark eigenvalues top:", tag);
     if (!quick)
-    for (int c = 0; c < 5; ++c) std::printf(" %.4g", eig.eigenvalues()[m - 1 - c]);
+      for (int c = 0; c < 5; ++c) std::printf(" %.4g", eig.eigenvalues()[m - 1 - c]);
     if (!quick) std::printf("  bottom: %.4g %.4g\n", eig.eigenvalues()[0], eig.eigenvalues()[1]);
     // Landmark-centred kernel columns: K (N × m) = −½ (sq_aj − δ̄_j) centred by rows over landmarks.
     // LMDS: y_a = Λ^{-½} Vᵀ k_a, k_a = −½(δ_a − δ̄).
@@ -99,7 +99,8 @@ struct Variants {
     {
       auto t0 = std::chrono::steady_clock::now();
       Mat y(n, d);
-      for (int c = 0; c < d; ++c) y.col(c) = k * eig.eigenvectors().col(m - 1 - c) / std::sqrt(eig.eigenvalues()[m - 1 - c]);
+      for (int c = 0; c < d; ++c)
+        y.col(c) = k * eig.eigenvectors().col(m - 1 - c) / std::sqrt(eig.eigenvalues()[m - 1 - c]);
       report((std::string(tag) + " LMDS (current)").c_str(), y, secs(t0));
     }
     // Nyström eigendecomposition (positive part, rank r) = PCA of the r-dim LMDS embedding.
@@ -127,7 +128,9 @@ struct Variants {
         // y_a = ½ λ^{-½} uᵀ D^{½} (δ̄ − δ_a)
         y.col(c) = 0.5 * (dbar.dot(u) - (sq.transpose() * u).array()).matrix();
       }
-      if (!quick) std::printf("  weighted eigenvalues: %.4g %.4g %.4g\n", e.eigenvalues()[m - 1], e.eigenvalues()[m - 2], e.eigenvalues()[m - 3]);
+      if (!quick)
+        std::printf("  weighted eigenvalues: %.4g %.4g %.4g\n", e.eigenvalues()[m - 1], e.eigenvalues()[m - 2],
+                    e.eigenvalues()[m - 3]);
       report((std::string(tag) + " weighted LMDS (Voronoi)").c_str(), y, secs(t0));
     }
     if (quick) return;
@@ -136,7 +139,8 @@ struct Variants {
       Eigen::Index rr = 0;
       while (rr < std::min<Eigen::Index>(r, m) && eig.eigenvalues()[m - 1 - rr] > 1e-9 * eig.eigenvalues()[m - 1]) ++rr;
       Mat x(n, rr);
-      for (Eigen::Index c = 0; c < rr; ++c) x.col(c) = k * eig.eigenvectors().col(m - 1 - c) / std::sqrt(eig.eigenvalues()[m - 1 - c]);
+      for (Eigen::Index c = 0; c < rr; ++c)
+        x.col(c) = k * eig.eigenvectors().col(m - 1 - c) / std::sqrt(eig.eigenvalues()[m - 1 - c]);
       char name[96];
       std::snprintf(name, sizeof name, "%s Nystrom+ PCA r=%ld", tag, static_cast<long>(rr));
       report(name, pca(x, d), secs(t0));
@@ -162,7 +166,8 @@ struct Variants {
       }
       const double tt = secs(t0);
       std::printf("  pivot sigma:");
-      for (int q = 0; q < d; ++q) std::printf(" %.4g (uniform %.4g, rayleigh %.4g)", sigma[q], lam_uniform[q], lam_rayleigh[q]);
+      for (int q = 0; q < d; ++q)
+        std::printf(" %.4g (uniform %.4g, rayleigh %.4g)", sigma[q], lam_uniform[q], lam_rayleigh[q]);
       std::printf("\n");
       Mat y = u * lam_uniform.cwiseSqrt().asDiagonal();
       report((std::string(tag) + " pivot, λ=σ√(N/m)").c_str(), y, tt);
@@ -179,8 +184,9 @@ int main(int argc, char** argv) {
   const int m = std::atoi(arg(argc, argv, "--landmarks", "500"));
   const int samples = std::atoi(arg(argc, argv, "--samples", "100"));
   const int sequences = static_cast<int>(std::max(2L, points / samples));
-  const Roll roll = swiss_roll_paths(sequences, samples, static_cast<unsigned>(std::atoi(arg(argc, argv, "--seed", "1"))),
-                                     std::atof(arg(argc, argv, "--height", "0")));
+  const Roll roll =
+      swiss_roll_paths(sequences, samples, static_cast<unsigned>(std::atoi(arg(argc, argv, "--seed", "1"))),
+                       std::atof(arg(argc, argv, "--height", "0")));
   StIsomapOptions o = perf::roll_options();
   if (std::string(arg(argc, argv, "--mode", "st")) == "spatial") o.mode = EmbeddingMode::spatial;
   StIsomapResult step1;

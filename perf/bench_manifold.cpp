@@ -45,8 +45,7 @@ mv::PointMatrix segments(Eigen::Index n, unsigned seed) {
       for (int f = 0; f < kFrames; ++f) {
         const double t = double(f) / (kFrames - 1);
         p(i, f * kDofs + j) =
-            amplitude * std::sin(2 * std::numbers::pi * freq[j] * t + phase) + offset +
-            0.05 * normal(rng);
+            amplitude * std::sin(2 * std::numbers::pi * freq[j] * t + phase) + offset + 0.05 * normal(rng);
       }
     }
   }
@@ -66,8 +65,7 @@ const Fixture& fixture(Eigen::Index n) {
   if (!slot) {
     slot = std::make_unique<Fixture>();
     slot->points = segments(n, 7);
-    const mv::Neighborhoods nb =
-        mv::find_neighborhoods(slot->points, mv::SequenceLayout(n), mv::NeighborhoodOptions{});
+    const mv::Neighborhoods nb = mv::find_neighborhoods(slot->points, mv::SequenceLayout(n), mv::NeighborhoodOptions{});
     mv::GraphEdges edges;
     edges.spatial = mv::spatial_edges(nb);
     slot->graph = mv::build_neighborhood_graph(n, edges);
@@ -78,8 +76,7 @@ const Fixture& fixture(Eigen::Index n) {
 void BM_Knn(benchmark::State& state) {
   const Fixture& f = fixture(state.range(0));
   for (auto _ : state) {
-    const mv::Neighborhoods nb =
-        mv::find_neighborhoods(f.points, mv::SequenceLayout(f.points.rows()), {});
+    const mv::Neighborhoods nb = mv::find_neighborhoods(f.points, mv::SequenceLayout(f.points.rows()), {});
     benchmark::DoNotOptimize(nb.indices.data());
   }
 }
@@ -89,15 +86,14 @@ void BM_Knn(benchmark::State& state) {
 void BM_KnnAllPairs(benchmark::State& state) {
   const Fixture& f = fixture(state.range(0));
   for (auto _ : state) {
-    const mv::Neighborhoods nb = mv::internal::find_neighborhoods(
-        f.points, mv::SequenceLayout(f.points.rows()), {},
-        mv::internal::CandidateSearch::all_pairs);
+    const mv::Neighborhoods nb = mv::internal::find_neighborhoods(f.points, mv::SequenceLayout(f.points.rows()), {},
+                                                                  mv::internal::CandidateSearch::all_pairs);
     benchmark::DoNotOptimize(nb.indices.data());
   }
   // Gram work done: the upper block triangle, N²/2 pairs × 2·D flops.
   const double n = double(state.range(0));
-  state.counters["gram_flops"] = benchmark::Counter(n * n * 2700.0 * double(state.iterations()),
-                                                    benchmark::Counter::kIsRate);
+  state.counters["gram_flops"] =
+      benchmark::Counter(n * n * 2700.0 * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 /// The float Gram kernel alone: one 256 × 256 tile at depth 2700 (single thread).
@@ -114,8 +110,8 @@ void BM_GramTile(benchmark::State& state) {
     benchmark::DoNotOptimize(g.data());
   }
   state.SetLabel(mv::internal::gram_kernel_name());
-  state.counters["flops"] = benchmark::Counter(2.0 * 256 * 256 * 2700 * double(state.iterations()),
-                                               benchmark::Counter::kIsRate);
+  state.counters["flops"] =
+      benchmark::Counter(2.0 * 256 * 256 * 2700 * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_Dijkstra(benchmark::State& state) {
@@ -147,7 +143,13 @@ void BM_LanczosMds(benchmark::State& state) {
 BENCHMARK(BM_Knn)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_KnnAllPairs)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_GramTile)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Dijkstra)->Args({1000, 0})->Args({2000, 0})->Args({4000, 0})->Args({2000, 1 << 30})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Dijkstra)
+    ->Args({1000, 0})
+    ->Args({2000, 0})
+    ->Args({4000, 0})
+    ->Args({2000, 1 << 30})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_LanczosMds)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

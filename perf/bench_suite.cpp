@@ -98,7 +98,8 @@ const mv::ResolvedProfile& profile_of(const mv::Motion& motion) {
 }
 
 void BM_BvhParse(benchmark::State& state) {
-  const std::string& text = cached<std::string>(state.range(0), [&] { return mv::io::format_bvh(motion_120hz(state.range(0))); });
+  const std::string& text =
+      cached<std::string>(state.range(0), [&] { return mv::io::format_bvh(motion_120hz(state.range(0))); });
   mv::perf::measure(state, [&] {
     mv::Motion motion = mv::io::parse_bvh(text, "generated.bvh");
     benchmark::DoNotOptimize(motion.frames.data());
@@ -151,7 +152,8 @@ void BM_SplineNormalisation(benchmark::State& state) {
   const Input& input = cached<Input>(state.range(0), [&] {
     const mv::Motion& motion = motion_120hz(state.range(0));
     mv::SegmentOptions options;
-    const mv::SessionSegmentation session = mv::segment_session(std::span<const mv::Motion>(&motion, 1), profile_of(motion), options);
+    const mv::SessionSegmentation session =
+        mv::segment_session(std::span<const mv::Motion>(&motion, 1), profile_of(motion), options);
     Input in;
     in.angles = motion.frames.cast<double>();
     mv::unwrap_degrees(in.angles);
@@ -210,7 +212,8 @@ mv::GraphEdges latent_knn_edges(const mv::PointMatrix& points, const Eigen::Matr
   const Eigen::Index n = points.rows();
   std::vector<std::pair<double, Eigen::Index>> order(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index j = 0; j < n; ++j) order[static_cast<std::size_t>(j)] = {(latent.row(i) - latent.row(j)).squaredNorm(), j};
+    for (Eigen::Index j = 0; j < n; ++j)
+      order[static_cast<std::size_t>(j)] = {(latent.row(i) - latent.row(j)).squaredNorm(), j};
     std::partial_sort(order.begin(), order.begin() + k + 1, order.end());
     for (int r = 0; r < k + 1; ++r) {
       const Eigen::Index j = order[static_cast<std::size_t>(r)].second;
@@ -290,7 +293,8 @@ Eigen::MatrixXd gaussian_blobs(Eigen::Index n, std::uint64_t seed) {
 }
 
 void BM_SweepAndPrune(benchmark::State& state) {
-  const Eigen::MatrixXd& points = cached<Eigen::MatrixXd>(state.range(0), [&] { return gaussian_blobs(state.range(0), 2024); });
+  const Eigen::MatrixXd& points =
+      cached<Eigen::MatrixXd>(state.range(0), [&] { return gaussian_blobs(state.range(0), 2024); });
   mv::SweepAndPruneOptions options;  // the primitives' 0.02 × RMS radius
   mv::Clustering clustering;
   mv::perf::measure(state, [&] {
@@ -342,7 +346,8 @@ DerivedVocabulary derive_from_generated(double seconds) {
   const mv::Motion motion = generated_motion(seconds, 30.0);
   const mv::ResolvedProfile profile = mv::resolve_profile(motion.skeleton, mv::io::builtin_profiles());
   const mv::SegmentOptions options;
-  const mv::SessionSegmentation session = mv::segment_session(std::span<const mv::Motion>(&motion, 1), profile, options);
+  const mv::SessionSegmentation session =
+      mv::segment_session(std::span<const mv::Motion>(&motion, 1), profile, options);
   mv::SegmentSet set;
   set.normalized_frames = options.normalized_frames;
   set.vectors = session.streams.at(0).normalized;
@@ -359,8 +364,8 @@ DerivedVocabulary derive_from_generated(double seconds) {
 /// 500 frames at 30 Hz per iteration; the behavior cycles over all of them and the seed
 /// changes, so the time averages over behaviors and draws (the sequence is fixed).
 void BM_Synthesis(benchmark::State& state) {
-  const DerivedVocabulary& derived =
-      cached<DerivedVocabulary>(state.range(0), [&] { return derive_from_generated(static_cast<double>(state.range(0))); });
+  const DerivedVocabulary& derived = cached<DerivedVocabulary>(
+      state.range(0), [&] { return derive_from_generated(static_cast<double>(state.range(0))); });
   const int behaviors = static_cast<int>(derived.vocabulary.behaviors.size());
   mv::SynthesisOptions options;
   options.frames = 500;
@@ -378,15 +383,40 @@ void BM_Synthesis(benchmark::State& state) {
 
 // Quick size first, realistic size second (scripts/bench.sh picks by name).
 BENCHMARK(BM_BvhParse)->ArgName("seconds")->Arg(10)->Arg(60)->Apply(mv::perf::configure)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ForwardKinematics)->ArgName("seconds")->Arg(10)->Arg(60)->Apply(mv::perf::configure)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForwardKinematics)
+    ->ArgName("seconds")
+    ->Arg(10)
+    ->Arg(60)
+    ->Apply(mv::perf::configure)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Kcs)->ArgName("seconds")->Arg(10)->Arg(60)->Apply(mv::perf::configure)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SplineNormalisation)->ArgName("seconds")->Arg(10)->Arg(60)->Apply(mv::perf::configure)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SplineNormalisation)
+    ->ArgName("seconds")
+    ->Arg(10)
+    ->Arg(60)
+    ->Apply(mv::perf::configure)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Knn)->ArgName("N")->Arg(50)->Arg(200)->Apply(mv::perf::configure)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Dijkstra)->ArgName("N")->Arg(200)->Arg(1000)->Apply(mv::perf::configure)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LanczosMds)->ArgName("N")->Arg(200)->Arg(1000)->Apply(mv::perf::configure)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SweepAndPrune)->ArgName("N")->Arg(1000)->Arg(10000)->Apply(mv::perf::configure)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ShepardSampling)->ArgName("N")->Arg(100)->Arg(1000)->Apply(mv::perf::configure)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Synthesis)->ArgName("seconds")->Arg(60)->Arg(120)->Apply(mv::perf::configure)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SweepAndPrune)
+    ->ArgName("N")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Apply(mv::perf::configure)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShepardSampling)
+    ->ArgName("N")
+    ->Arg(100)
+    ->Arg(1000)
+    ->Apply(mv::perf::configure)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Synthesis)
+    ->ArgName("seconds")
+    ->Arg(60)
+    ->Arg(120)
+    ->Apply(mv::perf::configure)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

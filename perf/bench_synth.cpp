@@ -44,7 +44,8 @@ const Source& vocabulary_86_01() {
       ingest.inputs = {std::string(MV_SAMPLE_DATA_DIR) + "/86_01.amc"};
       ingest.tool_version = "motionvocab bench";
       if (mv::jobs::run_ingest(ingest, writer).added != 1) throw std::runtime_error("ingest of 86_01.amc failed");
-      if (mv::jobs::run_segment_stage(writer, config, {}, false).failed != 0) throw std::runtime_error("segment failed");
+      if (mv::jobs::run_segment_stage(writer, config, {}, false).failed != 0)
+        throw std::runtime_error("segment failed");
       if (mv::jobs::run_derive_stage(writer, config, {}, false).failed != 0) throw std::runtime_error("derive failed");
     }
     auto out = std::make_unique<Source>();
@@ -79,7 +80,8 @@ void BM_Synthesize(benchmark::State& state) {
     benchmark::DoNotOptimize(synthesis.frames.data());
   }
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
-  state.counters["stopped_early"] = static_cast<double>(early) / static_cast<double>(std::max<std::int64_t>(1, iteration));
+  state.counters["stopped_early"] =
+      static_cast<double>(early) / static_cast<double>(std::max<std::int64_t>(1, iteration));
   state.SetLabel(std::to_string(behaviors) + " behaviors, " + std::to_string(stored.vocabulary.primitives.size()) +
                  " primitives");
 }

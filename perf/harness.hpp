@@ -86,7 +86,8 @@ inline int run_main(int argc, char** argv) {
   if (const double t = environment_number("MV_BENCH_THREADS", 0.0); t >= 1.0)
     budget = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                    static_cast<std::size_t>(t));
-  benchmark::AddCustomContext("mv_bench_threads", std::getenv("MV_BENCH_THREADS") ? std::getenv("MV_BENCH_THREADS") : "all");
+  benchmark::AddCustomContext("mv_bench_threads",
+                              std::getenv("MV_BENCH_THREADS") ? std::getenv("MV_BENCH_THREADS") : "all");
   benchmark::AddCustomContext("mv_bench_slowdown", std::to_string(slowdown()));
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -12,7 +12,8 @@ namespace mv {
 
 std::string KMeansOptions::Validate() const {
   if (restarts < 1) return "restarts = " + std::to_string(restarts) + "; violated: restarts >= 1";
-  if (max_iterations < 1) return "max_iterations = " + std::to_string(max_iterations) + "; violated: max_iterations >= 1";
+  if (max_iterations < 1)
+    return "max_iterations = " + std::to_string(max_iterations) + "; violated: max_iterations >= 1";
   return {};
 }
 
@@ -110,7 +111,8 @@ KMeansResult lloyd(const Eigen::MatrixXd& x, Eigen::MatrixXd centres, int max_it
   }
   r.centres.resize(next, x.cols());
   for (int c = 0; c < k; ++c) {
-    if (renumber[static_cast<std::size_t>(c)] >= 0) r.centres.row(renumber[static_cast<std::size_t>(c)]) = centres.row(c);
+    if (renumber[static_cast<std::size_t>(c)] >= 0)
+      r.centres.row(renumber[static_cast<std::size_t>(c)]) = centres.row(c);
   }
   r.label = std::move(label);
   return r;
@@ -121,7 +123,8 @@ KMeansResult lloyd(const Eigen::MatrixXd& x, Eigen::MatrixXd centres, int max_it
 KMeansResult k_means(const Eigen::MatrixXd& points, int k, const KMeansOptions& options) {
   if (std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("KMeansOptions: " + why);
   if (k < 1 || k > points.rows()) {
-    throw std::invalid_argument("k_means: k = " + std::to_string(k) + " for " + std::to_string(points.rows()) + " points");
+    throw std::invalid_argument("k_means: k = " + std::to_string(k) + " for " + std::to_string(points.rows()) +
+                                " points");
   }
   if (!points.allFinite()) throw std::invalid_argument("k_means: points must be finite");
   KMeansResult best;
@@ -158,13 +161,15 @@ double mean_silhouette(const Eigen::MatrixXd& points, const std::vector<int>& la
   std::vector<double> sum(static_cast<std::size_t>(k));
   for (int i : rows) {
     std::fill(sum.begin(), sum.end(), 0.0);
-    for (Eigen::Index j = 0; j < n; ++j) sum[static_cast<std::size_t>(label[static_cast<std::size_t>(j)])] += (points.row(i) - points.row(j)).norm();
+    for (Eigen::Index j = 0; j < n; ++j)
+      sum[static_cast<std::size_t>(label[static_cast<std::size_t>(j)])] += (points.row(i) - points.row(j)).norm();
     const int own = label[static_cast<std::size_t>(i)];
     if (size[static_cast<std::size_t>(own)] < 2) continue;  // s(i) = 0
     const double a = sum[static_cast<std::size_t>(own)] / (size[static_cast<std::size_t>(own)] - 1);
     double b = std::numeric_limits<double>::infinity();
     for (int c = 0; c < k; ++c) {
-      if (c != own && size[static_cast<std::size_t>(c)] > 0) b = std::min(b, sum[static_cast<std::size_t>(c)] / size[static_cast<std::size_t>(c)]);
+      if (c != own && size[static_cast<std::size_t>(c)] > 0)
+        b = std::min(b, sum[static_cast<std::size_t>(c)] / size[static_cast<std::size_t>(c)]);
     }
     const double m = std::max(a, b);
     if (m > 0.0) total += (b - a) / m;

@@ -38,6 +38,7 @@ KMeansResult k_means(const Eigen::MatrixXd& points, int k, const KMeansOptions& 
 /// with at least two clusters: s(i) = (b − a) / max(a, b), a the mean distance to the other
 /// members of i's cluster, b the least mean distance to another cluster, both over all rows;
 /// 0 for a row alone in its cluster. In [−1, 1]; higher is better separated.
-double mean_silhouette(const Eigen::MatrixXd& points, const std::vector<int>& label, const std::vector<int>& sample = {});
+double mean_silhouette(const Eigen::MatrixXd& points, const std::vector<int>& label,
+                       const std::vector<int>& sample = {});
 
 }  // namespace mv

@@ -23,15 +23,13 @@ std::string violation(std::string_view field, double value, std::string_view con
 std::vector<int> sorted_by(const Eigen::MatrixXd& points, int dim) {
   std::vector<int> order(static_cast<std::size_t>(points.rows()));
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return points(a, dim) < points(b, dim); });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return points(a, dim) < points(b, dim); });
   return order;
 }
 
 // Pairs (i < j in sorted order) with x_j - x_i < sep. fl(x_j - x_i) is monotone in x_j and
 // in -x_i, so the end of each window never moves back: two pointers, O(N).
-std::int64_t overlapping_intervals(const Eigen::MatrixXd& points, int dim,
-                                   const std::vector<int>& order, double sep) {
+std::int64_t overlapping_intervals(const Eigen::MatrixXd& points, int dim, const std::vector<int>& order, double sep) {
   const auto n = static_cast<std::int64_t>(order.size());
   std::int64_t count = 0;
   std::int64_t end = 0;
@@ -46,9 +44,7 @@ std::int64_t overlapping_intervals(const Eigen::MatrixXd& points, int dim,
 
 }  // namespace
 
-std::string_view to_string(SeparationMode mode) {
-  return mode == SeparationMode::relative ? "relative" : "absolute";
-}
+std::string_view to_string(SeparationMode mode) { return mode == SeparationMode::relative ? "relative" : "absolute"; }
 
 std::optional<SeparationMode> separation_mode_from_string(std::string_view name) {
   if (name == "relative") return SeparationMode::relative;
@@ -97,8 +93,7 @@ double embedding_rms_radius(const Eigen::MatrixXd& points) {
   return std::sqrt((points.rowwise() - centroid).rowwise().squaredNorm().mean());
 }
 
-Clustering cluster_sweep_and_prune(const Eigen::MatrixXd& points,
-                                   const SweepAndPruneOptions& options) {
+Clustering cluster_sweep_and_prune(const Eigen::MatrixXd& points, const SweepAndPruneOptions& options) {
   if (const std::string why = options.Validate(); !why.empty()) {
     throw std::invalid_argument("SweepAndPruneOptions: " + why);
   }

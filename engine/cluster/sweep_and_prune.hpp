@@ -80,8 +80,7 @@ struct Clustering {
 ///
 /// When the embedding has zero scale (one point, or all points identical) relative mode gives
 /// sep = 0; the points then all coincide and form one cluster (the limit of any sep > 0).
-Clustering cluster_sweep_and_prune(const Eigen::MatrixXd& points,
-                                   const SweepAndPruneOptions& options = {});
+Clustering cluster_sweep_and_prune(const Eigen::MatrixXd& points, const SweepAndPruneOptions& options = {});
 
 /// A Clustering of given labels (0 .. count-1, numbered by first appearance) with their
 /// sizes; no separation, no sweep.

@@ -8,19 +8,17 @@ namespace mv {
 
 namespace {
 
-void check_boundaries(std::span<const std::int64_t> boundaries, std::int64_t frame_count,
-                      const char* what) {
+void check_boundaries(std::span<const std::int64_t> boundaries, std::int64_t frame_count, const char* what) {
   for (std::size_t i = 0; i < boundaries.size(); ++i) {
     if (boundaries[i] < 0 || boundaries[i] > frame_count) {
-      throw std::invalid_argument(std::string("compare_boundaries: ") + what + " boundary " +
-                                  std::to_string(i) + " = " + std::to_string(boundaries[i]) +
-                                  ", expected within [0, " + std::to_string(frame_count) + "]");
+      throw std::invalid_argument(std::string("compare_boundaries: ") + what + " boundary " + std::to_string(i) +
+                                  " = " + std::to_string(boundaries[i]) + ", expected within [0, " +
+                                  std::to_string(frame_count) + "]");
     }
     if (i > 0 && boundaries[i] <= boundaries[i - 1]) {
       throw std::invalid_argument(std::string("compare_boundaries: ") + what +
-                                  " boundaries must be strictly increasing, got " +
-                                  std::to_string(boundaries[i - 1]) + " then " +
-                                  std::to_string(boundaries[i]) + " at index " + std::to_string(i));
+                                  " boundaries must be strictly increasing, got " + std::to_string(boundaries[i - 1]) +
+                                  " then " + std::to_string(boundaries[i]) + " at index " + std::to_string(i));
     }
   }
 }
@@ -34,31 +32,26 @@ void fill_ratios(BoundaryAgreement& a) {
   a.recall = ratio(a.reference_hits, a.reference_count);
   a.matched_recall = ratio(a.matched_count, a.reference_count);
   a.f1 = ratio(2 * a.matched_count, a.detected_count + a.reference_count);
-  a.chance_recall = a.frame_count == 0 ? 0.0
-                                       : static_cast<double>(a.covered_frames) /
-                                             static_cast<double>(a.frame_count);
+  a.chance_recall =
+      a.frame_count == 0 ? 0.0 : static_cast<double>(a.covered_frames) / static_cast<double>(a.frame_count);
 }
 
 }  // namespace
 
 std::string BoundaryMatchOptions::Validate() const {
   if (tolerance_frames < 0) {
-    return "tolerance_frames = " + std::to_string(tolerance_frames) +
-           "; violated: tolerance_frames >= 0";
+    return "tolerance_frames = " + std::to_string(tolerance_frames) + "; violated: tolerance_frames >= 0";
   }
   return {};
 }
 
-BoundaryAgreement compare_boundaries(std::span<const std::int64_t> detected,
-                                     std::span<const std::int64_t> reference,
-                                     std::int64_t frame_count,
-                                     const BoundaryMatchOptions& options) {
+BoundaryAgreement compare_boundaries(std::span<const std::int64_t> detected, std::span<const std::int64_t> reference,
+                                     std::int64_t frame_count, const BoundaryMatchOptions& options) {
   if (const std::string why = options.Validate(); !why.empty()) {
     throw std::invalid_argument("BoundaryMatchOptions: " + why);
   }
   if (frame_count <= 0) {
-    throw std::invalid_argument("compare_boundaries: expected frame_count > 0, got " +
-                                std::to_string(frame_count));
+    throw std::invalid_argument("compare_boundaries: expected frame_count > 0, got " + std::to_string(frame_count));
   }
   check_boundaries(detected, frame_count, "detected");
   check_boundaries(reference, frame_count, "reference");
@@ -73,9 +66,8 @@ BoundaryAgreement compare_boundaries(std::span<const std::int64_t> detected,
   // the sorted detections.
   std::vector<std::tuple<std::int64_t, std::size_t, std::size_t>> pairs;
   for (std::size_t r = 0; r < reference.size(); ++r) {
-    auto d = static_cast<std::size_t>(
-        std::lower_bound(detected.begin(), detected.end(), reference[r] - tolerance) -
-        detected.begin());
+    auto d = static_cast<std::size_t>(std::lower_bound(detected.begin(), detected.end(), reference[r] - tolerance) -
+                                      detected.begin());
     if (d < detected.size() && detected[d] <= reference[r] + tolerance) ++result.reference_hits;
     for (; d < detected.size() && detected[d] <= reference[r] + tolerance; ++d) {
       const std::int64_t distance =

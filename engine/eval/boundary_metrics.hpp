@@ -49,10 +49,8 @@ struct BoundaryAgreement {
 
 /// Compares boundaries of one stream. `detected` and `reference` are frame indices, strictly
 /// increasing, within [0, frame_count]; frame_count > 0. Throws std::invalid_argument otherwise.
-BoundaryAgreement compare_boundaries(std::span<const std::int64_t> detected,
-                                     std::span<const std::int64_t> reference,
-                                     std::int64_t frame_count,
-                                     const BoundaryMatchOptions& options = {});
+BoundaryAgreement compare_boundaries(std::span<const std::int64_t> detected, std::span<const std::int64_t> reference,
+                                     std::int64_t frame_count, const BoundaryMatchOptions& options = {});
 
 /// Sums the counts of several streams and recomputes the ratios (micro average).
 BoundaryAgreement pool_boundary_agreements(std::span<const BoundaryAgreement> parts);

@@ -48,8 +48,7 @@ constexpr double kNegligibleTerm = 1e-30;
 // population with class sizes `sizes`, and E[max of the counts].
 class ClusterDraw {
  public:
-  ClusterDraw(const std::vector<std::int64_t>& sizes, std::int64_t draws,
-              const std::vector<double>& log_factorial)
+  ClusterDraw(const std::vector<std::int64_t>& sizes, std::int64_t draws, const std::vector<double>& log_factorial)
       : sizes_(sizes), draws_(draws), log_factorial_(log_factorial) {
     for (std::int64_t a : sizes_) population_ += a;
   }
@@ -108,10 +107,9 @@ class ClusterDraw {
     first_ = lowest;
     if (highest < lowest) return;
     const std::int64_t others = population - size;
-    const std::int64_t mode =
-        std::clamp((draws + 1) * (size + 1) / (population + 2), lowest, highest);
-    const double at_mode = std::exp(log_choose(size, mode) + log_choose(others, draws - mode) -
-                                    log_choose(population, draws));
+    const std::int64_t mode = std::clamp((draws + 1) * (size + 1) / (population + 2), lowest, highest);
+    const double at_mode =
+        std::exp(log_choose(size, mode) + log_choose(others, draws - mode) - log_choose(population, draws));
     if (at_mode < kNegligibleTerm) return;  // the largest term allowed by the cap
     double p = at_mode;
     std::int64_t k = mode;
@@ -172,9 +170,8 @@ Counts ContingencyTable::cluster_sizes() const { return counts.colwise().sum().t
 
 ContingencyTable contingency_table(std::span<const int> reference, std::span<const int> clusters) {
   if (reference.size() != clusters.size()) {
-    throw std::invalid_argument("contingency_table: expected equal sizes, got " +
-                                std::to_string(reference.size()) + " reference and " +
-                                std::to_string(clusters.size()) + " cluster labels");
+    throw std::invalid_argument("contingency_table: expected equal sizes, got " + std::to_string(reference.size()) +
+                                " reference and " + std::to_string(clusters.size()) + " cluster labels");
   }
   if (reference.empty()) {
     throw std::invalid_argument("contingency_table: expected at least one item, got 0");
@@ -199,8 +196,7 @@ double chance_purity(const ContingencyTable& table) {
   const std::int64_t n = table.item_count();
   const std::vector<double> log_factorial = log_factorials(n);
   const Counts class_sizes = table.class_sizes();
-  const std::vector<std::int64_t> sizes(class_sizes.data(),
-                                        class_sizes.data() + class_sizes.size());
+  const std::vector<std::int64_t> sizes(class_sizes.data(), class_sizes.data() + class_sizes.size());
   const Counts cluster_sizes = table.cluster_sizes();
   double total = 0.0;
   for (Eigen::Index j = 0; j < cluster_sizes.size(); ++j) {
@@ -223,8 +219,8 @@ double normalized_mutual_information(const ContingencyTable& table) {
       const auto nij = table.counts(i, j);
       if (nij == 0) continue;
       const double p = static_cast<double>(nij) / n;
-      mi += p * (std::log(static_cast<double>(nij)) + std::log(n) -
-                 std::log(static_cast<double>(a(i))) - std::log(static_cast<double>(b(j))));
+      mi += p * (std::log(static_cast<double>(nij)) + std::log(n) - std::log(static_cast<double>(a(i))) -
+                 std::log(static_cast<double>(b(j))));
     }
   }
   if (!(mi > 0.0)) return 0.0;
@@ -248,14 +244,14 @@ double adjusted_rand_index(const ContingencyTable& table) {
   const long double both = static_cast<long double>(sum_squares - n);
   const long double only_clusters = static_cast<long double>(joined_by_clusters - sum_squares);
   const long double only_reference = static_cast<long double>(joined_by_reference - sum_squares);
-  const long double neither = static_cast<long double>(n) * n - only_clusters - only_reference -
-                              static_cast<long double>(sum_squares);
+  const long double neither =
+      static_cast<long double>(n) * n - only_clusters - only_reference - static_cast<long double>(sum_squares);
   if (only_clusters == 0 && only_reference == 0) return 1.0;
   // Numerator and denominator as exact as the wide type allows, one rounding each, then one
   // division: the arithmetic of scikit-learn's Python integers.
   const long double numerator = both * neither - only_reference * only_clusters;
-  const long double denominator = (both + only_reference) * (only_reference + neither) +
-                                  (both + only_clusters) * (only_clusters + neither);
+  const long double denominator =
+      (both + only_reference) * (only_reference + neither) + (both + only_clusters) * (only_clusters + neither);
   return 2.0 * static_cast<double>(numerator) / static_cast<double>(denominator);
 }
 
@@ -264,8 +260,7 @@ int singleton_cluster_count(const ContingencyTable& table) {
   return static_cast<int>((sizes.array() == 1).count());
 }
 
-ClusteringAgreement compare_clusterings(std::span<const int> reference,
-                                        std::span<const int> clusters) {
+ClusteringAgreement compare_clusterings(std::span<const int> reference, std::span<const int> clusters) {
   const ContingencyTable table = contingency_table(reference, clusters);
   ClusteringAgreement agreement;
   agreement.item_count = table.item_count();

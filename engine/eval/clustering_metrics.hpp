@@ -70,7 +70,6 @@ struct ClusteringAgreement {
 };
 
 /// Compares `clusters` against `reference` item by item (equal sizes, at least one item).
-ClusteringAgreement compare_clusterings(std::span<const int> reference,
-                                        std::span<const int> clusters);
+ClusteringAgreement compare_clusterings(std::span<const int> reference, std::span<const int> clusters);
 
 }  // namespace mv

@@ -11,19 +11,16 @@ namespace {
 
 void check_range(std::int64_t start, std::int64_t end, std::size_t index, const char* what) {
   if (start < 0 || end <= start) {
-    throw std::invalid_argument(std::string(what) + " " + std::to_string(index) +
-                                ": expected 0 <= start < end, got [" + std::to_string(start) +
-                                ", " + std::to_string(end) + ")");
+    throw std::invalid_argument(std::string(what) + " " + std::to_string(index) + ": expected 0 <= start < end, got [" +
+                                std::to_string(start) + ", " + std::to_string(end) + ")");
   }
 }
 
 }  // namespace
 
-std::vector<int> frame_labels(std::span<const LabelledRange> ranges, std::int64_t frame_count,
-                              int unlabelled) {
+std::vector<int> frame_labels(std::span<const LabelledRange> ranges, std::int64_t frame_count, int unlabelled) {
   if (frame_count < 0) {
-    throw std::invalid_argument("frame_labels: expected frame_count >= 0, got " +
-                                std::to_string(frame_count));
+    throw std::invalid_argument("frame_labels: expected frame_count >= 0, got " + std::to_string(frame_count));
   }
   std::vector<int> labels(static_cast<std::size_t>(frame_count), unlabelled);
   std::vector<bool> assigned(static_cast<std::size_t>(frame_count), false);
@@ -31,9 +28,8 @@ std::vector<int> frame_labels(std::span<const LabelledRange> ranges, std::int64_
     const LabelledRange& range = ranges[r];
     check_range(range.start, range.end, r, "frame_labels: range");
     if (range.end > frame_count) {
-      throw std::invalid_argument("frame_labels: range " + std::to_string(r) + " ends at " +
-                                  std::to_string(range.end) + ", expected <= frame_count " +
-                                  std::to_string(frame_count));
+      throw std::invalid_argument("frame_labels: range " + std::to_string(r) + " ends at " + std::to_string(range.end) +
+                                  ", expected <= frame_count " + std::to_string(frame_count));
     }
     for (std::int64_t f = range.start; f < range.end; ++f) {
       if (!assigned[f]) {
@@ -45,8 +41,8 @@ std::vector<int> frame_labels(std::span<const LabelledRange> ranges, std::int64_
   return labels;
 }
 
-std::vector<int> majority_labels(std::span<const FrameRange> segments,
-                                 std::span<const LabelledRange> labels, int unlabelled) {
+std::vector<int> majority_labels(std::span<const FrameRange> segments, std::span<const LabelledRange> labels,
+                                 int unlabelled) {
   for (std::size_t i = 0; i < labels.size(); ++i) {
     check_range(labels[i].start, labels[i].end, i, "majority_labels: label range");
   }
@@ -72,15 +68,15 @@ std::vector<int> majority_labels(std::span<const FrameRange> segments,
     const FrameRange& segment = segments[s];
     check_range(segment.start, segment.end, s, "majority_labels: segment");
     coverage.clear();
-    const auto first = static_cast<std::size_t>(
-        std::upper_bound(reach.begin(), reach.end(), segment.start) - reach.begin());
+    const auto first =
+        static_cast<std::size_t>(std::upper_bound(reach.begin(), reach.end(), segment.start) - reach.begin());
     for (std::size_t k = first; k < order.size() && labels[order[k]].start < segment.end; ++k) {
       const LabelledRange& label = labels[order[k]];
       const std::int64_t begin = std::max(label.start, segment.start);
       const std::int64_t overlap = std::min(label.end, segment.end) - begin;
       if (overlap <= 0) continue;
-      auto it = std::find_if(coverage.begin(), coverage.end(),
-                             [&](const Coverage& c) { return c.label == label.label; });
+      auto it =
+          std::find_if(coverage.begin(), coverage.end(), [&](const Coverage& c) { return c.label == label.label; });
       if (it == coverage.end()) {
         coverage.push_back({label.label, overlap, begin});
       } else {
@@ -90,8 +86,7 @@ std::vector<int> majority_labels(std::span<const FrameRange> segments,
     }
     const Coverage* best = nullptr;
     for (const Coverage& c : coverage) {
-      if (!best || c.frames > best->frames ||
-          (c.frames == best->frames && c.first_frame < best->first_frame)) {
+      if (!best || c.frames > best->frames || (c.frames == best->frames && c.first_frame < best->first_frame)) {
         best = &c;
       }
     }
@@ -100,12 +95,10 @@ std::vector<int> majority_labels(std::span<const FrameRange> segments,
   return result;
 }
 
-LabelledPairs labelled_pairs(std::span<const int> reference, std::span<const int> clusters,
-                             int unlabelled) {
+LabelledPairs labelled_pairs(std::span<const int> reference, std::span<const int> clusters, int unlabelled) {
   if (reference.size() != clusters.size()) {
-    throw std::invalid_argument("labelled_pairs: expected equal sizes, got " +
-                                std::to_string(reference.size()) + " reference and " +
-                                std::to_string(clusters.size()) + " cluster labels");
+    throw std::invalid_argument("labelled_pairs: expected equal sizes, got " + std::to_string(reference.size()) +
+                                " reference and " + std::to_string(clusters.size()) + " cluster labels");
   }
   LabelledPairs pairs;
   for (std::size_t i = 0; i < reference.size(); ++i) {

@@ -37,8 +37,7 @@ std::vector<int> frame_labels(std::span<const LabelledRange> ranges, std::int64_
 /// several ranges with the same label add up). Ties go to the label that covers an earlier
 /// frame of the segment. A segment no label range touches gets `unlabelled`.
 /// Throws std::invalid_argument for an empty or reversed range.
-std::vector<int> majority_labels(std::span<const FrameRange> segments,
-                                 std::span<const LabelledRange> labels,
+std::vector<int> majority_labels(std::span<const FrameRange> segments, std::span<const LabelledRange> labels,
                                  int unlabelled = kUnlabelled);
 
 /// Two label sequences restricted to the positions where both are labelled.

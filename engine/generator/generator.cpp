@@ -240,7 +240,7 @@ std::vector<GeneratedStream> generate_session(const GeneratorOptions& options, i
   if (std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
   std::vector<GeneratedStream> streams(static_cast<std::size_t>(options.streams_per_session));
   mv::parallel_for(0, options.streams_per_session,
-                    [&](int t) { streams[static_cast<std::size_t>(t)] = generate_stream(options, session, t); });
+                   [&](int t) { streams[static_cast<std::size_t>(t)] = generate_stream(options, session, t); });
   return streams;
 }
 

@@ -28,8 +28,7 @@ struct CompactGraph {
   std::vector<double> weights;
 
   explicit CompactGraph(const NeighborhoodGraph& graph) {
-    if (graph.vertex_count() >= (Eigen::Index{1} << 31) ||
-        graph.columns.size() >= (size_t{1} << 31)) {
+    if (graph.vertex_count() >= (Eigen::Index{1} << 31) || graph.columns.size() >= (size_t{1} << 31)) {
       throw std::invalid_argument("geodesic_distances: graph too large for 32-bit indices");
     }
     offsets.assign(graph.row_offsets.begin(), graph.row_offsets.end());
@@ -210,8 +209,7 @@ std::string component_message(const Components& components) {
   const size_t shown = std::min<size_t>(sizes.size(), 10);
   for (size_t c = 0; c < shown; ++c) list += (c ? ", " : "") + std::to_string(sizes[c]);
   if (shown < sizes.size()) list += ", ... (" + std::to_string(sizes.size() - shown) + " more)";
-  return "the neighbourhood graph has " + std::to_string(components.count()) +
-         " connected components (sizes " + list +
+  return "the neighbourhood graph has " + std::to_string(components.count()) + " connected components (sizes " + list +
          "); geodesic distances between them are infinite. Raise k (or epsilon), or join the "
          "components by their shortest links (join_components)";
 }
@@ -227,9 +225,12 @@ std::string GeodesicOptions::Validate() const {
 
 std::string_view to_string(GeodesicStatus status) {
   switch (status) {
-    case GeodesicStatus::not_run: return "not_run";
-    case GeodesicStatus::ok: return "ok";
-    case GeodesicStatus::disconnected_graph: return "disconnected_graph";
+    case GeodesicStatus::not_run:
+      return "not_run";
+    case GeodesicStatus::ok:
+      return "ok";
+    case GeodesicStatus::disconnected_graph:
+      return "disconnected_graph";
   }
   return "unknown";
 }
@@ -262,13 +263,15 @@ GeodesicMatrix geodesic_rows(const NeighborhoodGraph& graph, const std::vector<E
   const Eigen::Index n = graph.vertex_count();
   for (const Eigen::Index s : sources) {
     if (s < 0 || s >= n) {
-      throw std::invalid_argument("geodesic_rows: source " + std::to_string(s) + " outside [0, " + std::to_string(n) + ")");
+      throw std::invalid_argument("geodesic_rows: source " + std::to_string(s) + " outside [0, " + std::to_string(n) +
+                                  ")");
     }
   }
   GeodesicMatrix rows(static_cast<Eigen::Index>(sources.size()), n);
   tbb::enumerable_thread_specific<Dijkstra> workspaces([&] { return Dijkstra(compact.size()); });
   mv::parallel_for(size_t{0}, sources.size(), [&](size_t r) {
-    workspaces.local().run(compact, static_cast<std::uint32_t>(sources[r]), rows.row(static_cast<Eigen::Index>(r)).data());
+    workspaces.local().run(compact, static_cast<std::uint32_t>(sources[r]),
+                           rows.row(static_cast<Eigen::Index>(r)).data());
   });
   return rows;
 }
@@ -284,8 +287,9 @@ Eigen::VectorXd mean_squared_geodesics(const NeighborhoodGraph& graph) {
     Dijkstra dijkstra;
     std::vector<float> row;
   };
-  tbb::enumerable_thread_specific<Workspace> workspaces(
-      [&] { return Workspace{Dijkstra(compact.size()), std::vector<float>(static_cast<size_t>(n))}; });
+  tbb::enumerable_thread_specific<Workspace> workspaces([&] {
+    return Workspace{Dijkstra(compact.size()), std::vector<float>(static_cast<size_t>(n))};
+  });
   mv::parallel_for(Eigen::Index{0}, n, [&](Eigen::Index s) {
     Workspace& w = workspaces.local();
     w.dijkstra.run(compact, static_cast<std::uint32_t>(s), w.row.data());
@@ -340,8 +344,7 @@ GeodesicResult geodesic_distances(const NeighborhoodGraph& graph, const Geodesic
       }
     }
     mv::parallel_for(begin, end, [&](Eigen::Index s) {
-      workspaces.local().run_from_known(compact, static_cast<std::uint32_t>(s), known, boundary,
-                                        d.row(s).data());
+      workspaces.local().run_from_known(compact, static_cast<std::uint32_t>(s), known, boundary, d.row(s).data());
     });
     // Inside a wave both directions were searched; they can differ in the last bit (a path
     // summed from either end): keep the smaller, for exact symmetry.

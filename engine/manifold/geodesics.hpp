@@ -52,8 +52,7 @@ struct GeodesicResult {
 
 /// All-pairs shortest paths. A disconnected graph is a status, not an exception: the
 /// caller decides (more neighbours, join the components).
-GeodesicResult geodesic_distances(const NeighborhoodGraph& graph,
-                                  const GeodesicOptions& options = {});
+GeodesicResult geodesic_distances(const NeighborhoodGraph& graph, const GeodesicOptions& options = {});
 
 /// Shortest paths from one source into `out` (N entries, +∞ when unreachable): the serial
 /// kernel, exposed for tests and benchmarks.

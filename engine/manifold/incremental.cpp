@@ -103,7 +103,8 @@ class Update {
     std::atomic<Eigen::Index> reruns{0};
     mv::parallel_for(Eigen::Index{0}, count, [&](Eigen::Index i) {
       const Eigen::Index s = i * n_old_ / count;
-      const internal::OldRowOutcome o = step_.update(s, rows[static_cast<size_t>(i)], tail(s), tail_stride(), workspaces_.local());
+      const internal::OldRowOutcome o =
+          step_.update(s, rows[static_cast<size_t>(i)], tail(s), tail_stride(), workspaces_.local());
       reruns += o.rerun;
       if (in_place) {
         count_outcome(o);
@@ -223,7 +224,8 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
   return result;
 }
 
-IncrementalGeodesicResult update_geodesics_in_place(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph,
+IncrementalGeodesicResult update_geodesics_in_place(const NeighborhoodGraph& old_graph,
+                                                    const NeighborhoodGraph& new_graph,
                                                     AppendedGeodesicStore& geodesics, const GeodesicOptions& options,
                                                     double rerun_fraction, double recompute_fraction) {
   if (geodesics.points() != geodesics.old_points()) {
@@ -235,7 +237,8 @@ IncrementalGeodesicResult update_geodesics_in_place(const NeighborhoodGraph& old
   if (disconnected(new_graph, result)) return result;
   Update update(old_graph, new_graph, rerun_fraction, result);
   GeodesicMatrix& old_block = geodesics.old_block();
-  if (update.most_rows_rerun(recompute_fraction, true, [&](Eigen::Index, Eigen::Index s) { return old_block.row(s).data(); })) {
+  if (update.most_rows_rerun(recompute_fraction, true,
+                             [&](Eigen::Index, Eigen::Index s) { return old_block.row(s).data(); })) {
     const auto t0 = std::chrono::steady_clock::now();
     old_block = GeodesicMatrix();  // freed first: two N × N would double the peak
     GeodesicResult full = geodesic_distances(new_graph, options);

@@ -93,8 +93,10 @@ IncrementalGeodesicResult incremental_geodesic_distances(const NeighborhoodGraph
 /// with nothing appended) and is left holding the new graph's, its old block updated where
 /// it lies and the new vertices' rows appended (after a recompute, the whole matrix as its
 /// block with nothing appended). The same bytes as the store form.
-IncrementalGeodesicResult update_geodesics_in_place(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph,
-                                                    AppendedGeodesicStore& geodesics, const GeodesicOptions& options = {},
+IncrementalGeodesicResult update_geodesics_in_place(const NeighborhoodGraph& old_graph,
+                                                    const NeighborhoodGraph& new_graph,
+                                                    AppendedGeodesicStore& geodesics,
+                                                    const GeodesicOptions& options = {},
                                                     double rerun_fraction = kDefaultRerunFraction,
                                                     double recompute_fraction = kDefaultRecomputeFraction);
 

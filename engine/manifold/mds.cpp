@@ -21,8 +21,8 @@ namespace {
 /// For one row i of the upper triangle (columns [begin, n)): returns Σ_j S_ij²·x_j and
 /// adds S_ij²·x_i to z[j]. Eight interleaved partial sums: a fixed order, vectorisable
 /// without reassociation.
-double squared_row_dot_scatter(const float* row, const double* x, double xi, double* z,
-                               Eigen::Index begin, Eigen::Index n) {
+double squared_row_dot_scatter(const float* row, const double* x, double xi, double* z, Eigen::Index begin,
+                               Eigen::Index n) {
   double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   Eigen::Index j = begin;
   for (; j + 8 <= n; j += 8) {
@@ -46,13 +46,12 @@ using internal::ordered_mean;
 
 }  // namespace
 
-DoubleCentredSquaredDistances::DoubleCentredSquaredDistances(
-    const Eigen::Ref<const GeodesicMatrix>& distances)
+DoubleCentredSquaredDistances::DoubleCentredSquaredDistances(const Eigen::Ref<const GeodesicMatrix>& distances)
     : distances_(distances) {
   if (distances.rows() != distances.cols()) {
     throw std::invalid_argument("DoubleCentredSquaredDistances: distance matrix is " +
-                                std::to_string(distances.rows()) + "x" +
-                                std::to_string(distances.cols()) + ", expected square");
+                                std::to_string(distances.rows()) + "x" + std::to_string(distances.cols()) +
+                                ", expected square");
   }
 }
 
@@ -90,17 +89,21 @@ void DoubleCentredSquaredDistances::perform_op(const double* x_in, double* y_out
     }
   };
   mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1024),
-                    [&](const tbb::blocked_range<Eigen::Index>& r) { gather(r.begin(), r.end()); });
+                   [&](const tbb::blocked_range<Eigen::Index>& r) { gather(r.begin(), r.end()); });
   const double mean_y = ordered_mean(y_out, n);
   for (Eigen::Index i = 0; i < n; ++i) y_out[i] = -0.5 * (y_out[i] - mean_y);
 }
 
 std::string_view to_string(EigenSolverStatus status) {
   switch (status) {
-    case EigenSolverStatus::not_run: return "not_run";
-    case EigenSolverStatus::converged: return "converged";
-    case EigenSolverStatus::not_converged: return "not_converged";
-    case EigenSolverStatus::numerical_issue: return "numerical_issue";
+    case EigenSolverStatus::not_run:
+      return "not_run";
+    case EigenSolverStatus::converged:
+      return "converged";
+    case EigenSolverStatus::not_converged:
+      return "not_converged";
+    case EigenSolverStatus::numerical_issue:
+      return "numerical_issue";
   }
   return "unknown";
 }
@@ -115,8 +118,7 @@ std::string MdsOptions::Validate() const {
     return "max_restarts = " + std::to_string(max_restarts) + "; violated: max_restarts >= 1";
   }
   if (!(tolerance > 0.0 && tolerance < 1.0)) {
-    return "tolerance = " + internal::format_number(tolerance) +
-           "; violated: 0 < tolerance < 1";
+    return "tolerance = " + internal::format_number(tolerance) + "; violated: 0 < tolerance < 1";
   }
   return "";
 }
@@ -149,8 +151,7 @@ Eigen::VectorXd lanczos_start_vector(Eigen::Index n) {
 
 }  // namespace internal
 
-MdsResult classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances,
-                        const MdsOptions& options) {
+MdsResult classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances, const MdsOptions& options) {
   DoubleCentredSquaredDistances op(distances);
   return internal::solve_mds(op, options);
 }

@@ -90,8 +90,7 @@ struct MdsResult {
 
 /// Classical MDS of the symmetric distance matrix `distances`. Deterministic: a fixed
 /// start vector. Throws std::invalid_argument on invalid options or too few points.
-MdsResult classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances,
-                        const MdsOptions& options = {});
+MdsResult classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances, const MdsOptions& options = {});
 
 namespace internal {
 /// Flips each column so that its largest-magnitude entry (first on ties) is positive.

@@ -21,24 +21,20 @@ struct Entry {
 
 void check_edge(Eigen::Index n, Eigen::Index from, Eigen::Index to, double weight) {
   if (from < 0 || from >= n || to < 0 || to >= n) {
-    throw std::invalid_argument("graph edge (" + std::to_string(from) + ", " +
-                                std::to_string(to) + ") outside [0, " + std::to_string(n) +
-                                ")");
+    throw std::invalid_argument("graph edge (" + std::to_string(from) + ", " + std::to_string(to) + ") outside [0, " +
+                                std::to_string(n) + ")");
   }
   if (from == to) {
-    throw std::invalid_argument("graph edge (" + std::to_string(from) + ", " +
-                                std::to_string(to) + ") is a self loop");
+    throw std::invalid_argument("graph edge (" + std::to_string(from) + ", " + std::to_string(to) + ") is a self loop");
   }
   if (!(weight >= 0.0) || !std::isfinite(weight)) {
-    throw std::invalid_argument("graph edge (" + std::to_string(from) + ", " +
-                                std::to_string(to) + ") has weight " + std::to_string(weight) +
-                                "; expected finite and >= 0");
+    throw std::invalid_argument("graph edge (" + std::to_string(from) + ", " + std::to_string(to) + ") has weight " +
+                                std::to_string(weight) + "; expected finite and >= 0");
   }
 }
 
 /// Symmetric CSR from undirected (a < b, weight) entries, duplicates reduced by minimum.
-NeighborhoodGraph from_undirected(Eigen::Index n,
-                                  std::vector<std::tuple<Eigen::Index, Eigen::Index, double>>& pairs) {
+NeighborhoodGraph from_undirected(Eigen::Index n, std::vector<std::tuple<Eigen::Index, Eigen::Index, double>>& pairs) {
   std::sort(pairs.begin(), pairs.end());
   std::vector<std::tuple<Eigen::Index, Eigen::Index, double>> unique;
   unique.reserve(pairs.size());
@@ -135,8 +131,7 @@ NeighborhoodGraph build_neighborhood_graph(Eigen::Index vertex_count, const Grap
     size_t end = m;
     double weight = std::numeric_limits<double>::infinity();
     int base_kind = -1;  // kind of the entry that set the base weight
-    while (end < entries.size() && entries[end].from == entries[m].from &&
-           entries[end].to == entries[m].to) {
+    while (end < entries.size() && entries[end].from == entries[m].from && entries[end].to == entries[m].to) {
       const Entry& e = entries[end];
       if (e.kind == 2) {
         weight = std::min(weight, e.weight);
@@ -158,8 +153,8 @@ NeighborhoodGraph add_links(const NeighborhoodGraph& graph, std::span<const Poin
   std::vector<std::tuple<Eigen::Index, Eigen::Index, double>> undirected;
   undirected.reserve(static_cast<size_t>(graph.edge_count()) + links.size());
   for (Eigen::Index v = 0; v < n; ++v) {
-    for (Eigen::Index e = graph.row_offsets[static_cast<size_t>(v)];
-         e < graph.row_offsets[static_cast<size_t>(v) + 1]; ++e) {
+    for (Eigen::Index e = graph.row_offsets[static_cast<size_t>(v)]; e < graph.row_offsets[static_cast<size_t>(v) + 1];
+         ++e) {
       const Eigen::Index u = graph.columns[static_cast<size_t>(e)];
       if (v < u) undirected.emplace_back(v, u, graph.weights[static_cast<size_t>(e)]);
     }
@@ -175,8 +170,8 @@ Components graph_components(const NeighborhoodGraph& graph) {
   std::vector<std::pair<Eigen::Index, Eigen::Index>> pairs;
   pairs.reserve(static_cast<size_t>(graph.edge_count()));
   for (Eigen::Index v = 0; v < graph.vertex_count(); ++v) {
-    for (Eigen::Index e = graph.row_offsets[static_cast<size_t>(v)];
-         e < graph.row_offsets[static_cast<size_t>(v) + 1]; ++e) {
+    for (Eigen::Index e = graph.row_offsets[static_cast<size_t>(v)]; e < graph.row_offsets[static_cast<size_t>(v) + 1];
+         ++e) {
       const Eigen::Index u = graph.columns[static_cast<size_t>(e)];
       if (v < u) pairs.emplace_back(v, u);
     }

@@ -39,8 +39,7 @@ struct RowCandidates {
 double kth_upper(const std::vector<Candidate>& list, size_t k, std::vector<double>& scratch) {
   scratch.clear();
   for (const Candidate& c : list) scratch.push_back(c.upper);
-  std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k - 1),
-                   scratch.end());
+  std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k - 1), scratch.end());
   return scratch[k - 1];
 }
 
@@ -69,13 +68,12 @@ struct TrivialWindow {
 };
 
 /// Candidates of every point from float Gram tiles over all pairs.
-void collect_tile_candidates(const internal::ApproximateDistances& approximate,
-                             const TrivialWindow& trivial, bool knn, size_t k,
-                             std::vector<RowCandidates>& rows) {
+void collect_tile_candidates(const internal::ApproximateDistances& approximate, const TrivialWindow& trivial, bool knn,
+                             size_t k, std::vector<RowCandidates>& rows) {
   // Offers the candidates of row i found in one tile; `gram_of(m)` is the Gram entry of
   // (i, first + m).
-  auto offer = [&](Eigen::Index i, Eigen::Index first, Eigen::Index count, auto gram_of,
-                   std::vector<Candidate>& local, std::vector<double>& scratch) {
+  auto offer = [&](Eigen::Index i, Eigen::Index first, Eigen::Index count, auto gram_of, std::vector<Candidate>& local,
+                   std::vector<double>& scratch) {
     RowCandidates& row = rows[static_cast<size_t>(i)];
     double limit = row.limit.load(std::memory_order_relaxed);
     local.clear();
@@ -93,8 +91,7 @@ void collect_tile_candidates(const internal::ApproximateDistances& approximate,
         keep_below(local, limit);
         // Publish at once, so that the next tiles of this point filter early.
         double current = row.limit.load(std::memory_order_relaxed);
-        while (limit < current &&
-               !row.limit.compare_exchange_weak(current, limit, std::memory_order_relaxed)) {
+        while (limit < current && !row.limit.compare_exchange_weak(current, limit, std::memory_order_relaxed)) {
         }
       }
     }
@@ -105,26 +102,24 @@ void collect_tile_candidates(const internal::ApproximateDistances& approximate,
       const double merged = kth_upper(row.list, k, scratch);
       keep_below(row.list, merged);
       double current = row.limit.load(std::memory_order_relaxed);
-      while (merged < current &&
-             !row.limit.compare_exchange_weak(current, merged, std::memory_order_relaxed)) {
+      while (merged < current && !row.limit.compare_exchange_weak(current, merged, std::memory_order_relaxed)) {
       }
     }
   };
 
-  approximate.for_each_tile([&](Eigen::Index row0, Eigen::Index row_count, Eigen::Index col0,
-                                Eigen::Index col_count,
+  approximate.for_each_tile([&](Eigen::Index row0, Eigen::Index row_count, Eigen::Index col0, Eigen::Index col_count,
                                 const internal::ApproximateDistances::FloatMatrix& gram) {
     std::vector<Candidate> local;
     std::vector<double> scratch;
     local.reserve(static_cast<size_t>(col_count));
     for (Eigen::Index a = 0; a < row_count; ++a) {
-      offer(row0 + a, col0, col_count, [&](Eigen::Index m) { return gram(a, m); }, local,
-            scratch);
+      offer(
+          row0 + a, col0, col_count, [&](Eigen::Index m) { return gram(a, m); }, local, scratch);
     }
     if (col0 != row0) {
       for (Eigen::Index b = 0; b < col_count; ++b) {
-        offer(col0 + b, row0, row_count, [&](Eigen::Index m) { return gram(m, b); }, local,
-              scratch);
+        offer(
+            col0 + b, row0, row_count, [&](Eigen::Index m) { return gram(m, b); }, local, scratch);
       }
     }
   });
@@ -152,8 +147,10 @@ std::string check_points(const Eigen::Ref<const PointMatrix>& points) {
 
 std::string_view to_string(NeighborhoodType type) {
   switch (type) {
-    case NeighborhoodType::k_nearest: return "k_nearest";
-    case NeighborhoodType::epsilon_ball: return "epsilon_ball";
+    case NeighborhoodType::k_nearest:
+      return "k_nearest";
+    case NeighborhoodType::epsilon_ball:
+      return "epsilon_ball";
   }
   return "unknown";
 }
@@ -166,8 +163,10 @@ std::optional<NeighborhoodType> neighborhood_type_from_string(std::string_view t
 
 std::string_view to_string(DistanceMetric metric) {
   switch (metric) {
-    case DistanceMetric::euclidean: return "euclidean";
-    case DistanceMetric::phase_space: return "phase_space";
+    case DistanceMetric::euclidean:
+      return "euclidean";
+    case DistanceMetric::phase_space:
+      return "phase_space";
   }
   return "unknown";
 }
@@ -186,36 +185,30 @@ std::string NeighborhoodOptions::Validate() const {
     return "epsilon = " + internal::format_number(epsilon) + "; violated: 0 < epsilon < inf";
   }
   if (trivial_window < 0) {
-    return "trivial_window = " + std::to_string(trivial_window) +
-           "; violated: trivial_window >= 0";
+    return "trivial_window = " + std::to_string(trivial_window) + "; violated: trivial_window >= 0";
   }
   return "";
 }
 
-double point_distance(const Eigen::Ref<const PointMatrix>& points, Eigen::Index i,
-                      Eigen::Index j) {
+double point_distance(const Eigen::Ref<const PointMatrix>& points, Eigen::Index i, Eigen::Index j) {
   return internal::exact_distance(points, i, j);
 }
 
-Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
-                                 const SequenceLayout& layout,
+Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points, const SequenceLayout& layout,
                                  const NeighborhoodOptions& options) {
-  return internal::find_neighborhoods(points, layout, options,
-                                      internal::CandidateSearch::automatic);
+  return internal::find_neighborhoods(points, layout, options, internal::CandidateSearch::automatic);
 }
 
 namespace internal {
 
-Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
-                                 const SequenceLayout& layout, const NeighborhoodOptions& options,
-                                 CandidateSearch search, bool* projected) {
+Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points, const SequenceLayout& layout,
+                                 const NeighborhoodOptions& options, CandidateSearch search, bool* projected) {
   if (const std::string why = options.Validate(); !why.empty()) {
     throw std::invalid_argument("NeighborhoodOptions: " + why);
   }
   const Eigen::Index n = points.rows();
   if (layout.point_count() != n) {
-    throw std::invalid_argument("find_neighborhoods: layout has " +
-                                std::to_string(layout.point_count()) +
+    throw std::invalid_argument("find_neighborhoods: layout has " + std::to_string(layout.point_count()) +
                                 " points, expected " + std::to_string(n));
   }
   if (const std::string why = check_points(points); !why.empty()) {
@@ -228,11 +221,10 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
     for (Eigen::Index i = 0; i < n; ++i) {
       const Eigen::Index available = n - trivial.excluded_count(i);
       if (available < options.k) {
-        throw std::invalid_argument(
-            "k = " + std::to_string(options.k) + " but point " + std::to_string(i) +
-            " has only " + std::to_string(available) + " points outside its trivial window (" +
-            std::to_string(n) + " points, trivial_window = " +
-            std::to_string(options.trivial_window) + ")");
+        throw std::invalid_argument("k = " + std::to_string(options.k) + " but point " + std::to_string(i) +
+                                    " has only " + std::to_string(available) + " points outside its trivial window (" +
+                                    std::to_string(n) +
+                                    " points, trivial_window = " + std::to_string(options.trivial_window) + ")");
       }
     }
   }
@@ -243,8 +235,7 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
     for (RowCandidates& r : rows) r.limit.store(fixed_limit, std::memory_order_relaxed);
   }
   const bool try_projection =
-      search == CandidateSearch::projected ||
-      (search == CandidateSearch::automatic && prefers_projection(n));
+      search == CandidateSearch::projected || (search == CandidateSearch::automatic && prefers_projection(n));
   bool found = false;
   if (try_projection) {
     const internal::ProjectionBounds bounds(points);
@@ -267,42 +258,38 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
 
   // Exact decision in double on the surviving candidates, per point.
   std::vector<std::vector<std::pair<double, Eigen::Index>>> chosen(static_cast<size_t>(n));
-  mv::parallel_for(
-      tbb::blocked_range<Eigen::Index>(0, n, 16), [&](const tbb::blocked_range<Eigen::Index>& r) {
-        std::vector<double> scratch;
-        for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
-          std::vector<Candidate>& list = rows[static_cast<size_t>(i)].list;
-          // Every search keeps at least the k true neighbours; fewer is a bug, not bad input.
-          if (knn && list.size() < k) {
-            throw std::logic_error("find_neighborhoods: point " + std::to_string(i) + " kept " +
-                                   std::to_string(list.size()) + " candidates for k = " +
-                                   std::to_string(k));
-          }
-          // (Epsilon candidates were kept against ε² already; the exact distance decides.)
-          if (knn) keep_below(list, kth_upper(list, k, scratch));
-          auto& out = chosen[static_cast<size_t>(i)];
-          out.reserve(list.size());
-          for (const Candidate& c : list) {
-            out.emplace_back(std::isnan(c.exact) ? internal::exact_distance(points, i, c.index)
-                                                 : std::sqrt(c.exact),
-                             c.index);
-          }
-          std::sort(out.begin(), out.end());
-          if (knn) {
-            out.resize(k);
-          } else {
-            std::erase_if(out, [&](const auto& e) { return e.first > options.epsilon; });
-          }
-          std::vector<Candidate>().swap(list);
-        }
-      });
+  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 16), [&](const tbb::blocked_range<Eigen::Index>& r) {
+    std::vector<double> scratch;
+    for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
+      std::vector<Candidate>& list = rows[static_cast<size_t>(i)].list;
+      // Every search keeps at least the k true neighbours; fewer is a bug, not bad input.
+      if (knn && list.size() < k) {
+        throw std::logic_error("find_neighborhoods: point " + std::to_string(i) + " kept " +
+                               std::to_string(list.size()) + " candidates for k = " + std::to_string(k));
+      }
+      // (Epsilon candidates were kept against ε² already; the exact distance decides.)
+      if (knn) keep_below(list, kth_upper(list, k, scratch));
+      auto& out = chosen[static_cast<size_t>(i)];
+      out.reserve(list.size());
+      for (const Candidate& c : list) {
+        out.emplace_back(std::isnan(c.exact) ? internal::exact_distance(points, i, c.index) : std::sqrt(c.exact),
+                         c.index);
+      }
+      std::sort(out.begin(), out.end());
+      if (knn) {
+        out.resize(k);
+      } else {
+        std::erase_if(out, [&](const auto& e) { return e.first > options.epsilon; });
+      }
+      std::vector<Candidate>().swap(list);
+    }
+  });
 
   Neighborhoods result;
   result.offsets.assign(static_cast<size_t>(n) + 1, 0);
   for (Eigen::Index i = 0; i < n; ++i) {
     result.offsets[static_cast<size_t>(i) + 1] =
-        result.offsets[static_cast<size_t>(i)] +
-        static_cast<Eigen::Index>(chosen[static_cast<size_t>(i)].size());
+        result.offsets[static_cast<size_t>(i)] + static_cast<Eigen::Index>(chosen[static_cast<size_t>(i)].size());
   }
   result.indices.reserve(static_cast<size_t>(result.offsets.back()));
   result.distances.reserve(static_cast<size_t>(result.offsets.back()));
@@ -317,13 +304,12 @@ Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
 
 }  // namespace internal
 
-PointMatrix phase_space_points(const Eigen::Ref<const PointMatrix>& points,
-                               const SequenceLayout& layout, double velocity_weight) {
+PointMatrix phase_space_points(const Eigen::Ref<const PointMatrix>& points, const SequenceLayout& layout,
+                               double velocity_weight) {
   const Eigen::Index n = points.rows();
   const Eigen::Index dims = points.cols();
   if (layout.point_count() != n) {
-    throw std::invalid_argument("phase_space_points: layout has " +
-                                std::to_string(layout.point_count()) +
+    throw std::invalid_argument("phase_space_points: layout has " + std::to_string(layout.point_count()) +
                                 " points, expected " + std::to_string(n));
   }
   PointMatrix out(n, 2 * dims);
@@ -339,8 +325,7 @@ PointMatrix phase_space_points(const Eigen::Ref<const PointMatrix>& points,
       } else if (i == end - 1) {
         out.row(i).rightCols(dims) = velocity_weight * (points.row(i) - points.row(i - 1));
       } else {
-        out.row(i).rightCols(dims) =
-            (0.5 * velocity_weight) * (points.row(i + 1) - points.row(i - 1));
+        out.row(i).rightCols(dims) = (0.5 * velocity_weight) * (points.row(i + 1) - points.row(i - 1));
       }
     }
   }
@@ -352,8 +337,7 @@ std::vector<PointLink> shortest_component_links(const Eigen::Ref<const PointMatr
                                                 Eigen::Index component_count) {
   const Eigen::Index n = points.rows();
   if (static_cast<Eigen::Index>(component_of.size()) != n) {
-    throw std::invalid_argument("shortest_component_links: " +
-                                std::to_string(component_of.size()) +
+    throw std::invalid_argument("shortest_component_links: " + std::to_string(component_of.size()) +
                                 " component labels, expected " + std::to_string(n));
   }
   if (component_count < 2) return {};
@@ -367,8 +351,7 @@ std::vector<PointLink> shortest_component_links(const Eigen::Ref<const PointMatr
   // Pass 1: the smallest upper bound per component pair (a min: order-independent).
   std::unique_ptr<std::atomic<double>[]> best(new std::atomic<double>[c * c]);
   for (size_t s = 0; s < c * c; ++s) best[s].store(kInfinity, std::memory_order_relaxed);
-  approximate.for_each_tile([&](Eigen::Index row0, Eigen::Index rows, Eigen::Index col0,
-                                Eigen::Index cols,
+  approximate.for_each_tile([&](Eigen::Index row0, Eigen::Index rows, Eigen::Index col0, Eigen::Index cols,
                                 const internal::ApproximateDistances::FloatMatrix& gram) {
     for (Eigen::Index a = 0; a < rows; ++a) {
       for (Eigen::Index b = 0; b < cols; ++b) {
@@ -387,8 +370,7 @@ std::vector<PointLink> shortest_component_links(const Eigen::Ref<const PointMatr
   // Pass 2: every pair whose lower bound reaches that minimum, decided exactly.
   tbb::spin_mutex mutex;
   std::vector<std::pair<Eigen::Index, Eigen::Index>> candidates;
-  approximate.for_each_tile([&](Eigen::Index row0, Eigen::Index rows, Eigen::Index col0,
-                                Eigen::Index cols,
+  approximate.for_each_tile([&](Eigen::Index row0, Eigen::Index rows, Eigen::Index col0, Eigen::Index cols,
                                 const internal::ApproximateDistances::FloatMatrix& gram) {
     std::vector<std::pair<Eigen::Index, Eigen::Index>> local;
     for (Eigen::Index a = 0; a < rows; ++a) {

@@ -68,31 +68,28 @@ struct Neighborhoods {
   Eigen::Index point_count() const { return static_cast<Eigen::Index>(offsets.size()) - 1; }
   Eigen::Index entry_count() const { return static_cast<Eigen::Index>(indices.size()); }
   std::span<const Eigen::Index> neighbors_of(Eigen::Index i) const {
-    return {indices.data() + offsets[static_cast<size_t>(i)],
-            indices.data() + offsets[static_cast<size_t>(i) + 1]};
+    return {indices.data() + offsets[static_cast<size_t>(i)], indices.data() + offsets[static_cast<size_t>(i) + 1]};
   }
   std::span<const double> distances_of(Eigen::Index i) const {
-    return {distances.data() + offsets[static_cast<size_t>(i)],
-            distances.data() + offsets[static_cast<size_t>(i) + 1]};
+    return {distances.data() + offsets[static_cast<size_t>(i)], distances.data() + offsets[static_cast<size_t>(i) + 1]};
   }
 };
 
 /// Spatial neighbourhoods of every point (rows of `points`). Throws std::invalid_argument
 /// when the options are invalid, the layout does not match, or (k_nearest) some point has
 /// fewer than k points outside its trivial window.
-Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
-                                 const SequenceLayout& layout, const NeighborhoodOptions& options);
+Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points, const SequenceLayout& layout,
+                                 const NeighborhoodOptions& options);
 
 /// Exact Euclidean distance between rows i and j.
-double point_distance(const Eigen::Ref<const PointMatrix>& points, Eigen::Index i,
-                      Eigen::Index j);
+double point_distance(const Eigen::Ref<const PointMatrix>& points, Eigen::Index i, Eigen::Index j);
 
 /// Points concatenated with velocity_weight × their velocities, [x_i, w·v_i]. The velocity
 /// is the central difference (x_{i+1} − x_{i−1})/2 inside a sequence, one-sided at its ends,
 /// zero for a sequence of one point; units per index step. Never differences across a
 /// sequence break.
-PointMatrix phase_space_points(const Eigen::Ref<const PointMatrix>& points,
-                               const SequenceLayout& layout, double velocity_weight = 1.0);
+PointMatrix phase_space_points(const Eigen::Ref<const PointMatrix>& points, const SequenceLayout& layout,
+                               double velocity_weight = 1.0);
 
 /// An undirected link between two points with its exact distance.
 struct PointLink {

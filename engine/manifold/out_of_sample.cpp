@@ -18,8 +18,8 @@ namespace mv {
 namespace {
 
 /// The k nearest embedded points of `x` (exact double distances, ties by index).
-std::vector<std::pair<double, Eigen::Index>> nearest_points(const PointMatrix& points, const Eigen::Ref<const Eigen::RowVectorXd>& x,
-                                                            int k) {
+std::vector<std::pair<double, Eigen::Index>> nearest_points(const PointMatrix& points,
+                                                            const Eigen::Ref<const Eigen::RowVectorXd>& x, int k) {
   std::vector<std::pair<double, Eigen::Index>> all(static_cast<size_t>(points.rows()));
   for (Eigen::Index j = 0; j < points.rows(); ++j) all[static_cast<size_t>(j)] = {(points.row(j) - x).squaredNorm(), j};
   const size_t kept = std::min(all.size(), static_cast<size_t>(k));
@@ -44,7 +44,10 @@ std::string ExtensionOptions::Validate() const {
 
 EmbeddingExtension::EmbeddingExtension(PointMatrix points, SequenceLayout layout, NeighborhoodGraph graph,
                                        Eigen::MatrixXd embedding)
-    : points_(std::move(points)), layout_(std::move(layout)), graph_(std::move(graph)), embedding_(std::move(embedding)) {
+    : points_(std::move(points)),
+      layout_(std::move(layout)),
+      graph_(std::move(graph)),
+      embedding_(std::move(embedding)) {
   const Eigen::Index n = points_.rows();
   if (graph_.vertex_count() != n || embedding_.rows() != n || layout_.point_count() != n) {
     throw std::invalid_argument("EmbeddingExtension: " + std::to_string(n) + " points but a graph of " +
@@ -60,7 +63,8 @@ EmbeddingExtension::EmbeddingExtension(PointMatrix points, SequenceLayout layout
   const Eigen::MatrixXd gram = embedding_.transpose() * embedding_;
   const Eigen::LLT<Eigen::MatrixXd> llt(gram);
   if (llt.info() != Eigen::Success || !(gram.diagonal().minCoeff() > 0.0)) {
-    throw std::invalid_argument("EmbeddingExtension: the embedding's columns are degenerate (YᵀY is not positive definite)");
+    throw std::invalid_argument(
+        "EmbeddingExtension: the embedding's columns are degenerate (YᵀY is not positive definite)");
   }
   projection_ = 0.5 * llt.solve(embedding_.transpose());
 }

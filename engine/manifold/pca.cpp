@@ -37,8 +37,7 @@ constexpr Eigen::Index kDenseLimit = 64;
 std::string PcaOptions::Validate() const {
   if (dims < 1) return "dims = " + std::to_string(dims) + "; violated: dims >= 1";
   if (!(tolerance > 0.0 && tolerance < 1.0)) {
-    return "tolerance = " + internal::format_number(tolerance) +
-           "; violated: 0 < tolerance < 1";
+    return "tolerance = " + internal::format_number(tolerance) + "; violated: 0 < tolerance < 1";
   }
   if (max_restarts < 1) {
     return "max_restarts = " + std::to_string(max_restarts) + "; violated: max_restarts >= 1";
@@ -46,16 +45,14 @@ std::string PcaOptions::Validate() const {
   return "";
 }
 
-PcaResult principal_components(const Eigen::Ref<const PointMatrix>& points,
-                               const PcaOptions& options) {
+PcaResult principal_components(const Eigen::Ref<const PointMatrix>& points, const PcaOptions& options) {
   if (const std::string why = options.Validate(); !why.empty()) {
     throw std::invalid_argument("PcaOptions: " + why);
   }
   const Eigen::Index n = points.rows();
   const Eigen::Index dims = points.cols();
   if (n < 2) {
-    throw std::invalid_argument("principal_components: " + std::to_string(n) +
-                                " points; need at least 2");
+    throw std::invalid_argument("principal_components: " + std::to_string(n) + " points; need at least 2");
   }
   if (options.dims > dims) {
     throw std::invalid_argument("principal_components: dims = " + std::to_string(options.dims) +
@@ -70,8 +67,7 @@ PcaResult principal_components(const Eigen::Ref<const PointMatrix>& points,
   PcaResult result;
   Eigen::MatrixXd components;
   if (dims <= kDenseLimit || nev >= dims - 1) {
-    const Eigen::MatrixXd covariance =
-        (centred.transpose() * centred) / static_cast<double>(n - 1);
+    const Eigen::MatrixXd covariance = (centred.transpose() * centred) / static_cast<double>(n - 1);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(covariance);
     // Ascending order: take the last nev, reversed.
     result.eigenvalues = solver.eigenvalues().tail(nev).reverse();

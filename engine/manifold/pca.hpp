@@ -35,7 +35,6 @@ struct PcaResult {
 
 /// PCA of the rows of `points`. Throws std::invalid_argument on invalid options, fewer
 /// than 2 points, or dims > input dimension.
-PcaResult principal_components(const Eigen::Ref<const PointMatrix>& points,
-                               const PcaOptions& options = {});
+PcaResult principal_components(const Eigen::Ref<const PointMatrix>& points, const PcaOptions& options = {});
 
 }  // namespace mv

@@ -84,14 +84,12 @@ void accumulate_row(Eigen::Index i, Eigen::Index n, const double* x, const doubl
 
 /// `row_distances(i, out)` fills out[j] (j > i) with the input distance of (i, j).
 template <class RowDistances>
-Eigen::VectorXd residual_variance_from_rows(Eigen::Index n,
-                                            const Eigen::Ref<const Eigen::MatrixXd>& embedding,
+Eigen::VectorXd residual_variance_from_rows(Eigen::Index n, const Eigen::Ref<const Eigen::MatrixXd>& embedding,
                                             RowDistances&& row_distances) {
   const Eigen::Index dims = embedding.cols();
   if (embedding.rows() != n) {
-    throw std::invalid_argument("residual_variance: embedding has " +
-                                std::to_string(embedding.rows()) + " rows, expected " +
-                                std::to_string(n));
+    throw std::invalid_argument("residual_variance: embedding has " + std::to_string(embedding.rows()) +
+                                " rows, expected " + std::to_string(n));
   }
   Eigen::VectorXd result = Eigen::VectorXd::Constant(dims, std::nan(""));
   if (n < 3 || dims == 0) return result;
@@ -115,15 +113,13 @@ Eigen::VectorXd residual_variance_from_rows(Eigen::Index n,
   // Row-major copy: the dims coordinates of a point are adjacent.
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_y = embedding;
   std::vector<Moments> per_row(static_cast<size_t>(n), Moments(dims));
-  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 16),
-                    [&](const tbb::blocked_range<Eigen::Index>& r) {
-                      std::vector<double> x(static_cast<size_t>(n));
-                      for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
-                        row_distances(i, x.data());
-                        accumulate_row(i, n, x.data(), rows_y.data(), dims, shift_x, shift_y.data(),
-                                       per_row[static_cast<size_t>(i)]);
-                      }
-                    });
+  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 16), [&](const tbb::blocked_range<Eigen::Index>& r) {
+    std::vector<double> x(static_cast<size_t>(n));
+    for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
+      row_distances(i, x.data());
+      accumulate_row(i, n, x.data(), rows_y.data(), dims, shift_x, shift_y.data(), per_row[static_cast<size_t>(i)]);
+    }
+  });
   Moments total(dims);
   for (const Moments& mo : per_row) total.add(mo);
   const double c = total.count;
@@ -147,8 +143,7 @@ Eigen::VectorXd residual_variance_from_rows(Eigen::Index n,
 Eigen::VectorXd residual_variance(const Eigen::Ref<const GeodesicMatrix>& distances,
                                   const Eigen::Ref<const Eigen::MatrixXd>& embedding) {
   if (distances.rows() != distances.cols()) {
-    throw std::invalid_argument("residual_variance: distance matrix is " +
-                                std::to_string(distances.rows()) + "x" +
+    throw std::invalid_argument("residual_variance: distance matrix is " + std::to_string(distances.rows()) + "x" +
                                 std::to_string(distances.cols()) + ", expected square");
   }
   const Eigen::Index n = distances.rows();

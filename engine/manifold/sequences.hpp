@@ -20,9 +20,7 @@ class SequenceLayout {
   /// Sequence number (0-based, in temporal order) of point i.
   Eigen::Index sequence_of(Eigen::Index i) const { return sequence_of_[static_cast<size_t>(i)]; }
   /// True when i+1 exists and belongs to the same sequence as i.
-  bool has_successor(Eigen::Index i) const {
-    return i + 1 < point_count() && sequence_of(i + 1) == sequence_of(i);
-  }
+  bool has_successor(Eigen::Index i) const { return i + 1 < point_count() && sequence_of(i + 1) == sequence_of(i); }
   /// First point of every sequence, starting with 0.
   const std::vector<Eigen::Index>& starts() const { return starts_; }
   /// One past the last point of sequence s.

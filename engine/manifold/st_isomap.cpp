@@ -24,9 +24,7 @@ using internal::format_number;
 
 class Stopwatch {
  public:
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
   double lap() {
     const double s = seconds();
     start_ = std::chrono::steady_clock::now();
@@ -41,9 +39,12 @@ class Stopwatch {
 
 std::string_view to_string(EmbeddingMode mode) {
   switch (mode) {
-    case EmbeddingMode::spatial: return "spatial";
-    case EmbeddingMode::st: return "st";
-    case EmbeddingMode::pca: return "pca";
+    case EmbeddingMode::spatial:
+      return "spatial";
+    case EmbeddingMode::st:
+      return "st";
+    case EmbeddingMode::pca:
+      return "pca";
   }
   return "unknown";
 }
@@ -57,10 +58,14 @@ std::optional<EmbeddingMode> embedding_mode_from_string(std::string_view text) {
 
 std::string_view to_string(GeodesicMethod method) {
   switch (method) {
-    case GeodesicMethod::automatic: return "auto";
-    case GeodesicMethod::exact: return "exact";
-    case GeodesicMethod::blockwise: return "blockwise";
-    case GeodesicMethod::landmark: return "landmark";
+    case GeodesicMethod::automatic:
+      return "auto";
+    case GeodesicMethod::exact:
+      return "exact";
+    case GeodesicMethod::blockwise:
+      return "blockwise";
+    case GeodesicMethod::landmark:
+      return "landmark";
   }
   return "unknown";
 }
@@ -82,10 +87,14 @@ GeodesicMethod StIsomapOptions::method_for(Eigen::Index points) const {
 
 std::string_view to_string(StIsomapStatus status) {
   switch (status) {
-    case StIsomapStatus::not_run: return "not_run";
-    case StIsomapStatus::ok: return "ok";
-    case StIsomapStatus::disconnected_graph: return "disconnected_graph";
-    case StIsomapStatus::eigensolver_failed: return "eigensolver_failed";
+    case StIsomapStatus::not_run:
+      return "not_run";
+    case StIsomapStatus::ok:
+      return "ok";
+    case StIsomapStatus::disconnected_graph:
+      return "disconnected_graph";
+    case StIsomapStatus::eigensolver_failed:
+      return "eigensolver_failed";
   }
   return "unknown";
 }
@@ -122,12 +131,11 @@ std::string StIsomapOptions::Validate() const {
   if (mode == EmbeddingMode::st) {
     if (std::string why = temporal_options().Validate(); !why.empty()) return why;
   }
-  if (metric == DistanceMetric::phase_space &&
-      !(velocity_weight > 0.0 && std::isfinite(velocity_weight))) {
-    return "velocity_weight = " + format_number(velocity_weight) +
-           "; violated: 0 < velocity_weight < inf";
+  if (metric == DistanceMetric::phase_space && !(velocity_weight > 0.0 && std::isfinite(velocity_weight))) {
+    return "velocity_weight = " + format_number(velocity_weight) + "; violated: 0 < velocity_weight < inf";
   }
-  if (geodesic_block < 1) return "geodesic_block = " + std::to_string(geodesic_block) + "; violated: geodesic_block >= 1";
+  if (geodesic_block < 1)
+    return "geodesic_block = " + std::to_string(geodesic_block) + "; violated: geodesic_block >= 1";
   if (exact_max_points < 0 || blockwise_max_points < exact_max_points) {
     return "blockwise_max_points = " + std::to_string(blockwise_max_points) +
            "; violated: 0 <= exact_max_points <= blockwise_max_points";
@@ -137,14 +145,12 @@ std::string StIsomapOptions::Validate() const {
 }
 
 std::string StIsomapSummary::BriefReport() const {
-  std::string line = "st_isomap " + std::string(to_string(mode)) + ": " +
-                     std::string(to_string(status));
+  std::string line = "st_isomap " + std::string(to_string(mode)) + ": " + std::string(to_string(status));
   if (!message.empty()) line += " (" + message + ")";
   line += ", " + std::to_string(points) + " points";
   if (graph_edges >= 0) line += ", " + std::to_string(graph_edges) + " graph edges";
   if (ctn_pairs >= 0) {
-    line += ", " + std::to_string(ctn_pairs) + " CTN pairs in " +
-            std::to_string(ctn_components) + " components";
+    line += ", " + std::to_string(ctn_pairs) + " CTN pairs in " + std::to_string(ctn_components) + " components";
   }
   if (eigensolver.matrix_vector_products >= 0) {
     line += ", " + std::to_string(eigensolver.matrix_vector_products) + " products";
@@ -162,8 +168,7 @@ NeighborhoodGraph internal_graph(PointMatrix points, const SequenceLayout& layou
   if (options.metric == DistanceMetric::phase_space) {
     points = phase_space_points(points, layout, options.velocity_weight);
   }
-  const Neighborhoods neighborhoods =
-      find_neighborhoods(points, layout, options.neighborhood_options());
+  const Neighborhoods neighborhoods = find_neighborhoods(points, layout, options.neighborhood_options());
   summary.spatial_neighbors = neighborhoods.entry_count();
   summary.times.neighbors_s = phase.lap();
 
@@ -185,8 +190,8 @@ NeighborhoodGraph internal_graph(PointMatrix points, const SequenceLayout& layou
   summary.graph_components = result.graph_components.count();
   summary.joining_links = 0;
   if (result.graph_components.count() > 1 && options.join_components) {
-    const std::vector<PointLink> links = shortest_component_links(
-        points, result.graph_components.component_of, result.graph_components.count());
+    const std::vector<PointLink> links =
+        shortest_component_links(points, result.graph_components.component_of, result.graph_components.count());
     graph = add_links(graph, links);
     summary.joining_links = static_cast<Eigen::Index>(links.size());
   }
@@ -210,8 +215,9 @@ void finish_eigensolve(const MdsResult& mds, StIsomapResult& result) {
 StIsomapResult finish_blockwise(const NeighborhoodGraph& graph, const StIsomapOptions& options, StIsomapResult& result,
                                 Stopwatch& total, Stopwatch& phase) {
   StIsomapSummary& summary = result.summary;
-  std::unique_ptr<GeodesicStore> store = options.geodesic_store ? options.geodesic_store(graph.vertex_count())
-                                                                 : std::make_unique<MemoryGeodesicStore>(graph.vertex_count());
+  std::unique_ptr<GeodesicStore> store = options.geodesic_store
+                                             ? options.geodesic_store(graph.vertex_count())
+                                             : std::make_unique<MemoryGeodesicStore>(graph.vertex_count());
   GeodesicOptions geodesic_options;
   geodesic_options.source_block = options.geodesic_block;
   const BlockwiseGeodesicResult geodesics = blockwise_geodesic_distances(graph, *store, geodesic_options);
@@ -263,10 +269,11 @@ void internal::finish_from_store(const GeodesicStore& store, const StIsomapOptio
   // The in-memory kernels are the faster ones.
   const auto* memory = dynamic_cast<const MemoryGeodesicStore*>(&store);
   const auto* appended = dynamic_cast<const AppendedGeodesicStore*>(&store);
-  const MdsResult mds = previous_embedding == nullptr ? streamed_classical_mds(store, options.mds_options())
-                        : memory != nullptr   ? warm_classical_mds(memory->matrix(), options.mds_options(), *previous_embedding).mds
-                        : appended != nullptr ? warm_classical_mds(*appended, options.mds_options(), *previous_embedding).mds
-                                              : warm_streamed_classical_mds(store, options.mds_options(), *previous_embedding).mds;
+  const MdsResult mds =
+      previous_embedding == nullptr ? streamed_classical_mds(store, options.mds_options())
+      : memory != nullptr   ? warm_classical_mds(memory->matrix(), options.mds_options(), *previous_embedding).mds
+      : appended != nullptr ? warm_classical_mds(*appended, options.mds_options(), *previous_embedding).mds
+                            : warm_streamed_classical_mds(store, options.mds_options(), *previous_embedding).mds;
   summary.times.eigensolve_s = phase.lap();
   finish_eigensolve(mds, result);
   if (summary.status == StIsomapStatus::eigensolver_failed) return;
@@ -309,8 +316,7 @@ StIsomapResult st_isomap(PointMatrix points, const std::vector<Eigen::Index>& se
   summary.sequences = layout.sequence_count();
   if (const size_t at = numeric::first_non_finite(points.data(), static_cast<size_t>(points.size()));
       at != static_cast<size_t>(points.size())) {
-    throw std::invalid_argument("st_isomap: point " +
-                                std::to_string(at / static_cast<size_t>(points.cols())) +
+    throw std::invalid_argument("st_isomap: point " + std::to_string(at / static_cast<size_t>(points.cols())) +
                                 " has a non-finite coordinate");
   }
 
@@ -341,7 +347,8 @@ StIsomapResult st_isomap(PointMatrix points, const std::vector<Eigen::Index>& se
 
   NeighborhoodGraph graph = internal_graph(std::move(points), layout, options, result, phase);
   summary.geodesic_method = options.method_for(summary.points);
-  if (summary.geodesic_method == GeodesicMethod::blockwise) return finish_blockwise(graph, options, result, total, phase);
+  if (summary.geodesic_method == GeodesicMethod::blockwise)
+    return finish_blockwise(graph, options, result, total, phase);
   if (summary.geodesic_method == GeodesicMethod::landmark) return finish_landmark(graph, options, result, total, phase);
 
   GeodesicOptions geodesic_options;

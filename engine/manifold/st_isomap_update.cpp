@@ -26,7 +26,8 @@ StIsomapResult disconnected(StIsomapResult result, const std::string& message) {
 }  // namespace
 
 StIsomapResult st_isomap_keeping(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
-                                 const StIsomapOptions& options, GeodesicStore& geodesics, NeighborhoodGraph* graph_out) {
+                                 const StIsomapOptions& options, GeodesicStore& geodesics,
+                                 NeighborhoodGraph* graph_out) {
   check_mode(options, "st_isomap_keeping");
   const auto t0 = std::chrono::steady_clock::now();
   StIsomapResult result;
@@ -72,8 +73,9 @@ StIsomapResult update_from_prior(PointMatrix points, const std::vector<Eigen::In
                                 ", the end of the prior's input; appended points must start new sequences");
   }
   if (prior.graph != nullptr && prior.graph->vertex_count() != n_old) {
-    throw std::invalid_argument("st_isomap_update: the prior's graph has " + std::to_string(prior.graph->vertex_count()) +
-                                " vertices, its geodesics " + std::to_string(n_old) + " points");
+    throw std::invalid_argument("st_isomap_update: the prior's graph has " +
+                                std::to_string(prior.graph->vertex_count()) + " vertices, its geodesics " +
+                                std::to_string(n_old) + " points");
   }
   NeighborhoodGraph rebuilt;
   if (prior.graph == nullptr) {
@@ -101,8 +103,9 @@ StIsomapResult update_from_prior(PointMatrix points, const std::vector<Eigen::In
 void check_prior(const StIsomapOptions& options, const StIsomapPrior& prior, Eigen::Index n_old, Eigen::Index n) {
   if (n_old < 1 || n_old > n || prior.embedding.rows() != n_old || prior.embedding.cols() != options.dims) {
     throw std::invalid_argument("st_isomap_update: a prior of " + std::to_string(n_old) + " points (embedding " +
-                                std::to_string(prior.embedding.rows()) + " x " + std::to_string(prior.embedding.cols()) +
-                                "), " + std::to_string(n) + " points now and " + std::to_string(options.dims) +
+                                std::to_string(prior.embedding.rows()) + " x " +
+                                std::to_string(prior.embedding.cols()) + "), " + std::to_string(n) +
+                                " points now and " + std::to_string(options.dims) +
                                 " dimensions; expected the prior's input to be the first rows of this one");
   }
 }
@@ -120,10 +123,11 @@ StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Ind
     throw std::invalid_argument("st_isomap_update: a store of " + std::to_string(geodesics.points()) + " points for " +
                                 std::to_string(points.rows()) + " points");
   }
-  return update_from_prior(std::move(points), sequence_starts, options, prior, n_old, geodesics, graph_out,
-                           [&](const NeighborhoodGraph& old_graph, const NeighborhoodGraph& graph, const GeodesicOptions& o) {
-                             return incremental_geodesic_distances(old_graph, *prior.distances, graph, geodesics, o);
-                           });
+  return update_from_prior(
+      std::move(points), sequence_starts, options, prior, n_old, geodesics, graph_out,
+      [&](const NeighborhoodGraph& old_graph, const NeighborhoodGraph& graph, const GeodesicOptions& o) {
+        return incremental_geodesic_distances(old_graph, *prior.distances, graph, geodesics, o);
+      });
 }
 
 StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Index>& sequence_starts,
@@ -135,10 +139,11 @@ StIsomapResult st_isomap_update(PointMatrix points, const std::vector<Eigen::Ind
   }
   const Eigen::Index n_old = geodesics.old_points();
   check_prior(options, prior, n_old, points.rows());  // the store grows by the update
-  return update_from_prior(std::move(points), sequence_starts, options, prior, n_old, geodesics, graph_out,
-                           [&](const NeighborhoodGraph& old_graph, const NeighborhoodGraph& graph, const GeodesicOptions& o) {
-                             return update_geodesics_in_place(old_graph, graph, geodesics, o);
-                           });
+  return update_from_prior(
+      std::move(points), sequence_starts, options, prior, n_old, geodesics, graph_out,
+      [&](const NeighborhoodGraph& old_graph, const NeighborhoodGraph& graph, const GeodesicOptions& o) {
+        return update_geodesics_in_place(old_graph, graph, geodesics, o);
+      });
 }
 
 }  // namespace mv

@@ -39,8 +39,8 @@ Eigen::Index rows_for_bytes(Eigen::Index points, double bytes) {
   // Whole multiples of 256 rows when that many fit: the HDF5 store's default tile side,
   // so a read never takes part of a tile (which would be read again by the next one).
   constexpr Eigen::Index kAlignment = 256;
-  const Eigen::Index rows =
-      std::max<Eigen::Index>(1, static_cast<Eigen::Index>(bytes / (4.0 * static_cast<double>(std::max<Eigen::Index>(points, 1)))));
+  const Eigen::Index rows = std::max<Eigen::Index>(
+      1, static_cast<Eigen::Index>(bytes / (4.0 * static_cast<double>(std::max<Eigen::Index>(points, 1)))));
   return rows >= kAlignment ? rows / kAlignment * kAlignment : rows;
 }
 
@@ -58,7 +58,8 @@ void StreamedDoubleCentredSquaredDistances::perform_op(const double* x_in, doubl
     buffer_.resize(count, n);
     store_.read_block(begin, 0, buffer_);
     mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, count, 8), [&](const tbb::blocked_range<Eigen::Index>& r) {
-      for (Eigen::Index i = r.begin(); i != r.end(); ++i) y_out[begin + i] = squared_row_dot(buffer_.row(i).data(), x.data(), n);
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+        y_out[begin + i] = squared_row_dot(buffer_.row(i).data(), x.data(), n);
     });
   }
   const double mean_y = ordered_mean(y_out, n);
@@ -70,7 +71,8 @@ MdsResult streamed_classical_mds(const GeodesicStore& store, const MdsOptions& o
   return internal::solve_mds(op, options);
 }
 
-Eigen::VectorXd streamed_residual_variance(const GeodesicStore& store, const Eigen::Ref<const Eigen::MatrixXd>& embedding) {
+Eigen::VectorXd streamed_residual_variance(const GeodesicStore& store,
+                                           const Eigen::Ref<const Eigen::MatrixXd>& embedding) {
   const Eigen::Index n = store.points();
   const Eigen::Index dims = embedding.cols();
   if (embedding.rows() != n) {

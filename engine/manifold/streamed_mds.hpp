@@ -40,6 +40,7 @@ MdsResult streamed_classical_mds(const GeodesicStore& store, const MdsOptions& o
 
 /// Residual variance per dimension (residual_variance.hpp) against the matrix in `store`,
 /// read block by block (its upper triangle).
-Eigen::VectorXd streamed_residual_variance(const GeodesicStore& store, const Eigen::Ref<const Eigen::MatrixXd>& embedding);
+Eigen::VectorXd streamed_residual_variance(const GeodesicStore& store,
+                                           const Eigen::Ref<const Eigen::MatrixXd>& embedding);
 
 }  // namespace mv

@@ -19,7 +19,8 @@ using internal::format_number;
 
 std::string TemporalNeighborOptions::Validate() const {
   if (!std::isfinite(c_atn) || c_atn == 0.0) {
-    return "c_atn = " + format_number(c_atn) + "; violated: c_atn != 0 and finite (negative keeps "
+    return "c_atn = " + format_number(c_atn) +
+           "; violated: c_atn != 0 and finite (negative keeps "
            "the spatial distance)";
   }
   if (!(c_ctn >= 1.0) || !std::isfinite(c_ctn)) {
@@ -35,9 +36,8 @@ std::vector<DirectedEdge> weighted_temporal_edges(const Eigen::Ref<const PointMa
     throw std::invalid_argument("TemporalNeighborOptions: " + why);
   }
   if (layout.point_count() != points.rows()) {
-    throw std::invalid_argument("weighted_temporal_edges: layout has " +
-                                std::to_string(layout.point_count()) + " points, expected " +
-                                std::to_string(points.rows()));
+    throw std::invalid_argument("weighted_temporal_edges: layout has " + std::to_string(layout.point_count()) +
+                                " points, expected " + std::to_string(points.rows()));
   }
   std::vector<DirectedEdge> edges;
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
@@ -48,13 +48,12 @@ std::vector<DirectedEdge> weighted_temporal_edges(const Eigen::Ref<const PointMa
   return edges;
 }
 
-std::vector<std::pair<Eigen::Index, Eigen::Index>> common_temporal_neighbors(
-    const Neighborhoods& neighborhoods, const SequenceLayout& layout) {
+std::vector<std::pair<Eigen::Index, Eigen::Index>> common_temporal_neighbors(const Neighborhoods& neighborhoods,
+                                                                             const SequenceLayout& layout) {
   const Eigen::Index n = neighborhoods.point_count();
   if (layout.point_count() != n) {
-    throw std::invalid_argument("common_temporal_neighbors: layout has " +
-                                std::to_string(layout.point_count()) + " points, expected " +
-                                std::to_string(n));
+    throw std::invalid_argument("common_temporal_neighbors: layout has " + std::to_string(layout.point_count()) +
+                                " points, expected " + std::to_string(n));
   }
   std::vector<std::pair<Eigen::Index, Eigen::Index>> pairs;
   std::vector<Eigen::Index> next;  // nbhd(x+1), sorted by index for lookups
@@ -75,10 +74,9 @@ std::vector<std::pair<Eigen::Index, Eigen::Index>> common_temporal_neighbors(
   return pairs;
 }
 
-std::vector<DirectedEdge> common_temporal_edges(
-    const Neighborhoods& neighborhoods,
-    const std::vector<std::pair<Eigen::Index, Eigen::Index>>& pairs,
-    const TemporalNeighborOptions& options) {
+std::vector<DirectedEdge> common_temporal_edges(const Neighborhoods& neighborhoods,
+                                                const std::vector<std::pair<Eigen::Index, Eigen::Index>>& pairs,
+                                                const TemporalNeighborOptions& options) {
   if (const std::string why = options.Validate(); !why.empty()) {
     throw std::invalid_argument("TemporalNeighborOptions: " + why);
   }
@@ -89,8 +87,8 @@ std::vector<DirectedEdge> common_temporal_edges(
     const auto dists = neighborhoods.distances_of(x);
     const auto at = std::find(nbrs.begin(), nbrs.end(), y);
     if (at == nbrs.end()) {
-      throw std::invalid_argument("common_temporal_edges: " + std::to_string(y) +
-                                  " is not a neighbour of " + std::to_string(x));
+      throw std::invalid_argument("common_temporal_edges: " + std::to_string(y) + " is not a neighbour of " +
+                                  std::to_string(x));
     }
     edges.push_back({x, y, dists[static_cast<size_t>(at - nbrs.begin())] / options.c_ctn});
   }
@@ -98,18 +96,15 @@ std::vector<DirectedEdge> common_temporal_edges(
 }
 
 Eigen::Index Components::non_singleton_count() const {
-  return static_cast<Eigen::Index>(
-      std::count_if(sizes.begin(), sizes.end(), [](Eigen::Index s) { return s > 1; }));
+  return static_cast<Eigen::Index>(std::count_if(sizes.begin(), sizes.end(), [](Eigen::Index s) { return s > 1; }));
 }
 
-Components link_components(Eigen::Index n,
-                           const std::vector<std::pair<Eigen::Index, Eigen::Index>>& pairs) {
+Components link_components(Eigen::Index n, const std::vector<std::pair<Eigen::Index, Eigen::Index>>& pairs) {
   DisjointSets<Eigen::Index> sets(n);
   for (const auto& [a, b] : pairs) {
     if (a < 0 || a >= n || b < 0 || b >= n) {
-      throw std::invalid_argument("link_components: pair (" + std::to_string(a) + ", " +
-                                  std::to_string(b) + ") outside [0, " + std::to_string(n) +
-                                  ")");
+      throw std::invalid_argument("link_components: pair (" + std::to_string(a) + ", " + std::to_string(b) +
+                                  ") outside [0, " + std::to_string(n) + ")");
     }
     sets.unite(a, b);
   }

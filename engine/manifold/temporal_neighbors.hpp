@@ -46,19 +46,17 @@ struct DirectedEdge {
 /// `adjacent_distance(i)` / c_atn (or unchanged for c_atn < 0). One directed edge per pair;
 /// the graph builder applies it to both directions.
 std::vector<DirectedEdge> weighted_temporal_edges(const Eigen::Ref<const PointMatrix>& points,
-                                                  const SequenceLayout& layout,
-                                                  const TemporalNeighborOptions& options);
+                                                  const SequenceLayout& layout, const TemporalNeighborOptions& options);
 
 /// CTN pairs (x, y), directed, sorted by (x, y): y ∈ nbhd(x), y+1 ∈ nbhd(x+1), both
 /// successors inside their sequences.
-std::vector<std::pair<Eigen::Index, Eigen::Index>> common_temporal_neighbors(
-    const Neighborhoods& neighborhoods, const SequenceLayout& layout);
+std::vector<std::pair<Eigen::Index, Eigen::Index>> common_temporal_neighbors(const Neighborhoods& neighborhoods,
+                                                                             const SequenceLayout& layout);
 
 /// CTN edges x → y weighted D(x, y)/c_ctn, D taken from the neighbourhood, one per pair.
-std::vector<DirectedEdge> common_temporal_edges(
-    const Neighborhoods& neighborhoods,
-    const std::vector<std::pair<Eigen::Index, Eigen::Index>>& pairs,
-    const TemporalNeighborOptions& options);
+std::vector<DirectedEdge> common_temporal_edges(const Neighborhoods& neighborhoods,
+                                                const std::vector<std::pair<Eigen::Index, Eigen::Index>>& pairs,
+                                                const TemporalNeighborOptions& options);
 
 /// Connected components of points under a set of links (CTN pairs here; graph edges too).
 struct Components {
@@ -73,7 +71,6 @@ struct Components {
 };
 
 /// Components of `n` points joined by `pairs` (each pair joins its two points).
-Components link_components(Eigen::Index n,
-                           const std::vector<std::pair<Eigen::Index, Eigen::Index>>& pairs);
+Components link_components(Eigen::Index n, const std::vector<std::pair<Eigen::Index, Eigen::Index>>& pairs);
 
 }  // namespace mv

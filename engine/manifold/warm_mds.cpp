@@ -22,8 +22,8 @@ using internal::RowBlock;
 
 /// A fixed pseudo-random value per (row, column): SplitMix64, the same on every platform.
 double pseudo_random(Eigen::Index i, Eigen::Index column) {
-  std::uint64_t z = static_cast<std::uint64_t>(i) * 0x100000001B3ull + static_cast<std::uint64_t>(column) * 0xD1B54A32D192ED03ull +
-                    0x9E3779B97F4A7C15ull;
+  std::uint64_t z = static_cast<std::uint64_t>(i) * 0x100000001B3ull +
+                    static_cast<std::uint64_t>(column) * 0xD1B54A32D192ED03ull + 0x9E3779B97F4A7C15ull;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   z ^= z >> 31;
@@ -38,7 +38,8 @@ using RowOf = std::function<const float*(Eigen::Index)>;
 /// (the previous eigenvalues). Yᵀμ is a constant per column; it is taken from old points,
 /// for which the formula must give back their own coordinates (the mean over kReferenceRows
 /// evenly spaced ones, through the new distances: an estimate, the iteration corrects it).
-Eigen::MatrixXd extended_embedding(Eigen::Index n, const RowOf& row_of, const Eigen::Ref<const Eigen::MatrixXd>& previous) {
+Eigen::MatrixXd extended_embedding(Eigen::Index n, const RowOf& row_of,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& previous) {
   constexpr Eigen::Index kReferenceRows = 16;
   const Eigen::Index n_old = std::min(n, previous.rows()), dims = previous.cols();
   Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n, dims);
@@ -60,13 +61,15 @@ Eigen::MatrixXd extended_embedding(Eigen::Index n, const RowOf& row_of, const Ei
   }
   constant /= static_cast<double>(references);
   for (Eigen::Index x = n_old; x < n; ++x) {
-    y.row(x) = -0.5 * (squared_projection(x) - constant).cwiseQuotient(lambda.cwiseMax(std::numeric_limits<double>::min()));
+    y.row(x) =
+        -0.5 * (squared_projection(x) - constant).cwiseQuotient(lambda.cwiseMax(std::numeric_limits<double>::min()));
   }
   return y;
 }
 
 /// The start block: the extended previous columns (unit length), then the extra columns.
-RowBlock start_block(Eigen::Index n, const RowOf& row_of, const Eigen::Ref<const Eigen::MatrixXd>& previous, Eigen::Index b) {
+RowBlock start_block(Eigen::Index n, const RowOf& row_of, const Eigen::Ref<const Eigen::MatrixXd>& previous,
+                     Eigen::Index b) {
   const Eigen::MatrixXd extended = extended_embedding(n, row_of, previous);
   RowBlock x = RowBlock::Zero(n, b);
   for (Eigen::Index c = 0; c < b; ++c) {
@@ -90,15 +93,17 @@ RowBlock orthonormal_centred(const Eigen::MatrixXd& x) {
 /// The iteration for any block operator; `cold` is the fallback solve.
 template <class Op, class Cold>
 WarmMdsResult iterate(const Op& op, const RowOf& row_of, const MdsOptions& options,
-                      const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding, const WarmMdsOptions& warm, const Cold& cold) {
+                      const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding, const WarmMdsOptions& warm,
+                      const Cold& cold) {
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument("MdsOptions: " + why);
   const Eigen::Index d = options.dims;
   const Eigen::Index b = d + warm.extra_columns;
   if (warm.extra_columns < 0 || b > internal::BlockDoubleCentredSquaredDistances::kMaxColumns || warm.max_passes < 1 ||
       !(warm.tolerance_floor >= 0)) {
-    throw std::invalid_argument("WarmMdsOptions: extra_columns = " + std::to_string(warm.extra_columns) + ", max_passes = " +
-                                std::to_string(warm.max_passes) + ", tolerance_floor = " + std::to_string(warm.tolerance_floor) +
-                                "; violated: 0 <= extra_columns, dims + extra_columns <= 8, max_passes >= 1, tolerance_floor >= 0");
+    throw std::invalid_argument(
+        "WarmMdsOptions: extra_columns = " + std::to_string(warm.extra_columns) + ", max_passes = " +
+        std::to_string(warm.max_passes) + ", tolerance_floor = " + std::to_string(warm.tolerance_floor) +
+        "; violated: 0 <= extra_columns, dims + extra_columns <= 8, max_passes >= 1, tolerance_floor >= 0");
   }
   const Eigen::Index n = op.rows();
   const double tolerance = std::max(options.tolerance, warm.tolerance_floor);
@@ -143,7 +148,8 @@ WarmMdsResult iterate(const Op& op, const RowOf& row_of, const MdsOptions& optio
     converged = theta.allFinite();
     for (Eigen::Index m = 0; m < d && converged; ++m) {
       const double residual = (bv.col(m) - theta[m] * vectors.col(m)).norm();
-      converged = residual <= tolerance * std::max(std::abs(theta[m]), std::pow(std::numeric_limits<double>::epsilon(), 2.0 / 3.0));
+      converged = residual <=
+                  tolerance * std::max(std::abs(theta[m]), std::pow(std::numeric_limits<double>::epsilon(), 2.0 / 3.0));
     }
     values = theta;
     if (converged || result.passes == warm.max_passes || k + b > capacity) break;
@@ -160,7 +166,8 @@ WarmMdsResult iterate(const Op& op, const RowOf& row_of, const MdsOptions& optio
     result.mds = cold();
     result.fell_back = true;
     result.mds.summary.message = "warm block Krylov iteration did not converge in " + std::to_string(result.passes) +
-                                 " passes; solved cold" + (result.mds.summary.message.empty() ? "" : ": " + result.mds.summary.message);
+                                 " passes; solved cold" +
+                                 (result.mds.summary.message.empty() ? "" : ": " + result.mds.summary.message);
     return result;
   }
   MdsResult& mds = result.mds;
@@ -180,14 +187,16 @@ WarmMdsResult iterate(const Op& op, const RowOf& row_of, const MdsOptions& optio
 }  // namespace
 
 WarmMdsResult warm_classical_mds(const Eigen::Ref<const GeodesicMatrix>& distances, const MdsOptions& options,
-                                 const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding, const WarmMdsOptions& warm) {
+                                 const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding,
+                                 const WarmMdsOptions& warm) {
   const internal::BlockDoubleCentredSquaredDistances op(distances);
   const RowOf row_of = [&](Eigen::Index i) { return distances.row(i).data(); };
   return iterate(op, row_of, options, previous_embedding, warm, [&] { return classical_mds(distances, options); });
 }
 
 WarmMdsResult warm_classical_mds(const AppendedGeodesicStore& distances, const MdsOptions& options,
-                                 const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding, const WarmMdsOptions& warm) {
+                                 const Eigen::Ref<const Eigen::MatrixXd>& previous_embedding,
+                                 const WarmMdsOptions& warm) {
   const internal::BlockDoubleCentredSquaredDistances op(distances);
   const Eigen::Index n_old = distances.old_points();
   // Only the old rows' first N_old entries are read (the extension's references), and the
@@ -195,7 +204,8 @@ WarmMdsResult warm_classical_mds(const AppendedGeodesicStore& distances, const M
   const RowOf row_of = [&](Eigen::Index i) {
     return i < n_old ? distances.old_block().row(i).data() : distances.appended_rows().row(i - n_old).data();
   };
-  return iterate(op, row_of, options, previous_embedding, warm, [&] { return streamed_classical_mds(distances, options); });
+  return iterate(op, row_of, options, previous_embedding, warm,
+                 [&] { return streamed_classical_mds(distances, options); });
 }
 
 WarmMdsResult warm_streamed_classical_mds(const GeodesicStore& store, const MdsOptions& options,

@@ -12,7 +12,9 @@ namespace mv {
 template <class Index>
 class DisjointSets {
  public:
-  explicit DisjointSets(Index n) : parent_(static_cast<std::size_t>(n)) { std::iota(parent_.begin(), parent_.end(), Index{0}); }
+  explicit DisjointSets(Index n) : parent_(static_cast<std::size_t>(n)) {
+    std::iota(parent_.begin(), parent_.end(), Index{0});
+  }
   Index find(Index i) {
     while (parent_[static_cast<std::size_t>(i)] != i) {
       parent_[static_cast<std::size_t>(i)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(i)])];

@@ -27,10 +27,14 @@ std::optional<ThresholdUnit> threshold_unit_from_string(std::string_view text) {
 
 std::string KcsOptions::Validate() const {
   std::ostringstream why;
-  if (!(threshold > 0)) why << "threshold = " << threshold << "; violated: threshold > 0";
-  else if (!(window_s >= 0)) why << "window_s = " << window_s << "; violated: window_s >= 0";
-  else if (!(merge_gap_s >= 0)) why << "merge_gap_s = " << merge_gap_s << "; violated: merge_gap_s >= 0";
-  else if (!(min_segment_s >= 0)) why << "min_segment_s = " << min_segment_s << "; violated: min_segment_s >= 0";
+  if (!(threshold > 0))
+    why << "threshold = " << threshold << "; violated: threshold > 0";
+  else if (!(window_s >= 0))
+    why << "window_s = " << window_s << "; violated: window_s >= 0";
+  else if (!(merge_gap_s >= 0))
+    why << "merge_gap_s = " << merge_gap_s << "; violated: merge_gap_s >= 0";
+  else if (!(min_segment_s >= 0))
+    why << "min_segment_s = " << min_segment_s << "; violated: min_segment_s >= 0";
   else if (!(tie_tolerance >= 0 && tie_tolerance < 1))
     why << "tie_tolerance = " << tie_tolerance << "; violated: 0 <= tie_tolerance < 1";
   return why.str();
@@ -84,8 +88,8 @@ std::vector<Eigen::MatrixX3d> substructure_centroids(const Motion& motion, const
   for (std::size_t s = 0; s < n_sub; ++s) {
     for (int j : profile.substructures[s].joints) {
       CentroidPointRef point{j, false};
-      if (profile.centroid_point == CentroidPoint::kBoneEnd) point = child[j] >= 0 ? CentroidPointRef{child[j], false}
-                                                                                   : CentroidPointRef{j, true};
+      if (profile.centroid_point == CentroidPoint::kBoneEnd)
+        point = child[j] >= 0 ? CentroidPointRef{child[j], false} : CentroidPointRef{j, true};
       points[s].push_back(point);
       targets.push_back(point.joint);
     }
@@ -131,7 +135,8 @@ std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double thresho
     // so one pass over the stream costs O(T * window) however many boundaries it has.
     int computed = b;
     auto distance_up_to = [&](int last) {
-      for (; computed < last; ++computed) distance[computed + 1] = (centroid.row(computed + 1) - centroid.row(b)).norm();
+      for (; computed < last; ++computed)
+        distance[computed + 1] = (centroid.row(computed + 1) - centroid.row(b)).norm();
     };
     int next = -1;
     for (int t = b + 1; t < n && next < 0; ++t) {
@@ -162,8 +167,7 @@ std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double thresho
   return boundaries;
 }
 
-std::vector<MergedBoundary> merge_boundaries(const std::vector<std::vector<int>>& per_substructure, int gap,
-                                             int end) {
+std::vector<MergedBoundary> merge_boundaries(const std::vector<std::vector<int>>& per_substructure, int gap, int end) {
   std::vector<std::pair<int, int>> all;  // (frame, substructure)
   for (std::size_t s = 0; s < per_substructure.size(); ++s) {
     for (int frame : per_substructure[s]) all.emplace_back(frame, static_cast<int>(s));

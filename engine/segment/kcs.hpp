@@ -65,8 +65,7 @@ std::vector<Eigen::MatrixX3d> substructure_centroids(const Motion& motion, const
 /// Returns the boundaries strictly inside (0, T), increasing. With `tolerance` > 0 (skeleton
 /// units) a frame is a boundary when its distance is above the threshold and within
 /// `tolerance` of its window's maximum.
-std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double threshold, int window,
-                                double tolerance = 0.0);
+std::vector<int> kcs_boundaries(const Eigen::MatrixX3d& centroid, double threshold, int window, double tolerance = 0.0);
 
 /// A merged boundary and the substructures that contributed to it (bit i = substructure i).
 struct MergedBoundary {
@@ -78,7 +77,6 @@ struct MergedBoundary {
 /// boundary and takes every later boundary within `gap` frames of its first; the group
 /// becomes its rounded mean; a merged boundary within `gap` of the previous one or of
 /// `end` is dropped.
-std::vector<MergedBoundary> merge_boundaries(const std::vector<std::vector<int>>& per_substructure, int gap,
-                                             int end);
+std::vector<MergedBoundary> merge_boundaries(const std::vector<std::vector<int>>& per_substructure, int gap, int end);
 
 }  // namespace mv

@@ -54,13 +54,14 @@ Eigen::MatrixXd segment_statistics(const Motion& motion, const std::vector<int>&
   for (const int r : rotations) rotation_channels.push_back(channels[static_cast<std::size_t>(r)]);
   const Eigen::MatrixXd angles = unwrapped_columns(motion, rotation_channels);
   Eigen::MatrixXd values(motion.frames.rows(), cols + 3);
-  for (std::size_t r = 0; r < rotations.size(); ++r) values.col(rotations[r]) = angles.col(static_cast<Eigen::Index>(r));
+  for (std::size_t r = 0; r < rotations.size(); ++r)
+    values.col(rotations[r]) = angles.col(static_cast<Eigen::Index>(r));
   for (const int c : others) values.col(c) = motion.frames.col(channels[static_cast<std::size_t>(c)]).cast<double>();
   // The up vector in the root's frame: row 1 of the root's rotation (Rᵀ·e_y).
   const Joint& root = motion.skeleton.joints.at(0);
   for (Eigen::Index f = 0; f < motion.frames.rows(); ++f) {
-    const Eigen::Matrix3d r = local_rotation(root, std::span<const float>(motion.frames.row(f).data(),
-                                                                           static_cast<std::size_t>(motion.frames.cols())));
+    const Eigen::Matrix3d r = local_rotation(
+        root, std::span<const float>(motion.frames.row(f).data(), static_cast<std::size_t>(motion.frames.cols())));
     values.block(f, cols, 1, 3) = r.row(1);
   }
 
@@ -68,8 +69,9 @@ Eigen::MatrixXd segment_statistics(const Motion& motion, const std::vector<int>&
   for (std::size_t s = 0; s < segments.size(); ++s) {
     const Segment& seg = segments[s];
     if (seg.start < 0 || seg.end > values.rows() || seg.length() < 1) {
-      throw std::invalid_argument("segment_statistics: segment [" + std::to_string(seg.start) + ", " + std::to_string(seg.end) +
-                                  ") outside the stream's " + std::to_string(values.rows()) + " frames");
+      throw std::invalid_argument("segment_statistics: segment [" + std::to_string(seg.start) + ", " +
+                                  std::to_string(seg.end) + ") outside the stream's " + std::to_string(values.rows()) +
+                                  " frames");
     }
     const auto frames = values.middleRows(seg.start, seg.length());
     const Eigen::RowVectorXd mean = frames.colwise().mean();

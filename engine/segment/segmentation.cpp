@@ -14,9 +14,12 @@ namespace mv {
 
 std::string to_string(SegmenterKind kind) {
   switch (kind) {
-    case SegmenterKind::kKcs: return "kcs";
-    case SegmenterKind::kFixed: return "fixed";
-    case SegmenterKind::kManual: return "manual";
+    case SegmenterKind::kKcs:
+      return "kcs";
+    case SegmenterKind::kFixed:
+      return "fixed";
+    case SegmenterKind::kManual:
+      return "manual";
   }
   return "kcs";
 }
@@ -30,7 +33,8 @@ std::optional<SegmenterKind> segmenter_kind_from_string(std::string_view text) {
 
 std::string FixedSegmentOptions::Validate() const {
   std::ostringstream why;
-  if (!(length_s > 0)) why << "length_s = " << length_s << "; violated: length_s > 0";
+  if (!(length_s > 0))
+    why << "length_s = " << length_s << "; violated: length_s > 0";
   else if (!(overlap_s >= 0 && overlap_s < length_s))
     why << "overlap_s = " << overlap_s << "; violated: 0 <= overlap_s < length_s";
   return why.str();
@@ -40,7 +44,8 @@ std::string SegmentOptions::Validate() const {
   if (std::string why = kcs.Validate(); !why.empty()) return "kcs." + why;
   if (std::string why = fixed.Validate(); !why.empty()) return "fixed." + why;
   std::ostringstream why;
-  if (normalized_frames < 4) why << "normalized_frames = " << normalized_frames << "; violated: normalized_frames >= 4";
+  if (normalized_frames < 4)
+    why << "normalized_frames = " << normalized_frames << "; violated: normalized_frames >= 4";
   else if (!(moving_channel_tolerance_deg >= 0))
     why << "moving_channel_tolerance_deg = " << moving_channel_tolerance_deg << "; violated: >= 0";
   return why.str();
@@ -126,9 +131,9 @@ std::vector<Segment> kcs_segments(const Motion& motion, const ResolvedProfile& p
   const int min_length = std::max(1, static_cast<int>(std::lround(options.min_segment_s * fps)));
   const std::vector<Eigen::MatrixX3d> centroids = substructure_centroids(motion, profile, first);
   std::vector<std::vector<int>> boundaries(centroids.size());
-  mv::parallel_for(std::size_t{0}, centroids.size(),
-                    [&](std::size_t s) { boundaries[s] = kcs_boundaries(centroids[s], threshold_used, window,
-                                                                  options.tie_tolerance * threshold_used); });
+  mv::parallel_for(std::size_t{0}, centroids.size(), [&](std::size_t s) {
+    boundaries[s] = kcs_boundaries(centroids[s], threshold_used, window, options.tie_tolerance * threshold_used);
+  });
   const int n = motion.frame_count() - first;
   return segments_from_boundaries(first, motion.frame_count(), merge_boundaries(boundaries, gap, n), min_length);
 }
@@ -155,8 +160,8 @@ SessionSegmentation segment_session(std::span<const Motion> streams, const Resol
   if (std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
   if (streams.empty()) throw std::invalid_argument("segment_session: no streams");
   if (options.method == SegmenterKind::kManual && manual.size() != streams.size()) {
-    throw std::invalid_argument("manual segmentation needs segments for each of the " +
-                                std::to_string(streams.size()) + " streams; got " + std::to_string(manual.size()));
+    throw std::invalid_argument("manual segmentation needs segments for each of the " + std::to_string(streams.size()) +
+                                " streams; got " + std::to_string(manual.size()));
   }
   SessionSegmentation session;
   session.profile = profile.name;
@@ -177,7 +182,8 @@ SessionSegmentation segment_session(std::span<const Motion> streams, const Resol
     const int first = session.streams[i].first_motion_frame;
     for (std::size_t d = 0; d < candidates.size(); ++d) {
       const auto column = streams[i].frames.col(columns[i][d]).tail(streams[i].frame_count() - first);
-      if (column.size() > 0 && column.maxCoeff() - column.minCoeff() > options.moving_channel_tolerance_deg) moves[d] = true;
+      if (column.size() > 0 && column.maxCoeff() - column.minCoeff() > options.moving_channel_tolerance_deg)
+        moves[d] = true;
     }
   }
   for (std::size_t d = 0; d < candidates.size(); ++d) {

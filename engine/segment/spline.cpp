@@ -8,8 +8,8 @@ namespace mv {
 NotAKnotSpline::NotAKnotSpline(const Eigen::VectorXd& x, const Eigen::MatrixXd& y) : x_(x), y_(y) {
   const Eigen::Index n = x.size();
   if (n < 2 || y.rows() != n) {
-    throw std::invalid_argument("NotAKnotSpline: need n >= 2 knots and y with n rows; got n = " +
-                                std::to_string(n) + ", y rows = " + std::to_string(y.rows()));
+    throw std::invalid_argument("NotAKnotSpline: need n >= 2 knots and y with n rows; got n = " + std::to_string(n) +
+                                ", y rows = " + std::to_string(y.rows()));
   }
   for (Eigen::Index i = 1; i < n; ++i) {
     if (!(x[i] > x[i - 1])) throw std::invalid_argument("NotAKnotSpline: x must be strictly increasing");
@@ -72,9 +72,9 @@ Eigen::MatrixXd NotAKnotSpline::evaluate(const Eigen::VectorXd& t) const {
     const double h = x_[i + 1] - x_[i];
     const double a = (x_[i + 1] - t[s]) / h;
     const double b = (t[s] - x_[i]) / h;
-    out.row(s) = a * y_.row(i) + b * y_.row(i + 1) +
-                 ((a * a * a - a) * second_derivative_.row(i) + (b * b * b - b) * second_derivative_.row(i + 1)) *
-                     (h * h / 6.0);
+    out.row(s) =
+        a * y_.row(i) + b * y_.row(i + 1) +
+        ((a * a * a - a) * second_derivative_.row(i) + (b * b * b - b) * second_derivative_.row(i + 1)) * (h * h / 6.0);
   }
   return out;
 }

@@ -13,9 +13,7 @@ namespace {
 constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 
 /// `angle` plus the whole number of turns that brings it within 180 of `reference`.
-double nearest_turn(double angle, double reference) {
-  return angle + 360.0 * std::round((reference - angle) / 360.0);
-}
+double nearest_turn(double angle, double reference) { return angle + 360.0 * std::round((reference - angle) / 360.0); }
 
 }  // namespace
 

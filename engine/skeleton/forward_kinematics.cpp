@@ -19,8 +19,8 @@ using skeleton_detail::transform;
 
 void check_frame(const Skeleton& skeleton, std::span<const float> frame) {
   if (static_cast<int>(frame.size()) != skeleton.channel_count()) {
-    throw std::invalid_argument("forward_kinematics: frame has " + std::to_string(frame.size()) +
-                                " values, expected " + std::to_string(skeleton.channel_count()));
+    throw std::invalid_argument("forward_kinematics: frame has " + std::to_string(frame.size()) + " values, expected " +
+                                std::to_string(skeleton.channel_count()));
   }
 }
 
@@ -53,8 +53,7 @@ void pose_joint(const Skeleton& skeleton, std::span<const float> frame, int j, b
       pose.position[j] = transform(pose.position[joint.parent], pose.rotation[joint.parent], translation);
     }
   }
-  pose.end_site[j] =
-      joint.end_site ? transform(pose.position[j], pose.rotation[j], *joint.end_site) : pose.position[j];
+  pose.end_site[j] = joint.end_site ? transform(pose.position[j], pose.rotation[j], *joint.end_site) : pose.position[j];
 }
 
 }  // namespace
@@ -109,8 +108,7 @@ Eigen::MatrixXd joint_positions(const Motion& motion, std::span<const int> joint
   const int n_channels = motion.skeleton.channel_count();
   for (int j : joints) {
     if (j < 0 || j >= motion.skeleton.joint_count()) {
-      throw std::invalid_argument("joint_positions: joint index " + std::to_string(j) +
-                                  " out of range [0, " +
+      throw std::invalid_argument("joint_positions: joint index " + std::to_string(j) + " out of range [0, " +
                                   std::to_string(motion.skeleton.joint_count()) + ")");
     }
   }
@@ -118,8 +116,7 @@ Eigen::MatrixXd joint_positions(const Motion& motion, std::span<const int> joint
   mv::parallel_for(tbb::blocked_range<int>(0, n_frames, 256), [&](const tbb::blocked_range<int>& range) {
     Pose pose;
     for (int f = range.begin(); f != range.end(); ++f) {
-      forward_kinematics(motion.skeleton,
-                         std::span<const float>(motion.frames.row(f).data(), n_channels), pose);
+      forward_kinematics(motion.skeleton, std::span<const float>(motion.frames.row(f).data(), n_channels), pose);
       for (std::size_t i = 0; i < joints.size(); ++i) {
         Eigen::Vector3d p = options.use_end_sites ? pose.end_site[joints[i]] : pose.position[joints[i]];
         if (options.in_root_frame) p = pose.rotation[0].transpose() * (p - pose.position[0]);

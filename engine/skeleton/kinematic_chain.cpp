@@ -22,7 +22,8 @@ KinematicChain::KinematicChain(const Skeleton& skeleton, std::span<const int> jo
   for (int j : posed) {
     const Joint& joint = skeleton.joints[static_cast<std::size_t>(j)];
     if (joint.parent >= 0) needs_rotation[static_cast<std::size_t>(joint.parent)] = true;
-    if (wants_end_site[static_cast<std::size_t>(j)] && joint.end_site) needs_rotation[static_cast<std::size_t>(j)] = true;
+    if (wants_end_site[static_cast<std::size_t>(j)] && joint.end_site)
+      needs_rotation[static_cast<std::size_t>(j)] = true;
   }
   for (int j : posed) {
     const Joint& joint = skeleton.joints[static_cast<std::size_t>(j)];

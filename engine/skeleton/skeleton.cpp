@@ -7,8 +7,8 @@
 namespace mv {
 
 namespace {
-constexpr std::array<std::string_view, 6> kChannelNames = {
-    "Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
+constexpr std::array<std::string_view, 6> kChannelNames = {"Xposition", "Yposition", "Zposition",
+                                                           "Xrotation", "Yrotation", "Zrotation"};
 }
 
 std::string_view to_string(ChannelType type) { return kChannelNames[static_cast<int>(type)]; }
@@ -21,8 +21,7 @@ std::optional<ChannelType> channel_type_from_string(std::string_view name) {
 }
 
 bool is_rotation(ChannelType type) {
-  return type == ChannelType::Xrotation || type == ChannelType::Yrotation ||
-         type == ChannelType::Zrotation;
+  return type == ChannelType::Xrotation || type == ChannelType::Yrotation || type == ChannelType::Zrotation;
 }
 
 int channel_axis(ChannelType type) { return static_cast<int>(type) % 3; }
@@ -61,14 +60,12 @@ void Skeleton::validate() const {
       throw std::invalid_argument("duplicate joint name '" + joint.name + "'");
     }
     if ((i == 0) != (joint.parent == -1) || joint.parent >= i) {
-      throw std::invalid_argument("joint '" + joint.name + "' has parent " +
-                                  std::to_string(joint.parent) + "; expected a preceding joint" +
-                                  (i == 0 ? " (-1 for the root)" : ""));
+      throw std::invalid_argument("joint '" + joint.name + "' has parent " + std::to_string(joint.parent) +
+                                  "; expected a preceding joint" + (i == 0 ? " (-1 for the root)" : ""));
     }
     if (joint.first_channel != column) {
-      throw std::invalid_argument("joint '" + joint.name + "' starts at column " +
-                                  std::to_string(joint.first_channel) + ", expected " +
-                                  std::to_string(column));
+      throw std::invalid_argument("joint '" + joint.name + "' starts at column " + std::to_string(joint.first_channel) +
+                                  ", expected " + std::to_string(column));
     }
     column += static_cast<int>(joint.channels.size());
   }

@@ -17,11 +17,16 @@ namespace mv {
 std::string SynthesisOptions::Validate() const {
   if (std::string why = hop.Validate(); !why.empty()) return "hop." + why;
   std::ostringstream why;
-  if (frames < 1) why << "frames = " << frames << "; violated: frames >= 1";
-  else if (frames_each < 0) why << "frames_each = " << frames_each << "; violated: frames_each >= 0";
-  else if (!(fps > 0) || !std::isfinite(fps)) why << "fps = " << fps << "; violated: fps > 0";
-  else if (blend_frames < 0) why << "blend_frames = " << blend_frames << "; violated: blend_frames >= 0";
-  else if (start_primitive < -1) why << "start_primitive = " << start_primitive << "; violated: start_primitive >= -1";
+  if (frames < 1)
+    why << "frames = " << frames << "; violated: frames >= 1";
+  else if (frames_each < 0)
+    why << "frames_each = " << frames_each << "; violated: frames_each >= 0";
+  else if (!(fps > 0) || !std::isfinite(fps))
+    why << "fps = " << fps << "; violated: fps > 0";
+  else if (blend_frames < 0)
+    why << "blend_frames = " << blend_frames << "; violated: blend_frames >= 0";
+  else if (start_primitive < -1)
+    why << "start_primitive = " << start_primitive << "; violated: start_primitive >= -1";
   for (int b : behaviors) {
     if (b < 0 && why.str().empty()) why << "behaviors holds " << b << "; violated: behavior >= 0";
   }
@@ -34,15 +39,24 @@ std::string to_string(SynthesisStop stop) {
 
 std::string to_string(PieceReason reason) {
   switch (reason) {
-    case PieceReason::start: return "start";
-    case PieceReason::transition: return "transition";
-    case PieceReason::loop: return "loop";
-    case PieceReason::within_behavior: return "within_behavior";
-    case PieceReason::linked_behavior: return "linked_behavior";
-    case PieceReason::nearest: return "nearest";
-    case PieceReason::next_behavior: return "next_behavior";
-    case PieceReason::cut_back: return "cut_back";
-    case PieceReason::enter_exemplar: return "enter_exemplar";
+    case PieceReason::start:
+      return "start";
+    case PieceReason::transition:
+      return "transition";
+    case PieceReason::loop:
+      return "loop";
+    case PieceReason::within_behavior:
+      return "within_behavior";
+    case PieceReason::linked_behavior:
+      return "linked_behavior";
+    case PieceReason::nearest:
+      return "nearest";
+    case PieceReason::next_behavior:
+      return "next_behavior";
+    case PieceReason::cut_back:
+      return "cut_back";
+    case PieceReason::enter_exemplar:
+      return "enter_exemplar";
   }
   return "start";
 }
@@ -55,7 +69,8 @@ bool contains(const std::vector<int>& sorted, int x) { return std::binary_search
 
 // Moves every column of `frames` by the whole turns that bring its first row within 180
 // degrees of `last`, so that a piece continues the angles it is appended to.
-void continue_turns(const Eigen::RowVectorXd& last, Eigen::MatrixXd& frames, const std::vector<std::uint8_t>* is_angle) {
+void continue_turns(const Eigen::RowVectorXd& last, Eigen::MatrixXd& frames,
+                    const std::vector<std::uint8_t>* is_angle) {
   for (Eigen::Index c = 0; c < frames.cols(); ++c) {
     if (is_angle != nullptr && !(*is_angle)[static_cast<std::size_t>(c)]) continue;
     const double offset = last[c] - frames(0, c);
@@ -109,8 +124,12 @@ class Synthesizer {
  public:
   Synthesizer(const Vocabulary& vocabulary, int normalized_frames, const SynthesisOptions& options,
               const SynthesisBody* body)
-      : v_(vocabulary), normalized_frames_(normalized_frames), options_(options), body_(body),
-        starts_(vocabulary.primitives.size()), ends_(vocabulary.primitives.size()) {
+      : v_(vocabulary),
+        normalized_frames_(normalized_frames),
+        options_(options),
+        body_(body),
+        starts_(vocabulary.primitives.size()),
+        ends_(vocabulary.primitives.size()) {
     const Eigen::Index values = vocabulary.primitives.front().exemplar_vectors.cols();
     dofs_ = values / normalized_frames;
   }
@@ -132,15 +151,18 @@ class Synthesizer {
     if (!exemplar && module.sample_durations_s.size() > choice) duration = module.sample_durations_s[choice];
     if (exemplar && module.exemplar_durations_s.size() > e) duration = module.exemplar_durations_s[e];
     duration *= static_cast<double>(normalized_frames_ - 1 - entry) / (normalized_frames_ - 1);
-    const Eigen::RowVectorXd trajectory = exemplar ? Eigen::RowVectorXd(module.exemplar_vectors.row(e).cast<double>())
-                                                   : Eigen::RowVectorXd(sample_trajectory(module, choice).cast<double>());
+    const Eigen::RowVectorXd trajectory = exemplar
+                                              ? Eigen::RowVectorXd(module.exemplar_vectors.row(e).cast<double>())
+                                              : Eigen::RowVectorXd(sample_trajectory(module, choice).cast<double>());
     Piece out;
-    out.dofs = in_output_time(frames_of(trajectory, dofs_).bottomRows(normalized_frames_ - entry), duration, options_.fps);
+    out.dofs =
+        in_output_time(frames_of(trajectory, dofs_).bottomRows(normalized_frames_ - entry), duration, options_.fps);
     if (body_ != nullptr) {
       const int values = body_->layout.values();
       const Eigen::MatrixXd curves =
-          exemplar ? frames_of(body_->segments.row(module.exemplars[static_cast<std::size_t>(e)]).cast<double>(), values)
-                   : mixed(module, choice, body_->segments, values);
+          exemplar
+              ? frames_of(body_->segments.row(module.exemplars[static_cast<std::size_t>(e)]).cast<double>(), values)
+              : mixed(module, choice, body_->segments, values);
       out.body = in_output_time(curves.bottomRows(normalized_frames_ - entry), duration, options_.fps);
     }
     return out;
@@ -158,7 +180,8 @@ class Synthesizer {
       for (Eigen::Index e = 0; e < module.exemplar_vectors.rows(); ++e) {
         const double duration = module.exemplar_durations_s.size() > e ? module.exemplar_durations_s[e] : 0.0;
         const double frame_s = duration / (normalized_frames_ - 1);
-        for (int k = 1; k + 2 <= normalized_frames_ && (normalized_frames_ - 1 - k) * frame_s >= kShortestEntry_s; ++k) {
+        for (int k = 1; k + 2 <= normalized_frames_ && (normalized_frames_ - 1 - k) * frame_s >= kShortestEntry_s;
+             ++k) {
           const auto frame = module.exemplar_vectors.row(e).segment(static_cast<Eigen::Index>(k) * dofs_, dofs_);
           const double hop = posture_hop(posture, frame, options_.hop.threshold_deg);
           if (hop > options_.hop.threshold_deg) continue;
@@ -334,7 +357,8 @@ Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const 
                                   std::to_string(behavior_count));
     }
   }
-  if (body != nullptr && body->segments.cols() != static_cast<Eigen::Index>(normalized_frames) * body->layout.values()) {
+  if (body != nullptr &&
+      body->segments.cols() != static_cast<Eigen::Index>(normalized_frames) * body->layout.values()) {
     throw std::invalid_argument("synthesize: body curves have " + std::to_string(body->segments.cols()) +
                                 " values per segment; expected " + std::to_string(normalized_frames) + " x " +
                                 std::to_string(body->layout.values()));
@@ -366,14 +390,14 @@ Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const 
   };
   int current = options.start_primitive;
   if (current >= 0 && !contains(components(behavior), current)) {
-    throw std::invalid_argument("synthesize: primitive " + std::to_string(current) + " is not a component of behavior " +
-                                std::to_string(behavior));
+    throw std::invalid_argument("synthesize: primitive " + std::to_string(current) +
+                                " is not a component of behavior " + std::to_string(behavior));
   }
   if (current < 0) current = components(behavior)[uniform_index(rng, components(behavior).size())];
 
   Synthesizer synth(vocabulary, normalized_frames, options, body);
-  int sample = static_cast<int>(
-      uniform_index(rng, static_cast<std::uint64_t>(vocabulary.primitives.at(static_cast<std::size_t>(current)).sample_count())));
+  int sample = static_cast<int>(uniform_index(
+      rng, static_cast<std::uint64_t>(vocabulary.primitives.at(static_cast<std::size_t>(current)).sample_count())));
   std::vector<Piece> pieces;
   pieces.push_back(synth.piece(current, sample, 0));
   int length = static_cast<int>(pieces.back().dofs.rows());
@@ -472,8 +496,10 @@ Synthesis synthesize(const Vocabulary& vocabulary, int normalized_frames, const 
     Piece next = synth.piece(chosen.primitive, chosen.sample, chosen.entry);
     join(pieces.back(), next, body, options.blend_frames);
     const int rows = static_cast<int>(next.dofs.rows());
-    SynthesisPiece record{chosen.behavior, chosen.primitive, chosen.sample, -1, length, length + rows, chosen.hop,
-                          vocabulary.transitions(current, chosen.primitive), reason, chosen.entry};
+    SynthesisPiece record{
+        chosen.behavior, chosen.primitive, chosen.sample, -1,
+        length,          length + rows,    chosen.hop,    vocabulary.transitions(current, chosen.primitive),
+        reason,          chosen.entry};
     const PrimitiveModule& module = vocabulary.primitives[static_cast<std::size_t>(chosen.primitive)];
     if (chosen.sample >= module.sample_count()) {
       record.sample = -1;

@@ -9,8 +9,8 @@
 // behavior, a primitive of a behavior linked to it by observed transitions, and last any
 // primitive of the vocabulary, each within the hop threshold, and last a sample that starts
 // within it of an earlier frame of the last piece (cut there, as a motion graph leaves a clip
-// mid-way); it stops short only when nothing lies within it. With whole-body curves (body_curves.hpp) every piece also carries
-// the whole body and the root's motion, mixed from the exemplars by the same weights.
+// mid-way); it stops short only when nothing lies within it. With whole-body curves (body_curves.hpp) every piece also
+// carries the whole body and the root's motion, mixed from the exemplars by the same weights.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -60,8 +60,8 @@ double correlation(const GeodesicMatrix& a, const GeodesicMatrix& b) {
 /// Chooses `pass`'s k and dims for `points`; returns the evidence and, in `embedding`, the
 /// embedding in every dimension tried (the first chosen_dims columns are the chosen one:
 /// MDS coordinates are nested). The separation is chosen afterwards, from both passes.
-PassSelection select_embedding(const PointMatrix& points, const std::vector<Eigen::Index>& starts, StIsomapOptions& pass,
-                               const AutoSelectOptions& o, Eigen::MatrixXd& embedding) {
+PassSelection select_embedding(const PointMatrix& points, const std::vector<Eigen::Index>& starts,
+                               StIsomapOptions& pass, const AutoSelectOptions& o, Eigen::MatrixXd& embedding) {
   PassSelection s;
   const Eigen::Index n = points.rows();
   if (n < 4) throw std::invalid_argument("auto selection needs at least 4 segments; got " + std::to_string(n));
@@ -84,9 +84,8 @@ PassSelection select_embedding(const PointMatrix& points, const std::vector<Eige
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (size_t i = 0; i < s.k.size(); ++i) {
-      s.geodesic_correlation.push_back(i + 1 < s.k.size() && rows[i].size() > 0 && rows[i + 1].size() > 0
-                                           ? correlation(rows[i], rows[i + 1])
-                                           : nan);
+      s.geodesic_correlation.push_back(
+          i + 1 < s.k.size() && rows[i].size() > 0 && rows[i + 1].size() > 0 ? correlation(rows[i], rows[i + 1]) : nan);
     }
     // The smallest connected and stable k; else the smallest connected; else the largest
     // tried, its components joined (as the base does).
@@ -115,7 +114,8 @@ PassSelection select_embedding(const PointMatrix& points, const std::vector<Eige
   s.residual_variance = r.residual_variance;
   const double scale = s.residual_variance.size() > 0 ? s.residual_variance[0] : 0.0;
   int d = 1;
-  while (d < s.residual_variance.size() && s.residual_variance[d - 1] - s.residual_variance[d] >= o.elbow_drop * scale) {
+  while (d < s.residual_variance.size() &&
+         s.residual_variance[d - 1] - s.residual_variance[d] >= o.elbow_drop * scale) {
     ++d;
   }
   s.chosen_dims = d;
@@ -190,8 +190,8 @@ struct BehaviorScores {
 
 /// Sequence modularity and stability of the behavior clusters at every separation, in the
 /// first `dims` coordinates.
-BehaviorScores score_behaviors(const Eigen::MatrixXd& embedding, const std::vector<Eigen::MatrixXd>& perturbed, int dims,
-                               const std::vector<int>& stream_of, const std::vector<double>& separations,
+BehaviorScores score_behaviors(const Eigen::MatrixXd& embedding, const std::vector<Eigen::MatrixXd>& perturbed,
+                               int dims, const std::vector<int>& stream_of, const std::vector<double>& separations,
                                const SweepAndPruneOptions& clustering, const AutoSelectOptions& o) {
   BehaviorScores out;
   for (const double sep : separations) {
@@ -292,7 +292,8 @@ void choose_primitive_separation(const Eigen::MatrixXd& embedding, const std::ve
 }  // namespace
 
 AutoSelection select_parameters(const SegmentSet& segments, const VocabularyOptions& base) {
-  if (const std::string why = base.auto_options.Validate(); !why.empty()) throw std::invalid_argument("auto_options." + why);
+  if (const std::string why = base.auto_options.Validate(); !why.empty())
+    throw std::invalid_argument("auto_options." + why);
   const AutoSelectOptions& o = base.auto_options;
   AutoSelection out;
   out.options = base;
@@ -313,7 +314,8 @@ AutoSelection select_parameters(const SegmentSet& segments, const VocabularyOpti
                              chosen.behavior_clustering, out.evidence.behaviors);
   const std::vector<int> behavior_of =
       cluster_sweep_and_prune(second.leftCols(chosen.behavior_embedding.dims), chosen.behavior_clustering).label;
-  choose_primitive_separation(first, behavior_of, segments.stream_of, o, chosen.primitive_clustering, out.evidence.primitives);
+  choose_primitive_separation(first, behavior_of, segments.stream_of, o, chosen.primitive_clustering,
+                              out.evidence.primitives);
   return out;
 }
 

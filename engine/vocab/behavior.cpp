@@ -13,8 +13,8 @@ namespace mv {
 std::vector<Behavior> behaviors_from_labels(const std::vector<int>& behavior_of, int behavior_count,
                                             const std::vector<int>& primitive_of) {
   if (behavior_of.size() != primitive_of.size()) {
-    throw std::invalid_argument("behaviors_from_labels: " + std::to_string(behavior_of.size()) + " behavior labels but " +
-                                std::to_string(primitive_of.size()) + " primitive labels");
+    throw std::invalid_argument("behaviors_from_labels: " + std::to_string(behavior_of.size()) +
+                                " behavior labels but " + std::to_string(primitive_of.size()) + " primitive labels");
   }
   std::vector<std::set<int>> components(behavior_count);
   std::vector<Behavior> behaviors(behavior_count);

@@ -59,8 +59,7 @@ double posture_hop(const A& a, const B& b, double limit = std::numeric_limits<do
 
 /// posture_hop between frame `last` of `a` and frame 0 of `b` (frame-major vectors of
 /// `frames` × dofs values).
-double hop_distance(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b,
-                    int frames);
+double hop_distance(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b, int frames);
 
 /// valid(a, b) = 1 when some sample of a ends within the hop threshold of the start of some
 /// sample of b (by plain differences, without posture_hop's whole-turn allowance: the box

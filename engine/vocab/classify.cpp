@@ -16,7 +16,8 @@ EmbeddingExtension primitive_extension(const SegmentSet& segments, const Eigen::
   }
   const StIsomapOptions& first = options.primitive_embedding;
   if (first.metric != DistanceMetric::euclidean || first.mode == EmbeddingMode::pca) {
-    throw std::invalid_argument("primitive_extension: the primitive embedding must be Isomap with the euclidean metric");
+    throw std::invalid_argument(
+        "primitive_extension: the primitive embedding must be Isomap with the euclidean metric");
   }
   const std::vector<Eigen::Index> starts = sequence_starts(segments.stream_of);
   PointMatrix points = segments.vectors.cast<double>();
@@ -25,9 +26,9 @@ EmbeddingExtension primitive_extension(const SegmentSet& segments, const Eigen::
   return EmbeddingExtension(std::move(points), SequenceLayout(n, starts), std::move(graph), embedding1);
 }
 
-std::vector<PrimitiveAssignment> classify_segments(const EmbeddingExtension& extension, const std::vector<int>& primitive_of,
-                                                   int primitive_count, const PointMatrix& segments,
-                                                   const ExtensionOptions& options) {
+std::vector<PrimitiveAssignment> classify_segments(const EmbeddingExtension& extension,
+                                                   const std::vector<int>& primitive_of, int primitive_count,
+                                                   const PointMatrix& segments, const ExtensionOptions& options) {
   const Eigen::MatrixXd& y = extension.embedding();
   if (static_cast<Eigen::Index>(primitive_of.size()) != y.rows()) {
     throw std::invalid_argument("classify_segments: " + std::to_string(primitive_of.size()) + " labels for " +

@@ -35,8 +35,8 @@ EmbeddingExtension primitive_extension(const SegmentSet& segments, const Eigen::
 /// Assigns every row of `segments` (one new take, in temporal order). `primitive_of`: the
 /// primitive of each embedded point of `extension`, in [0, primitive_count). Throws
 /// std::invalid_argument on inconsistent sizes.
-std::vector<PrimitiveAssignment> classify_segments(const EmbeddingExtension& extension, const std::vector<int>& primitive_of,
-                                                   int primitive_count, const PointMatrix& segments,
-                                                   const ExtensionOptions& options);
+std::vector<PrimitiveAssignment> classify_segments(const EmbeddingExtension& extension,
+                                                   const std::vector<int>& primitive_of, int primitive_count,
+                                                   const PointMatrix& segments, const ExtensionOptions& options);
 
 }  // namespace mv

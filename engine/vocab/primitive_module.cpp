@@ -107,8 +107,8 @@ std::vector<PrimitiveModule> build_primitive_modules(const Eigen::MatrixXd& embe
   if (static_cast<Eigen::Index>(primitive_of.size()) != n || segment_vectors.rows() != n ||
       static_cast<Eigen::Index>(durations_s.size()) != n) {
     throw std::invalid_argument("build_primitive_modules: expected " + std::to_string(n) +
-                                " labels and segment vectors, got " + std::to_string(primitive_of.size()) +
-                                " and " + std::to_string(segment_vectors.rows()));
+                                " labels and segment vectors, got " + std::to_string(primitive_of.size()) + " and " +
+                                std::to_string(segment_vectors.rows()));
   }
   std::vector<PrimitiveModule> modules(primitive_count);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -127,8 +127,8 @@ std::vector<PrimitiveModule> build_primitive_modules(const Eigen::MatrixXd& embe
       module.exemplar_vectors.row(e) = segment_vectors.row(module.exemplars[e]);
       module.exemplar_durations_s[e] = durations_s[module.exemplars[e]];
     }
-    module.sample_coordinates =
-        sample_points(module.exemplar_coordinates, options.samples, derived_seed(options.seed, static_cast<std::uint64_t>(p)));
+    module.sample_coordinates = sample_points(module.exemplar_coordinates, options.samples,
+                                              derived_seed(options.seed, static_cast<std::uint64_t>(p)));
     const ShepardInterpolator shepard(module.exemplar_coordinates, module.exemplar_vectors, options.shepard);
     module.sample_weights.resize(options.samples, m);
     for (int s = 0; s < options.samples; ++s) {

@@ -8,13 +8,16 @@ namespace mv {
 
 std::string RegimeOptions::Validate() const {
   if (std::string why = embedding.Validate(); !why.empty()) return "embedding." + why;
-  if (!(min_angle_spread_deg >= 0.0)) return "min_angle_spread_deg = " + std::to_string(min_angle_spread_deg) + "; violated: min_angle_spread_deg >= 0";
-  if (context_segments < 0) return "context_segments = " + std::to_string(context_segments) + "; violated: context_segments >= 0";
+  if (!(min_angle_spread_deg >= 0.0))
+    return "min_angle_spread_deg = " + std::to_string(min_angle_spread_deg) + "; violated: min_angle_spread_deg >= 0";
+  if (context_segments < 0)
+    return "context_segments = " + std::to_string(context_segments) + "; violated: context_segments >= 0";
   if (min_behaviors < 2) return "min_behaviors = " + std::to_string(min_behaviors) + "; violated: min_behaviors >= 2";
   if (max_behaviors < min_behaviors) {
     return "max_behaviors = " + std::to_string(max_behaviors) + "; violated: max_behaviors >= min_behaviors";
   }
-  if (silhouette_sample < 2) return "silhouette_sample = " + std::to_string(silhouette_sample) + "; violated: silhouette_sample >= 2";
+  if (silhouette_sample < 2)
+    return "silhouette_sample = " + std::to_string(silhouette_sample) + "; violated: silhouette_sample >= 2";
   if (std::string why = k_means.Validate(); !why.empty()) return "k_means." + why;
   return {};
 }
@@ -37,21 +40,25 @@ Eigen::MatrixXd standardized_columns(const Eigen::MatrixXd& x, const std::vector
     kept.push_back(c);
     spread.push_back(sd);
   }
-  Eigen::MatrixXd z = Eigen::MatrixXd::Zero(x.rows(), std::max<Eigen::Index>(1, static_cast<Eigen::Index>(kept.size())));
+  Eigen::MatrixXd z =
+      Eigen::MatrixXd::Zero(x.rows(), std::max<Eigen::Index>(1, static_cast<Eigen::Index>(kept.size())));
   for (std::size_t k = 0; k < kept.size(); ++k) {
     z.col(static_cast<Eigen::Index>(k)) = (x.col(kept[k]).array() - mean[kept[k]]) / spread[k];
   }
   return z;
 }
 
-Eigen::MatrixXd temporal_context(const Eigen::MatrixXd& points, const std::vector<int>& stream_of, int context_segments) {
+Eigen::MatrixXd temporal_context(const Eigen::MatrixXd& points, const std::vector<int>& stream_of,
+                                 int context_segments) {
   const Eigen::Index n = points.rows();
-  if (static_cast<Eigen::Index>(stream_of.size()) != n) throw std::invalid_argument("temporal_context: one stream per row");
+  if (static_cast<Eigen::Index>(stream_of.size()) != n)
+    throw std::invalid_argument("temporal_context: one stream per row");
   Eigen::MatrixXd out(n, points.cols());
   for (Eigen::Index i = 0; i < n; ++i) {
     Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(points.cols());
     int count = 0;
-    for (Eigen::Index j = std::max<Eigen::Index>(0, i - context_segments); j <= std::min(n - 1, i + context_segments); ++j) {
+    for (Eigen::Index j = std::max<Eigen::Index>(0, i - context_segments); j <= std::min(n - 1, i + context_segments);
+         ++j) {
       if (stream_of[static_cast<std::size_t>(j)] != stream_of[static_cast<std::size_t>(i)]) continue;
       sum += points.row(j);
       ++count;

@@ -50,7 +50,8 @@ Eigen::MatrixXd standardized_columns(const Eigen::MatrixXd& x, const std::vector
                                      double min_angle_spread_deg);
 
 /// Row i replaced by the mean of rows i − c .. i + c of the same stream (`stream_of`).
-Eigen::MatrixXd temporal_context(const Eigen::MatrixXd& points, const std::vector<int>& stream_of, int context_segments);
+Eigen::MatrixXd temporal_context(const Eigen::MatrixXd& points, const std::vector<int>& stream_of,
+                                 int context_segments);
 
 struct RegimeChoice {
   Clustering clustering;

@@ -138,7 +138,8 @@ TransitionCommunities transition_communities(const Eigen::MatrixXi& counts) {
   // Single-primitive moves: v leaves its community A for the neighbouring one B where
   // ΔQ = 2/ΣW · [(k_v,B − k_v,A) − k_v (K_B − K_A) / ΣW] is largest (A without v).
   std::vector<double> community_degree(static_cast<size_t>(p), 0.0);
-  for (int v = 0; v < p; ++v) community_degree[static_cast<size_t>(community[static_cast<size_t>(v)])] += g.degree[static_cast<size_t>(v)];
+  for (int v = 0; v < p; ++v)
+    community_degree[static_cast<size_t>(community[static_cast<size_t>(v)])] += g.degree[static_cast<size_t>(v)];
   for (bool moved = true; moved;) {
     moved = false;
     for (int v = 0; v < p; ++v) {

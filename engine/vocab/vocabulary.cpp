@@ -24,13 +24,15 @@ std::string VocabularyOptions::Validate() const {
 
 std::string_view to_string(BehaviorGrouping grouping) {
   switch (grouping) {
-    case BehaviorGrouping::second_pass: return "second_pass";
-    case BehaviorGrouping::transitions: return "transitions";
-    case BehaviorGrouping::regimes: return "regimes";
+    case BehaviorGrouping::second_pass:
+      return "second_pass";
+    case BehaviorGrouping::transitions:
+      return "transitions";
+    case BehaviorGrouping::regimes:
+      return "regimes";
   }
   return "unknown";
 }
-
 
 std::vector<Eigen::Index> sequence_starts(const std::vector<int>& stream_of) {
   std::vector<Eigen::Index> starts;
@@ -63,16 +65,19 @@ StIsomapResult embed(PointMatrix points, const std::vector<Eigen::Index>& starts
   }
   const int asked = options.dims;
   options.dims = static_cast<int>(std::min<Eigen::Index>(options.dims, n - 2));
-  if (options.mode == EmbeddingMode::pca) options.dims = static_cast<int>(std::min<Eigen::Index>(options.dims, points.cols()));
+  if (options.mode == EmbeddingMode::pca)
+    options.dims = static_cast<int>(std::min<Eigen::Index>(options.dims, points.cols()));
   if (options.dims < asked && note_fewer_dims) {
-    notes.push_back(std::string(pass) + " embedding: " + std::to_string(n) + " segments give " + std::to_string(options.dims) +
-                    " of the " + std::to_string(asked) + " dimensions asked");
+    notes.push_back(std::string(pass) + " embedding: " + std::to_string(n) + " segments give " +
+                    std::to_string(options.dims) + " of the " + std::to_string(asked) + " dimensions asked");
   }
   if (options.neighborhood == NeighborhoodType::k_nearest) {
     options.k = static_cast<int>(std::min<Eigen::Index>(options.k, n - 1 - 2 * options.trivial_window));
-    if (options.k < 1) throw std::invalid_argument(std::string(pass) + " embedding: too few segments for the trivial window");
+    if (options.k < 1)
+      throw std::invalid_argument(std::string(pass) + " embedding: too few segments for the trivial window");
   }
-  StIsomapResult result = embedder ? embedder(std::move(points), starts, options) : st_isomap(std::move(points), starts, options);
+  StIsomapResult result =
+      embedder ? embedder(std::move(points), starts, options) : st_isomap(std::move(points), starts, options);
   if (result.summary.status != StIsomapStatus::ok) {
     throw std::runtime_error(std::string(pass) + " embedding failed: " + result.summary.message);
   }
@@ -124,8 +129,8 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   v.behavior_separation = options.behavior_clustering.relative_separation;
 
   // Pass 1: primitive feature groups.
-  StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive", v.notes, true,
-                               options.primitive_pass);
+  StIsomapResult first = embed(segment_vectors.cast<double>(), starts, options.primitive_embedding, "primitive",
+                               v.notes, true, options.primitive_pass);
   v.embedding1 = std::move(first.embedding);
   v.primitive_summary = first.summary;
   v.primitive_eigenvalues = first.eigenvalues;
@@ -140,16 +145,17 @@ Vocabulary derive_vocabulary(const SegmentSet& segments, const VocabularyOptions
   if (options.behavior_grouping == BehaviorGrouping::regimes) {
     // Behaviors as regimes of the whole-body statistics in time, not from the first embedding.
     if (segments.statistics.rows() != n) {
-      throw std::invalid_argument("derive_vocabulary: behavior_grouping regimes needs the segments' statistics (" +
-                                  (segments.statistics_missing.empty()
-                                       ? std::to_string(segments.statistics.rows()) + " rows for " + std::to_string(n) + " segments"
-                                       : segments.statistics_missing) +
-                                  ")");
+      throw std::invalid_argument(
+          "derive_vocabulary: behavior_grouping regimes needs the segments' statistics (" +
+          (segments.statistics_missing.empty()
+               ? std::to_string(segments.statistics.rows()) + " rows for " + std::to_string(n) + " segments"
+               : segments.statistics_missing) +
+          ")");
     }
-    StIsomapResult regime = embed(standardized_columns(segments.statistics, segments.statistic_is_angle,
-                                                       options.regimes.min_angle_spread_deg),
-                                  starts, options.regimes.embedding, "regime", v.notes,
-                                  false);  // asks for more dimensions than short takes have: no news
+    StIsomapResult regime = embed(
+        standardized_columns(segments.statistics, segments.statistic_is_angle, options.regimes.min_angle_spread_deg),
+        starts, options.regimes.embedding, "regime", v.notes,
+        false);  // asks for more dimensions than short takes have: no news
     v.embedding2 = temporal_context(regime.embedding, stream_of, options.regimes.context_segments);
     v.behavior_summary = regime.summary;
     v.behavior_eigenvalues = regime.eigenvalues;

@@ -42,14 +42,12 @@ class WriterLock;
 
 /// Element types of numeric datasets the archive reads and writes.
 template <class T>
-concept ArchiveNumber = std::same_as<T, float> || std::same_as<T, double> ||
-                        std::same_as<T, std::int8_t> || std::same_as<T, std::uint8_t> ||
-                        std::same_as<T, std::int32_t> || std::same_as<T, std::int64_t>;
+concept ArchiveNumber = std::same_as<T, float> || std::same_as<T, double> || std::same_as<T, std::int8_t> ||
+    std::same_as<T, std::uint8_t> || std::same_as<T, std::int32_t> || std::same_as<T, std::int64_t>;
 
 /// Types of attribute values.
 template <class T>
-concept ArchiveAttribute =
-    std::same_as<T, std::string> || std::same_as<T, double> || std::same_as<T, std::int64_t>;
+concept ArchiveAttribute = std::same_as<T, std::string> || std::same_as<T, double> || std::same_as<T, std::int64_t>;
 
 /// A dataset's contents: row-major values and the extent of each axis.
 template <ArchiveNumber T>
@@ -167,8 +165,8 @@ class ArchiveWriter : public ArchiveReader {
   void add_stream(const std::string& session, const std::string& stream, const Motion& motion,
                   const StreamSource& source);
   /// Rewrites an existing stream in place, keeping its order.
-  void replace_stream(const std::string& session, const std::string& stream,
-                      const Motion& motion, const StreamSource& source);
+  void replace_stream(const std::string& session, const std::string& stream, const Motion& motion,
+                      const StreamSource& source);
 
   /// Creates a group and any missing parents; members keep creation order.
   void create_group(const std::string& group_path);
@@ -184,11 +182,10 @@ class ArchiveWriter : public ArchiveReader {
   /// failure while writing throws and discards every uncommitted write (the archive stays
   /// as last committed), so a half-written group can never be committed.
   template <ArchiveNumber T>
-  void write_array(const std::string& dataset_path, const std::vector<std::size_t>& shape,
-                   std::span<const T> values, const ArrayOptions& options);
+  void write_array(const std::string& dataset_path, const std::vector<std::size_t>& shape, std::span<const T> values,
+                   const ArrayOptions& options);
   /// Writes a new 1-D UTF-8 string dataset.
-  void write_strings(const std::string& dataset_path, const std::vector<std::string>& values,
-                     const std::string& axes);
+  void write_strings(const std::string& dataset_path, const std::vector<std::string>& values, const std::string& axes);
   /// Creates or overwrites an attribute.
   template <ArchiveAttribute T>
   void write_attribute(const std::string& object_path, const std::string& name, const T& value);
@@ -204,8 +201,8 @@ class ArchiveWriter : public ArchiveReader {
   internal::Hdf5File& writable();
   void start_new_archive() const;
   void check_new_dataset(const std::string& dataset_path) const;
-  void write_stream(const std::string& session, const std::string& stream, int order,
-                    const Motion& motion, const StreamSource& source);
+  void write_stream(const std::string& session, const std::string& stream, int order, const Motion& motion,
+                    const StreamSource& source);
   void discard_partial() const noexcept;
 
   /// The archive with symlinks resolved: what is locked, copied and replaced.

@@ -21,9 +21,7 @@ inline constexpr std::string_view kRunsGroup = "/runs";
 inline std::string session_path(std::string_view session) {
   return std::string(kSessionsGroup) + "/" + std::string(session);
 }
-inline std::string streams_path(std::string_view session) {
-  return session_path(session) + "/streams";
-}
+inline std::string streams_path(std::string_view session) { return session_path(session) + "/streams"; }
 inline std::string stream_path(std::string_view session, std::string_view stream) {
   return streams_path(session) + "/" + std::string(stream);
 }
@@ -50,9 +48,7 @@ inline std::string vocab_path(std::string_view session) {
   return std::string(kVocabGroup) + "/" + std::string(session);
 }
 
-inline std::string run_path(std::string_view run_id) {
-  return std::string(kRunsGroup) + "/" + std::string(run_id);
-}
+inline std::string run_path(std::string_view run_id) { return std::string(kRunsGroup) + "/" + std::string(run_id); }
 
 /// Datasets a later stage writes into a stream group, by the stage's name.
 struct StageObject {

@@ -15,17 +15,17 @@ namespace internal {
 // The version (a number) is read before `format`: a version-1 archive's strings are
 // variable-length, which are not read at all (internal/fixed_strings.hpp).
 void check_archive_format(const Hdf5File& file) {
-  const std::string not_ours = "not a motionvocab archive (root attribute format is not \"" +
-                               std::string(layout::kFormatName) + "\")";
+  const std::string not_ours =
+      "not a motionvocab archive (root attribute format is not \"" + std::string(layout::kFormatName) + "\")";
   if (!file.has_attribute("/", "format")) throw ArchiveError(file.name(), "", not_ours);
-  const std::int64_t version = file.has_attribute("/", "format_version")
-                                   ? file.read_attribute<std::int64_t>("/", "format_version")
-                                   : 0;
+  const std::int64_t version =
+      file.has_attribute("/", "format_version") ? file.read_attribute<std::int64_t>("/", "format_version") : 0;
   if (version == 1) {
     throw ArchiveError(file.name(), "",
                        "archive format_version 1 stores variable-length strings, which this motionvocab "
                        "no longer reads (HDF5 1.10 global-heap bugs); re-ingest the sources into a new "
-                       "archive (format_version " + std::to_string(layout::kFormatVersion) + ")");
+                       "archive (format_version " +
+                           std::to_string(layout::kFormatVersion) + ")");
   }
   if (file.read_attribute<std::string>("/", "format") != layout::kFormatName) {
     throw ArchiveError(file.name(), "", not_ours);
@@ -57,9 +57,7 @@ long ArchiveReader::format_version() const {
   return static_cast<long>(file().read_attribute<std::int64_t>("/", "format_version"));
 }
 
-std::string ArchiveReader::created_by() const {
-  return file().read_attribute<std::string>("/", "created_by");
-}
+std::string ArchiveReader::created_by() const { return file().read_attribute<std::string>("/", "created_by"); }
 
 std::vector<std::string> ArchiveReader::session_names() const {
   const std::string sessions(layout::kSessionsGroup);
@@ -91,8 +89,8 @@ SessionInfo ArchiveReader::session(const std::string& name) const {
   const auto declared = f.read_attribute<std::int64_t>(path, "n_streams");
   if (declared != static_cast<std::int64_t>(info.streams.size())) {
     throw ArchiveError(f.name(), path,
-                       "n_streams = " + std::to_string(declared) + " but " +
-                           std::to_string(info.streams.size()) + " streams are present");
+                       "n_streams = " + std::to_string(declared) + " but " + std::to_string(info.streams.size()) +
+                           " streams are present");
   }
   return info;
 }
@@ -127,8 +125,8 @@ Motion ArchiveReader::read_motion(const std::string& session, const std::string&
   if (frames.shape.size() != 2 || frames.shape[0] != static_cast<std::size_t>(info.n_frames) ||
       frames.shape[1] != channels) {
     throw ArchiveError(f.name(), path + "/frames",
-                       "expected shape [" + std::to_string(info.n_frames) + ", " +
-                           std::to_string(channels) + "] (n_frames, skeleton channels)");
+                       "expected shape [" + std::to_string(info.n_frames) + ", " + std::to_string(channels) +
+                           "] (n_frames, skeleton channels)");
   }
   motion.frames.resize(static_cast<Eigen::Index>(frames.shape[0]), static_cast<Eigen::Index>(channels));
   if (!frames.values.empty()) {

@@ -44,7 +44,9 @@ bool path_before(const std::string& a, const std::string& b) {
 // "" when every value of the dataset reads back, else what failed.
 std::string read_dataset(hid_t file, const std::string& path, std::size_t& bytes_read) {
   // Taken at once: the next HDF5 call (even a close) clears the error stack.
-  const auto failed = [](const std::string& what) { return what + " (HDF5: " + internal::take_hdf5_error_stack() + ")"; };
+  const auto failed = [](const std::string& what) {
+    return what + " (HDF5: " + internal::take_hdf5_error_stack() + ")";
+  };
   const Handle dataset(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dataset.valid()) return failed("cannot open dataset");
   const Handle stored_type(H5Dget_type(dataset.get()), H5Tclose);
@@ -190,7 +192,8 @@ ArchiveVerification verify_archive(const std::string& path) {
     internal::ChildEnd end;
     try {
       end = internal::run_in_child(
-          [&](internal::RecordWriter& out) { verify_in_child(path, walking ? nullptr : &links, first, out); }, on_record);
+          [&](internal::RecordWriter& out) { verify_in_child(path, walking ? nullptr : &links, first, out); },
+          on_record);
     } catch (const std::runtime_error& e) {
       throw ArchiveError(path, "", std::string("cannot verify: ") + e.what());
     }
@@ -201,12 +204,14 @@ ArchiveVerification verify_archive(const std::string& path) {
       walk_error = "the walk crashed HDF5: " + (end.clean ? std::string("it stopped early") : end.how);
     } else if (next < links.size() && (!end.clean || next == first)) {
       // The child ended on this object (a clean end before the last is a child that stopped early).
-      result.damaged.push_back({links[next], end.clean ? "its reader stopped early" : "reading it crashed HDF5: " + end.how});
+      result.damaged.push_back(
+          {links[next], end.clean ? "its reader stopped early" : "reading it crashed HDF5: " + end.how});
       ++next;
     }
   }
   // A damaged group stops the walk; what was collected before it is still checked.
-  if (!walk_error.empty()) result.damaged.insert(result.damaged.begin(), {"/", "cannot walk every group (" + walk_error + ")"});
+  if (!walk_error.empty())
+    result.damaged.insert(result.damaged.begin(), {"/", "cannot walk every group (" + walk_error + ")"});
   return result;
 }
 

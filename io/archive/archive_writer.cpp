@@ -105,7 +105,7 @@ internal::Hdf5File& ArchiveWriter::writable() {
     dirty_ = true;
     return current;
   }
-  file_.reset();  // the read-only view of the committed archive
+  file_.reset();    // the read-only view of the committed archive
   writing_ = true;  // from here on the partial is ours to remove
   try {
     internal::copy_file(target_path_, partial_path_, path_);
@@ -131,12 +131,12 @@ void ArchiveWriter::commit() {
 
 // Every mutation runs through here: a failure part-way discards the whole uncommitted
 // batch, so a later commit() can never publish a half-written group.
-#define MV_MUTATE(statement)   \
-  try {                        \
-    statement;                 \
-  } catch (...) {              \
-    discard_partial();         \
-    throw;                     \
+#define MV_MUTATE(statement) \
+  try {                      \
+    statement;               \
+  } catch (...) {            \
+    discard_partial();       \
+    throw;                   \
   }
 
 void ArchiveWriter::create_session(const std::string& name, const std::string& notes) {
@@ -151,8 +151,8 @@ void ArchiveWriter::create_session(const std::string& name, const std::string& n
   })
 }
 
-void ArchiveWriter::add_stream(const std::string& session, const std::string& stream,
-                               const Motion& motion, const StreamSource& source) {
+void ArchiveWriter::add_stream(const std::string& session, const std::string& stream, const Motion& motion,
+                               const StreamSource& source) {
   check_name("stream", stream);
   const std::string session_group = layout::session_path(session);
   if (!exists(session_group)) throw ArchiveError(path_, session_group, "cannot add stream: no such session");
@@ -175,8 +175,8 @@ void ArchiveWriter::copy_object_from(const ArchiveReader& source, const std::str
   })
 }
 
-void ArchiveWriter::replace_stream(const std::string& session, const std::string& stream,
-                                   const Motion& motion, const StreamSource& source) {
+void ArchiveWriter::replace_stream(const std::string& session, const std::string& stream, const Motion& motion,
+                                   const StreamSource& source) {
   const std::string path = layout::stream_path(session, stream);
   if (!exists(path)) throw ArchiveError(path_, path, "cannot replace stream: no such stream");
   check_motion(motion);
@@ -187,8 +187,8 @@ void ArchiveWriter::replace_stream(const std::string& session, const std::string
   })
 }
 
-void ArchiveWriter::write_stream(const std::string& session, const std::string& stream, int order,
-                                 const Motion& motion, const StreamSource& source) {
+void ArchiveWriter::write_stream(const std::string& session, const std::string& stream, int order, const Motion& motion,
+                                 const StreamSource& source) {
   const Eigen::Index channels = motion.skeleton.channel_count();
   Hdf5File& f = writable();
   const std::string path = layout::stream_path(session, stream);
@@ -214,9 +214,7 @@ void ArchiveWriter::check_new_dataset(const std::string& dataset_path) const {
   if (exists(dataset_path)) throw ArchiveError(path_, dataset_path, "cannot write: the dataset exists already");
 }
 
-void ArchiveWriter::create_group(const std::string& group_path) {
-  MV_MUTATE(writable().create_group(group_path))
-}
+void ArchiveWriter::create_group(const std::string& group_path) { MV_MUTATE(writable().create_group(group_path)) }
 
 void ArchiveWriter::remove(const std::string& object_path) {
   if (!exists(object_path)) throw ArchiveError(path_, object_path, "cannot remove: no such object");
@@ -243,27 +241,21 @@ void ArchiveWriter::write_strings(const std::string& dataset_path, const std::ve
 }
 
 template <ArchiveAttribute T>
-void ArchiveWriter::write_attribute(const std::string& object_path, const std::string& name, const T& value) {
-  MV_MUTATE(writable().write_attribute<T>(object_path, name, value))
-}
+void ArchiveWriter::write_attribute(const std::string& object_path, const std::string& name,
+                                    const T& value){MV_MUTATE(writable().write_attribute<T>(object_path, name, value))}
 
 #undef MV_MUTATE
 
-#define MV_INSTANTIATE_ARRAY(T)                                                                     \
-  template void ArchiveWriter::write_array<T>(const std::string&, const std::vector<std::size_t>&, \
-                                              std::span<const T>, const ArrayOptions&);
-MV_INSTANTIATE_ARRAY(float)
-MV_INSTANTIATE_ARRAY(double)
-MV_INSTANTIATE_ARRAY(std::int8_t)
-MV_INSTANTIATE_ARRAY(std::uint8_t)
-MV_INSTANTIATE_ARRAY(std::int32_t)
-MV_INSTANTIATE_ARRAY(std::int64_t)
+#define MV_INSTANTIATE_ARRAY(T)                                                                                        \
+  template void ArchiveWriter::write_array<T>(const std::string&, const std::vector<std::size_t>&, std::span<const T>, \
+                                              const ArrayOptions&);
+MV_INSTANTIATE_ARRAY(float) MV_INSTANTIATE_ARRAY(double) MV_INSTANTIATE_ARRAY(std::int8_t)
+    MV_INSTANTIATE_ARRAY(std::uint8_t) MV_INSTANTIATE_ARRAY(std::int32_t) MV_INSTANTIATE_ARRAY(std::int64_t)
 #undef MV_INSTANTIATE_ARRAY
 
-template void ArchiveWriter::write_attribute<std::string>(const std::string&, const std::string&,
-                                                          const std::string&);
+        template void ArchiveWriter::write_attribute<std::string>(const std::string&, const std::string&,
+                                                                  const std::string&);
 template void ArchiveWriter::write_attribute<double>(const std::string&, const std::string&, const double&);
-template void ArchiveWriter::write_attribute<std::int64_t>(const std::string&, const std::string&,
-                                                           const std::int64_t&);
+template void ArchiveWriter::write_attribute<std::int64_t>(const std::string&, const std::string&, const std::int64_t&);
 
 }  // namespace mv::io

@@ -64,8 +64,7 @@ RowMatrixXd read_matrix_dataset(const std::string& file, const std::string& path
   const Handle space(H5Dget_space(d.get()), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.get());
   if (rank != 1 && rank != 2) {
-    throw ArchiveError(file, path,
-                       "rank " + std::to_string(rank) + "; expected a 2-D [points, dims] dataset");
+    throw ArchiveError(file, path, "rank " + std::to_string(rank) + "; expected a 2-D [points, dims] dataset");
   }
   hsize_t dims[2] = {0, 1};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
@@ -73,20 +72,18 @@ RowMatrixXd read_matrix_dataset(const std::string& file, const std::string& path
   const std::size_t stored = static_cast<std::size_t>(H5Dget_storage_size(d.get()));
   if (claimed == std::numeric_limits<std::size_t>::max() || !internal::storage_can_hold(stored, claimed)) {
     throw ArchiveError(file, path,
-                       "the shape " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " claims more than the " +
-                           std::to_string(stored) + " bytes stored (damaged?)");
+                       "the shape " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+                           " claims more than the " + std::to_string(stored) + " bytes stored (damaged?)");
   }
   RowMatrixXd m(static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
   numeric::advise_huge_pages(m.data(), sizeof(double) * static_cast<size_t>(m.size()));
-  if (m.size() > 0 &&
-      H5Dread(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.data()) < 0) {
+  if (m.size() > 0 && H5Dread(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m.data()) < 0) {
     throw ArchiveError(file, path, "cannot read dataset");
   }
   if (const size_t at = numeric::first_non_finite(m.data(), static_cast<size_t>(m.size()));
       at != static_cast<size_t>(m.size())) {
     throw ArchiveError(file, path,
-                       "row " + std::to_string(at / static_cast<size_t>(m.cols())) +
-                           " holds a non-finite value");
+                       "row " + std::to_string(at / static_cast<size_t>(m.cols())) + " holds a non-finite value");
   }
   return m;
 }
@@ -99,8 +96,8 @@ bool has_matrix_dataset(const std::string& file, const std::string& path) {
   return H5Lexists(f.get(), path.c_str(), H5P_DEFAULT) > 0;
 }
 
-void write_matrix_dataset(const std::string& file, const std::string& path,
-                          const Eigen::Ref<const RowMatrixXd>& matrix, bool as_float32, ExistingDataset existing) {
+void write_matrix_dataset(const std::string& file, const std::string& path, const Eigen::Ref<const RowMatrixXd>& matrix,
+                          bool as_float32, ExistingDataset existing) {
   namespace fs = std::filesystem;
   const QuietErrors quiet;
   const std::string partial = file + ".partial";

@@ -28,9 +28,8 @@ enum class ExistingDataset { refuse, replace };
 /// not HDF5 is refused. The write is atomic: a copy of the file (or a new one) is written
 /// beside it and renamed over it, so a failure or a kill leaves the file as it was.
 /// Throws ArchiveError naming the file and dataset.
-void write_matrix_dataset(const std::string& file, const std::string& path,
-                          const Eigen::Ref<const RowMatrixXd>& matrix, bool as_float32 = false,
-                          ExistingDataset existing = ExistingDataset::refuse);
+void write_matrix_dataset(const std::string& file, const std::string& path, const Eigen::Ref<const RowMatrixXd>& matrix,
+                          bool as_float32 = false, ExistingDataset existing = ExistingDataset::refuse);
 
 /// Splits "file.h5:/path/in/file" at the last ":/" into (file, "/path/in/file"); two
 /// empty strings when `spec` names no dataset (no ":/" after a file name).

@@ -129,7 +129,8 @@ std::string Hdf5GeodesicStore::provenance() const {
   if (attribute < 0) return "";
   const hid_t type = H5Aget_type(attribute);
   std::string text;
-  if (H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) <= 0 && H5Tget_size(type) <= (std::size_t{1} << 20)) {
+  if (H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) <= 0 &&
+      H5Tget_size(type) <= (std::size_t{1} << 20)) {
     text.resize(H5Tget_size(type));
     if (H5Aread(attribute, type, text.data()) < 0) text.clear();
   }
@@ -146,7 +147,8 @@ bool write_vector(hid_t file, const char* path, hid_t type, const std::vector<T>
   const hsize_t size[1] = {static_cast<hsize_t>(values.size())};
   const hid_t space = H5Screate_simple(1, size, nullptr);
   const hid_t dataset = H5Dcreate2(file, path, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const bool ok = dataset >= 0 && (values.empty() || H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
+  const bool ok =
+      dataset >= 0 && (values.empty() || H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
   if (dataset >= 0) H5Dclose(dataset);
   H5Sclose(space);
   return ok;
@@ -161,9 +163,11 @@ std::optional<std::vector<T>> read_vector(hid_t file, const char* path, hid_t ty
   const hid_t space = H5Dget_space(dataset);
   hsize_t size[1] = {0};
   std::optional<std::vector<T>> out;
-  if (H5Sget_simple_extent_ndims(space) == 1 && H5Sget_simple_extent_dims(space, size, nullptr) == 1 && size[0] <= limit) {
+  if (H5Sget_simple_extent_ndims(space) == 1 && H5Sget_simple_extent_dims(space, size, nullptr) == 1 &&
+      size[0] <= limit) {
     std::vector<T> values(static_cast<std::size_t>(size[0]));
-    if (values.empty() || H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0) out = std::move(values);
+    if (values.empty() || H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0)
+      out = std::move(values);
   }
   H5Sclose(space);
   H5Dclose(dataset);
@@ -190,12 +194,14 @@ std::optional<NeighborhoodGraph> Hdf5GeodesicStore::read_graph() const {
   if (file_ < 0) return std::nullopt;
   // A neighbourhood graph has a few dozen edges per vertex at most; more is not ours.
   const std::size_t edges_limit = static_cast<std::size_t>(points_) * 1024;
-  auto offsets = read_vector<Eigen::Index>(file_, "/graph/row_offsets", H5T_NATIVE_INT64, static_cast<std::size_t>(points_) + 1);
+  auto offsets =
+      read_vector<Eigen::Index>(file_, "/graph/row_offsets", H5T_NATIVE_INT64, static_cast<std::size_t>(points_) + 1);
   auto columns = read_vector<Eigen::Index>(file_, "/graph/columns", H5T_NATIVE_INT64, edges_limit);
   auto weights = read_vector<double>(file_, "/graph/weights", H5T_NATIVE_DOUBLE, edges_limit);
   if (!offsets || !columns || !weights || offsets->size() != static_cast<std::size_t>(points_) + 1 ||
       columns->size() != weights->size() || offsets->front() != 0 ||
-      offsets->back() != static_cast<Eigen::Index>(columns->size()) || !std::is_sorted(offsets->begin(), offsets->end()) ||
+      offsets->back() != static_cast<Eigen::Index>(columns->size()) ||
+      !std::is_sorted(offsets->begin(), offsets->end()) ||
       std::any_of(columns->begin(), columns->end(), [&](Eigen::Index c) { return c < 0 || c >= points_; })) {
     return std::nullopt;
   }

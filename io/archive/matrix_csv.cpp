@@ -71,9 +71,8 @@ RowMatrixXd read_matrix_csv(std::istream& in, const std::string& file) {
       first_line = line_number;
     } else if (static_cast<Eigen::Index>(fields.size()) != width) {
       throw ParseError(file, line_number,
-                       "expected " + std::to_string(width) + " values (as on line " +
-                           std::to_string(first_line) + "), got " +
-                           std::to_string(fields.size()));
+                       "expected " + std::to_string(width) + " values (as on line " + std::to_string(first_line) +
+                           "), got " + std::to_string(fields.size()));
     }
     for (size_t c = 0; c < fields.size(); ++c) {
       const std::string_view f = fields[c];
@@ -81,11 +80,9 @@ RowMatrixXd read_matrix_csv(std::istream& in, const std::string& file) {
       const char* begin = f.data();
       if (!f.empty() && f.front() == '+') ++begin;
       const auto [end, error] = std::from_chars(begin, f.data() + f.size(), value);
-      if (f.empty() || error != std::errc() || end != f.data() + f.size() ||
-          !std::isfinite(value)) {
+      if (f.empty() || error != std::errc() || end != f.data() + f.size() || !std::isfinite(value)) {
         throw ParseError(file, line_number,
-                         "column " + std::to_string(c + 1) + ": expected a finite number, got '" +
-                             shown(f) + "'");
+                         "column " + std::to_string(c + 1) + ": expected a finite number, got '" + shown(f) + "'");
       }
       values.push_back(value);
     }
@@ -122,8 +119,7 @@ std::vector<long> read_index_csv(const std::string& file) {
       long value = 0;
       const auto [end, error] = std::from_chars(f.data(), f.data() + f.size(), value);
       if (error != std::errc() || end != f.data() + f.size() || value < 0) {
-        throw ParseError(file, line_number,
-                         "expected a non-negative integer index, got '" + shown(f) + "'");
+        throw ParseError(file, line_number, "expected a non-negative integer index, got '" + shown(f) + "'");
       }
       indices.push_back(value);
     }

@@ -69,8 +69,9 @@ void write_run_record(ArchiveWriter& archive, const RunRecord& r) {
   archive.write_strings(group + "/sessions", names, "session");
   archive.write_strings(group + "/stages", stages, "stage");
   archive.write_array<std::int64_t>(group + "/session_frames", {n}, frames, kSmall);
-  archive.write_array<std::int32_t>(group + "/session_counts", {n, 3}, counts,
-                                    {.axes = "session,count(segments|primitives|behaviors)", .units = "", .compress = false});
+  archive.write_array<std::int32_t>(
+      group + "/session_counts", {n, 3}, counts,
+      {.axes = "session,count(segments|primitives|behaviors)", .units = "", .compress = false});
   archive.write_array<double>(group + "/stage_seconds", {n, n_stages}, seconds,
                               {.axes = "session,stage", .units = "s", .compress = false});
   // HDF5 string datasets here are 1-D: [session, stage] flattened row-major.

@@ -15,7 +15,8 @@ std::string object(const std::string& session, const std::string& stream, const 
 }  // namespace
 
 void write_stream_segmentation(ArchiveWriter& archive, const std::string& session, const std::string& stream,
-                               const SessionSegmentation& segmentation, std::size_t stream_index, const StageStamp& stamp) {
+                               const SessionSegmentation& segmentation, std::size_t stream_index,
+                               const StageStamp& stamp) {
   const StreamSegmentation& s = segmentation.streams.at(stream_index);
   for (const char* name : {"segments", "segment_sources", "normalized", "dof_names"}) {
     if (archive.exists(object(session, stream, name))) archive.remove(object(session, stream, name));
@@ -29,7 +30,8 @@ void write_stream_segmentation(ArchiveWriter& archive, const std::string& sessio
     sources.push_back(seg.sources);
   }
   const std::string segments = object(session, stream, "segments");
-  archive.write_array<std::int64_t>(segments, {n, 2}, ranges, {"segment,bound", "frames (half-open [start, end))", false});
+  archive.write_array<std::int64_t>(segments, {n, 2}, ranges,
+                                    {"segment,bound", "frames (half-open [start, end))", false});
   archive.write_array<std::int32_t>(object(session, stream, "segment_sources"), {n}, sources,
                                     {"segment", "bit i = substructure i opened the segment", false});
   const std::size_t dofs = segmentation.dof_names.size();
@@ -55,7 +57,8 @@ bool has_stream_segmentation(const ArchiveReader& archive, const std::string& se
   return archive.exists(object(session, stream, "segments")) && archive.exists(object(session, stream, "normalized"));
 }
 
-StageStamp read_segmentation_stamp(const ArchiveReader& archive, const std::string& session, const std::string& stream) {
+StageStamp read_segmentation_stamp(const ArchiveReader& archive, const std::string& session,
+                                   const std::string& stream) {
   StageStamp stamp;
   if (!has_stream_segmentation(archive, session, stream)) return stamp;
   const std::string segments = object(session, stream, "segments");
@@ -78,12 +81,14 @@ StoredSegmentation read_stream_segmentation(const ArchiveReader& archive, const 
     throw ArchiveError(archive.path() + ": " + segments + ": segment datasets disagree in length");
   }
   for (std::size_t i = 0; i < n; ++i) {
-    out.stream.segments.push_back({static_cast<int>(ranges.values[2 * i]), static_cast<int>(ranges.values[2 * i + 1]), sources.values[i]});
+    out.stream.segments.push_back(
+        {static_cast<int>(ranges.values[2 * i]), static_cast<int>(ranges.values[2 * i + 1]), sources.values[i]});
   }
   const Eigen::Index cols = static_cast<Eigen::Index>(normalized.shape[1] * normalized.shape[2]);
   out.stream.normalized = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
       normalized.values.data(), static_cast<Eigen::Index>(n), cols);
-  out.stream.first_motion_frame = static_cast<int>(archive.read_attribute<std::int64_t>(segments, "first_motion_frame"));
+  out.stream.first_motion_frame =
+      static_cast<int>(archive.read_attribute<std::int64_t>(segments, "first_motion_frame"));
   out.stream.threshold_used = archive.read_attribute<double>(segments, "threshold_used");
   out.profile = archive.read_attribute<std::string>(segments, "profile");
   out.dof_names = archive.read_strings(object(session, stream, "dof_names"));

@@ -29,7 +29,8 @@ struct StoredSegmentation {
 
 /// Writes (replacing any earlier) segmentation datasets of one stream.
 void write_stream_segmentation(ArchiveWriter& archive, const std::string& session, const std::string& stream,
-                               const SessionSegmentation& segmentation, std::size_t stream_index, const StageStamp& stamp);
+                               const SessionSegmentation& segmentation, std::size_t stream_index,
+                               const StageStamp& stamp);
 
 /// True when the stream has a segmentation.
 bool has_stream_segmentation(const ArchiveReader& archive, const std::string& session, const std::string& stream);

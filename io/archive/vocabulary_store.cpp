@@ -18,7 +18,8 @@ void write_matrix(ArchiveWriter& archive, const std::string& path, const Matrix&
   using T = typename Matrix::Scalar;
   const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = m;
   archive.write_array<T>(path, {static_cast<std::size_t>(rows.rows()), static_cast<std::size_t>(rows.cols())},
-                         std::span<const T>(rows.data(), static_cast<std::size_t>(rows.size())), {axes, units, rows.size() > 4096});
+                         std::span<const T>(rows.data(), static_cast<std::size_t>(rows.size())),
+                         {axes, units, rows.size() > 4096});
 }
 
 template <class T>
@@ -45,8 +46,9 @@ struct ExemplarVectors {
 // The segment vectors a vocabulary was derived from, from the streams' normalized datasets
 // (they are not copied under /vocab). The streams must still hold the segmentation the
 // vocabulary came from: the same frame ranges and DOFs.
-ExemplarVectors read_exemplar_vectors(const ArchiveReader& archive, const std::string& session, const SegmentOrigin& origin,
-                                      const std::vector<std::string>& dof_names, int normalized_frames) {
+ExemplarVectors read_exemplar_vectors(const ArchiveReader& archive, const std::string& session,
+                                      const SegmentOrigin& origin, const std::vector<std::string>& dof_names,
+                                      int normalized_frames) {
   const SessionInfo info = archive.session(session);
   ExemplarVectors out;
   const Eigen::Index cols = static_cast<Eigen::Index>(dof_names.size()) * normalized_frames;
@@ -57,7 +59,8 @@ ExemplarVectors read_exemplar_vectors(const ArchiveReader& archive, const std::s
   for (std::size_t t = 0; t < info.streams.size(); ++t) {
     if (next < origin.stream_of.size() && origin.stream_of[next] != static_cast<int>(t)) continue;
     if (!has_stream_segmentation(archive, session, info.streams[t].name)) {
-      throw ArchiveError(stale + "needs the segments of stream '" + info.streams[t].name + "', which has none (run segment and derive)");
+      throw ArchiveError(stale + "needs the segments of stream '" + info.streams[t].name +
+                         "', which has none (run segment and derive)");
     }
     const StoredSegmentation stored = read_stream_segmentation(archive, session, info.streams[t].name);
     const StreamSegmentation& s = stored.stream;
@@ -95,11 +98,14 @@ void write_vocabulary(ArchiveWriter& archive, const std::string& session, const 
     ranges.push_back(origin.start[i]);
     ranges.push_back(origin.end[i]);
   }
-  archive.write_array<std::int64_t>(root + "/segment_range", {n, 2}, ranges, {"segment,bound", "frames (half-open)", false});
+  archive.write_array<std::int64_t>(root + "/segment_range", {n, 2}, ranges,
+                                    {"segment,bound", "frames (half-open)", false});
   write_matrix(archive, root + "/embedding1", v.embedding1, "segment,dimension");
-  write_vector(archive, root + "/primitive_of", std::vector<std::int32_t>(v.primitive_of.begin(), v.primitive_of.end()), "segment");
+  write_vector(archive, root + "/primitive_of", std::vector<std::int32_t>(v.primitive_of.begin(), v.primitive_of.end()),
+               "segment");
   write_matrix(archive, root + "/embedding2", v.embedding2, "segment,dimension");
-  write_vector(archive, root + "/behavior_of", std::vector<std::int32_t>(v.behavior_of.begin(), v.behavior_of.end()), "segment");
+  write_vector(archive, root + "/behavior_of", std::vector<std::int32_t>(v.behavior_of.begin(), v.behavior_of.end()),
+               "segment");
 
   // Samples of every primitive as sample points and Shepard weights, never as trajectories
   // (archive_layout.hpp): sample s of primitive p is sum over p's segments i of
@@ -109,23 +115,29 @@ void write_vocabulary(ArchiveWriter& archive, const std::string& session, const 
   std::vector<double> coordinates, durations;
   std::vector<double> weights(n * samples, 0.0);
   for (const PrimitiveModule& m : v.primitives) {
-    if (static_cast<std::size_t>(m.sample_count()) != samples || m.sample_weights.cols() != static_cast<Eigen::Index>(m.exemplars.size())) {
-      throw std::invalid_argument("write_vocabulary: primitives differ in sample count or weights do not match exemplars");
+    if (static_cast<std::size_t>(m.sample_count()) != samples ||
+        m.sample_weights.cols() != static_cast<Eigen::Index>(m.exemplars.size())) {
+      throw std::invalid_argument(
+          "write_vocabulary: primitives differ in sample count or weights do not match exemplars");
     }
     const RowMajorD c = m.sample_coordinates;
     coordinates.insert(coordinates.end(), c.data(), c.data() + c.size());
-    durations.insert(durations.end(), m.sample_durations_s.data(), m.sample_durations_s.data() + m.sample_durations_s.size());
+    durations.insert(durations.end(), m.sample_durations_s.data(),
+                     m.sample_durations_s.data() + m.sample_durations_s.size());
     for (std::size_t e = 0; e < m.exemplars.size(); ++e) {
       for (std::size_t s = 0; s < samples; ++s) {
-        weights[static_cast<std::size_t>(m.exemplars[e]) * samples + s] = m.sample_weights(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(e));
+        weights[static_cast<std::size_t>(m.exemplars[e]) * samples + s] =
+            m.sample_weights(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(e));
       }
     }
   }
-  archive.write_array<double>(root + "/sample_weights", {n, samples}, weights,
-                              {"segment,sample", "Shepard weight of the segment in that sample of its primitive", n * samples > 4096});
+  archive.write_array<double>(
+      root + "/sample_weights", {n, samples}, weights,
+      {"segment,sample", "Shepard weight of the segment in that sample of its primitive", n * samples > 4096});
   archive.write_array<double>(root + "/sample_coordinates", {p, samples, static_cast<std::size_t>(v.embedding1.cols())},
                               coordinates, {"primitive,sample,dimension", "", coordinates.size() > 4096});
-  archive.write_array<double>(root + "/sample_durations", {p, samples}, durations, {"primitive,sample", "seconds", durations.size() > 4096});
+  archive.write_array<double>(root + "/sample_durations", {p, samples}, durations,
+                              {"primitive,sample", "seconds", durations.size() > 4096});
   archive.write_attribute<std::int64_t>(root, "samples_per_primitive", static_cast<std::int64_t>(samples));
 
   archive.create_group(root + "/behaviors");
@@ -137,7 +149,8 @@ void write_vocabulary(ArchiveWriter& archive, const std::string& session, const 
   }
   write_matrix(archive, root + "/transition_counts", RowMajorI(v.transition_counts.cast<std::int32_t>()), "from,to");
   write_matrix(archive, root + "/transitions", v.transitions, "from,to", "probability");
-  write_matrix(archive, root + "/valid", v.valid, "from,to", "1 = some sample of from ends within the hop of a sample of to");
+  write_matrix(archive, root + "/valid", v.valid, "from,to",
+               "1 = some sample of from ends within the hop of a sample of to");
   archive.write_strings(root + "/dof_names", dof_names, "dof");
   auto write_values = [&](const char* name, const Eigen::VectorXd& values, const char* axes) {
     write_vector(archive, root + "/" + name, std::vector<double>(values.data(), values.data() + values.size()), axes);
@@ -174,7 +187,8 @@ StageStamp read_vocabulary_stamp(const ArchiveReader& archive, const std::string
 
 StoredPrimitiveEmbedding read_primitive_embedding(const ArchiveReader& archive, const std::string& session) {
   const std::string root = layout::vocab_path(session);
-  if (!has_vocabulary(archive, session)) throw ArchiveError(archive.path() + ": no vocabulary for session '" + session + "' (run derive)");
+  if (!has_vocabulary(archive, session))
+    throw ArchiveError(archive.path() + ": no vocabulary for session '" + session + "' (run derive)");
   StoredPrimitiveEmbedding out;
   out.stamp = read_vocabulary_stamp(archive, session);
   out.normalized_frames = static_cast<int>(archive.read_attribute<std::int64_t>(root, "normalized_frames"));
@@ -217,13 +231,16 @@ StoredVocabulary read_vocabulary(const ArchiveReader& archive, const std::string
   const Eigen::Index dims = v.embedding1.cols();
   if (weights.shape.size() != 2 || weights.shape[0] != n || coordinates.shape.size() != 3 ||
       static_cast<int>(coordinates.shape[0]) != v.primitive_count || coordinates.shape[1] != weights.shape[1] ||
-      static_cast<Eigen::Index>(coordinates.shape[2]) != dims || durations.values.size() != coordinates.shape[0] * coordinates.shape[1]) {
-    throw ArchiveError(archive.path() + ": " + root + ": sample_weights [segment, sample], sample_coordinates [primitive, sample, " +
-                       "dimension] and sample_durations [primitive, sample] disagree with " + std::to_string(n) + " segments and " +
-                       std::to_string(v.primitive_count) + " primitives");
+      static_cast<Eigen::Index>(coordinates.shape[2]) != dims ||
+      durations.values.size() != coordinates.shape[0] * coordinates.shape[1]) {
+    throw ArchiveError(archive.path() + ": " + root +
+                       ": sample_weights [segment, sample], sample_coordinates [primitive, sample, " +
+                       "dimension] and sample_durations [primitive, sample] disagree with " + std::to_string(n) +
+                       " segments and " + std::to_string(v.primitive_count) + " primitives");
   }
   const Eigen::Index count = static_cast<Eigen::Index>(weights.shape[1]);
-  const ExemplarVectors vectors = read_exemplar_vectors(archive, session, out.origin, out.dof_names, out.normalized_frames);
+  const ExemplarVectors vectors =
+      read_exemplar_vectors(archive, session, out.origin, out.dof_names, out.normalized_frames);
   v.primitives.resize(v.primitive_count);
   for (std::size_t i = 0; i < n; ++i) v.primitives.at(v.primitive_of[i]).exemplars.push_back(static_cast<int>(i));
   for (int p = 0; p < v.primitive_count; ++p) {
@@ -248,19 +265,21 @@ StoredVocabulary read_vocabulary(const ArchiveReader& archive, const std::string
     v.behaviors[b].components =
         to_int(archive.read_array<std::int32_t>(root + "/behaviors/" + std::to_string(b) + "/components").values);
   }
-  for (std::size_t i = 0; i < v.behavior_of.size(); ++i) v.behaviors.at(v.behavior_of[i]).segments.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < v.behavior_of.size(); ++i)
+    v.behaviors.at(v.behavior_of[i]).segments.push_back(static_cast<int>(i));
   return out;
 }
 
 Eigen::MatrixXf sample_frames(const StoredVocabulary& stored, int primitive, int sample) {
   const std::vector<PrimitiveModule>& primitives = stored.vocabulary.primitives;
   if (primitive < 0 || primitive >= static_cast<int>(primitives.size())) {
-    throw std::out_of_range("sample_frames: primitive " + std::to_string(primitive) + " of " + std::to_string(primitives.size()));
+    throw std::out_of_range("sample_frames: primitive " + std::to_string(primitive) + " of " +
+                            std::to_string(primitives.size()));
   }
   const Eigen::VectorXf trajectory = sample_trajectory(primitives[primitive], sample);
   const Eigen::Index frames = stored.normalized_frames;
-  return Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(trajectory.data(), frames,
-                                                                                                 trajectory.size() / frames);
+  return Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      trajectory.data(), frames, trajectory.size() / frames);
 }
 
 }  // namespace mv::io

@@ -170,7 +170,8 @@ std::string emit(Config& config, bool comments) {
 
 }  // namespace
 
-Config parse_config(const std::string& yaml_text, const std::string& source, const std::vector<std::string>& overrides) {
+Config parse_config(const std::string& yaml_text, const std::string& source,
+                    const std::vector<std::string>& overrides) {
   YAML::Node root = parse_yaml(yaml_text, source);
   // A top level that is not a map is the reader's ConfigError; give it before a --set
   // indexes into it (yaml-cpp throws BadSubscript indexing a scalar).
@@ -212,7 +213,8 @@ void GlobalConfig::apply(VocabularyOptions& options) const {
 }
 
 std::string GlobalConfig::Validate() const {
-  if (exact_max_points < 0) return "exact_max_points = " + std::to_string(exact_max_points) + "; violated: exact_max_points >= 0";
+  if (exact_max_points < 0)
+    return "exact_max_points = " + std::to_string(exact_max_points) + "; violated: exact_max_points >= 0";
   if (blockwise_max_points < exact_max_points) {
     return "blockwise_max_points = " + std::to_string(blockwise_max_points) +
            "; violated: blockwise_max_points >= exact_max_points";
@@ -232,15 +234,18 @@ std::string stage_parameters_yaml(const Config& config, const std::string& stage
   YAML::Emitter out;
   out << YAML::BeginMap;
   WriteVisitor writer(out, false);
-  if (stage == "segment") writer.section("segment", "", [&](WriteVisitor& s) { schema::visit(s, copy.segment); });
-  else if (stage == "derive") writer.section("derive", "", [&](WriteVisitor& s) { schema::visit(s, copy.derive); });
-  else if (stage == "synth") writer.section("synth", "", [&](WriteVisitor& s) { schema::visit(s, copy.synth); });
+  if (stage == "segment")
+    writer.section("segment", "", [&](WriteVisitor& s) { schema::visit(s, copy.segment); });
+  else if (stage == "derive")
+    writer.section("derive", "", [&](WriteVisitor& s) { schema::visit(s, copy.derive); });
+  else if (stage == "synth")
+    writer.section("synth", "", [&](WriteVisitor& s) { schema::visit(s, copy.synth); });
   else if (stage == "global") {
     copy.global.enabled = false;  // whether `run` derives it, not how: not in the stamp
     writer.section("derive", "", [&](WriteVisitor& s) { schema::visit(s, copy.derive); });
     writer.section("global", "", [&](WriteVisitor& s) { schema::visit(s, copy.global); });
-  }
-  else throw std::invalid_argument("stage_parameters_yaml: unknown stage '" + stage + "'");
+  } else
+    throw std::invalid_argument("stage_parameters_yaml: unknown stage '" + stage + "'");
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

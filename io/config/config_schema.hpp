@@ -17,22 +17,28 @@ using Choices = std::vector<std::pair<const char*, E>>;
 
 template <class V>
 void visit(V& v, StIsomapOptions& o) {
-  v.choice("mode", o.mode, Choices<EmbeddingMode>{{"st", EmbeddingMode::st}, {"spatial", EmbeddingMode::spatial}, {"pca", EmbeddingMode::pca}},
+  v.choice("mode", o.mode,
+           Choices<EmbeddingMode>{
+               {"st", EmbeddingMode::st}, {"spatial", EmbeddingMode::spatial}, {"pca", EmbeddingMode::pca}},
            "st (spatio-temporal Isomap, the paper's method), spatial (plain Isomap) or pca (linear baseline)");
   v.choice("neighborhood", o.neighborhood,
-           Choices<NeighborhoodType>{{"k_nearest", NeighborhoodType::k_nearest}, {"epsilon_ball", NeighborhoodType::epsilon_ball}},
+           Choices<NeighborhoodType>{{"k_nearest", NeighborhoodType::k_nearest},
+                                     {"epsilon_ball", NeighborhoodType::epsilon_ball}},
            "k_nearest or epsilon_ball neighbourhoods");
   v.field("k", o.k, "neighbours per point (k_nearest), >= 1");
   v.field("epsilon", o.epsilon, "neighbourhood radius (epsilon_ball), input units, > 0");
-  v.choice("metric", o.metric,
-           Choices<DistanceMetric>{{"euclidean", DistanceMetric::euclidean}, {"phase_space", DistanceMetric::phase_space}},
-           "euclidean, or phase_space (positions concatenated with velocities)");
+  v.choice(
+      "metric", o.metric,
+      Choices<DistanceMetric>{{"euclidean", DistanceMetric::euclidean}, {"phase_space", DistanceMetric::phase_space}},
+      "euclidean, or phase_space (positions concatenated with velocities)");
   v.field("velocity_weight", o.velocity_weight, "weight of velocities in phase space, > 0");
   v.field("dims", o.dims, "embedding dimensions, >= 1");
   v.field("c_ctn", o.c_ctn, "distance divisor for common temporal neighbours, >= 1");
   v.field("c_atn", o.c_atn, "distance divisor for adjacent temporal neighbours; negative keeps the spatial distance");
-  v.field("trivial_window", o.trivial_window, "same-sequence points this close in index are not spatial neighbours (0 for segments)");
-  v.field("join_components", o.join_components, "join a disconnected graph by its shortest links (as scikit-learn does)");
+  v.field("trivial_window", o.trivial_window,
+          "same-sequence points this close in index are not spatial neighbours (0 for segments)");
+  v.field("join_components", o.join_components,
+          "join a disconnected graph by its shortest links (as scikit-learn does)");
   v.field("lanczos_vectors", o.lanczos_vectors, "Lanczos basis size, 0 = automatic");
   v.field("max_restarts", o.max_restarts, "Lanczos restarts before giving up");
   v.field("eigen_tolerance", o.eigen_tolerance, "eigensolver relative tolerance");
@@ -42,7 +48,8 @@ void visit(V& v, StIsomapOptions& o) {
 
 template <class V>
 void visit(V& v, SweepAndPruneOptions& o) {
-  v.choice("mode", o.mode, Choices<SeparationMode>{{"relative", SeparationMode::relative}, {"absolute", SeparationMode::absolute}},
+  v.choice("mode", o.mode,
+           Choices<SeparationMode>{{"relative", SeparationMode::relative}, {"absolute", SeparationMode::absolute}},
            "relative: separation = relative_separation x RMS radius of the embedding; absolute: absolute_separation");
   v.field("relative_separation", o.relative_separation, "box side as a fraction of the embedding's RMS radius, > 0");
   v.field("absolute_separation", o.absolute_separation, "box side in embedding units (mode absolute), > 0");
@@ -51,10 +58,12 @@ void visit(V& v, SweepAndPruneOptions& o) {
 
 template <class V>
 void visit(V& v, VocabularyOptions& o) {
-  v.section("primitive_embedding", "first ST-Isomap pass over the normalised segments", [&](V& s) { visit(s, o.primitive_embedding); });
+  v.section("primitive_embedding", "first ST-Isomap pass over the normalised segments",
+            [&](V& s) { visit(s, o.primitive_embedding); });
   v.section("primitive_clustering", "sweep-and-prune of the first embedding into primitive feature groups",
             [&](V& s) { visit(s, o.primitive_clustering); });
-  v.section("behavior_embedding", "second ST-Isomap pass over the first embedding", [&](V& s) { visit(s, o.behavior_embedding); });
+  v.section("behavior_embedding", "second ST-Isomap pass over the first embedding",
+            [&](V& s) { visit(s, o.behavior_embedding); });
   v.section("behavior_clustering", "sweep-and-prune of the second embedding into behavior feature groups",
             [&](V& s) { visit(s, o.behavior_clustering); });
   v.choice("behavior_grouping", o.behavior_grouping,
@@ -66,12 +75,15 @@ void visit(V& v, VocabularyOptions& o) {
            "pass, the paper's) or transitions (communities of the primitive transition graph by greedy modularity; the "
            "second pass still runs for its embedding)");
   v.section("regimes", "behaviors as regimes in time (behavior_grouping regimes)", [&](V& s) {
-    s.section("embedding", "embedding of the standardised segment statistics", [&](V& t) { visit(t, o.regimes.embedding); });
+    s.section("embedding", "embedding of the standardised segment statistics",
+              [&](V& t) { visit(t, o.regimes.embedding); });
     s.field("min_angle_spread_deg", o.regimes.min_angle_spread_deg,
             "statistics of rotation channels that vary less than this over the segments (degrees) are left out, >= 0");
-    s.field("context_segments", o.regimes.context_segments, "each embedded segment averaged with this many neighbours either side, >= 0");
+    s.field("context_segments", o.regimes.context_segments,
+            "each embedded segment averaged with this many neighbours either side, >= 0");
     s.field("min_behaviors", o.regimes.min_behaviors, "fewest behaviors tried, >= 2");
-    s.field("max_behaviors", o.regimes.max_behaviors, "most behaviors tried (capped at segments - 1), >= min_behaviors");
+    s.field("max_behaviors", o.regimes.max_behaviors,
+            "most behaviors tried (capped at segments - 1), >= min_behaviors");
     s.field("silhouette_sample", o.regimes.silhouette_sample, "segments the silhouette is averaged over at most, >= 2");
     s.field("restarts", o.regimes.k_means.restarts, "k-means++ starts per number of behaviors, >= 1");
     s.field("seed", o.regimes.k_means.seed, "seed of the k-means++ draws");
@@ -79,7 +91,8 @@ void visit(V& v, VocabularyOptions& o) {
   v.section("sampling", "new motions interpolated per primitive", [&](V& s) {
     s.field("samples", o.sampling.samples, "samples per primitive (paper: 200), >= 1");
     s.field("seed", o.sampling.seed, "seed of the sample points");
-    s.section("shepard", "Shepard interpolation", [&](V& t) { t.field("power", o.sampling.shepard.power, "inverse-distance power, > 0"); });
+    s.section("shepard", "Shepard interpolation",
+              [&](V& t) { t.field("power", o.sampling.shepard.power, "inverse-distance power, > 0"); });
   });
   v.section("hop", "joint-space continuity at seams", [&](V& s) {
     s.field("threshold_deg", o.hop.threshold_deg, "largest RMS-over-DOFs posture jump at a seam, degrees, >= 0");
@@ -87,7 +100,8 @@ void visit(V& v, VocabularyOptions& o) {
   v.field("auto", o.auto_select,
           "choose both passes' k (smallest connected and stable), the primitive dims (residual-variance elbow), the "
           "behavior dims and separation (sequence modularity x stability under perturbation) and the primitive "
-          "separation (primitives of consecutive segments predict their successors') from the data instead of the values above; the choice and its "
+          "separation (primitives of consecutive segments predict their successors') from the data instead of the "
+          "values above; the choice and its "
           "evidence are in the vocabulary's summary. On 86_01 within 0.05 of the tuned reading at 120 and 30 Hz; "
           "on generated sessions (docs/results.md)");
   v.validate(o.Validate());
@@ -96,18 +110,23 @@ void visit(V& v, VocabularyOptions& o) {
 template <class V>
 void visit(V& v, SegmentConfig& c) {
   SegmentOptions& o = c.options;
-  v.choice("method", o.method, Choices<SegmenterKind>{{"kcs", SegmenterKind::kKcs}, {"fixed", SegmenterKind::kFixed}, {"manual", SegmenterKind::kManual}},
+  v.choice("method", o.method,
+           Choices<SegmenterKind>{
+               {"kcs", SegmenterKind::kKcs}, {"fixed", SegmenterKind::kFixed}, {"manual", SegmenterKind::kManual}},
            "kcs (Kinematic Centroid Segmentation), fixed (uniform windows) or manual (boundaries from manual_labels)");
   v.field("normalized_frames", o.normalized_frames, "frames every segment is resampled to (paper: 100), >= 4");
-  v.field("exclude_reference_pose", o.exclude_reference_pose, "leave out a converter's static reference pose at frame 0");
+  v.field("exclude_reference_pose", o.exclude_reference_pose,
+          "leave out a converter's static reference pose at frame 0");
   v.field("moving_channel_tolerance_deg", o.moving_channel_tolerance_deg,
           "channels whose range over the session stays below this (degrees) are left out, >= 0");
   v.field("profiles", c.profiles, "extra skeleton profile files (configs/profiles/*.yaml format), tried first");
   v.field("manual_labels", c.manual_labels, "CSV session,start_frame,end_frame[,label] for method manual");
   v.section("kcs", "Kinematic Centroid Segmentation", [&](V& s) {
-    s.field("threshold", o.kcs.threshold, "distance a centroid must move from the last boundary, > 0 (in threshold_unit)");
+    s.field("threshold", o.kcs.threshold,
+            "distance a centroid must move from the last boundary, > 0 (in threshold_unit)");
     s.choice("threshold_unit", o.kcs.threshold_unit,
-             Choices<ThresholdUnit>{{"body_height", ThresholdUnit::kBodyHeight}, {"skeleton_units", ThresholdUnit::kSkeletonUnits}},
+             Choices<ThresholdUnit>{{"body_height", ThresholdUnit::kBodyHeight},
+                                    {"skeleton_units", ThresholdUnit::kSkeletonUnits}},
              "body_height (fraction of the rest-pose height; transfers across subjects and units) or skeleton_units");
     s.field("window_s", o.kcs.window_s, "half-width of the window a boundary must be the maximum of, seconds, >= 0");
     s.field("merge_gap_s", o.kcs.merge_gap_s, "substructure boundaries closer than this merge, seconds, >= 0");
@@ -129,7 +148,8 @@ void visit(V& v, SynthConfig& c) {
   v.field("frames", o.frames, "frames of each synthesised stream, >= 1");
   v.field("fps", o.fps, "frame rate of the synthesised BVH, > 0");
   v.field("seed", o.seed, "seed of the synthesis draws");
-  v.field("blend_frames", o.blend_frames, "frames over which a seam's posture offset is blended out; 0 = off (the paper)");
+  v.field("blend_frames", o.blend_frames,
+          "frames over which a seam's posture offset is blended out; 0 = off (the paper)");
   v.field("strict", o.strict,
           "stop at the first step without a transition candidate (the paper); off: loop the primitive, then other "
           "components, linked behaviors, any primitive within the hop threshold");
@@ -144,7 +164,8 @@ template <class V>
 void visit(V& v, IngestConfig& c) {
   v.field("inputs", c.inputs, "files or directories to ingest (run --input replaces them)");
   v.choice("grouping", c.grouping,
-           Choices<SessionGrouping>{{"per_file", SessionGrouping::per_file}, {"per_directory", SessionGrouping::per_directory},
+           Choices<SessionGrouping>{{"per_file", SessionGrouping::per_file},
+                                    {"per_directory", SessionGrouping::per_directory},
                                     {"per_pattern", SessionGrouping::per_pattern}},
            "sessions: one per file, per directory, or per file-name pattern");
   v.field("session_pattern", c.session_pattern, "regex on file stems for per_pattern; group 1 names the session");
@@ -155,19 +176,26 @@ void visit(V& v, IngestConfig& c) {
 
 template <class V>
 void visit(V& v, GlobalConfig& c) {
-  v.field("enabled", c.enabled, "run: derive the global vocabulary after every session (derive --global does it on demand)");
+  v.field("enabled", c.enabled,
+          "run: derive the global vocabulary after every session (derive --global does it on demand)");
   v.choice("method", c.method,
-           Choices<GeodesicMethod>{{"auto", GeodesicMethod::automatic}, {"exact", GeodesicMethod::exact},
-                                   {"blockwise", GeodesicMethod::blockwise}, {"landmark", GeodesicMethod::landmark}},
+           Choices<GeodesicMethod>{{"auto", GeodesicMethod::automatic},
+                                   {"exact", GeodesicMethod::exact},
+                                   {"blockwise", GeodesicMethod::blockwise},
+                                   {"landmark", GeodesicMethod::landmark}},
            "auto (exact, blockwise or landmark by the number of segments), exact, blockwise or landmark");
   v.field("exact_max_points", c.exact_max_points, "auto: exact (N x N in memory) up to this many segments");
-  v.field("blockwise_max_points", c.blockwise_max_points, "auto: blockwise (N x N on disk) up to this many, landmark above");
+  v.field("blockwise_max_points", c.blockwise_max_points,
+          "auto: blockwise (N x N on disk) up to this many, landmark above");
   v.field("block_rows", c.block_rows, "sources per block of shortest paths, >= 1");
   v.field("landmarks", c.landmarks, "landmarks of the landmark method, >= 3");
   v.field("landmark_seed", c.landmark_seed, "seed of the first landmark");
-  v.field("scratch_dir", c.scratch_dir, "directory of the blockwise scratch file and the kept geodesics; empty = beside the archive");
+  v.field("scratch_dir", c.scratch_dir,
+          "directory of the blockwise scratch file and the kept geodesics; empty = beside the archive");
   v.field("incremental", c.incremental,
-          "keep the primitive pass's geodesics and graph (N x N floats beside the archive) so that the next derive after sessions are appended updates them instead of recomputing all pairs; not with the landmark method. Experimental: on generated capture the update measured slower than a full recompute (docs/hours-scale.md)");
+          "keep the primitive pass's geodesics and graph (N x N floats beside the archive) so that the next derive "
+          "after sessions are appended updates them instead of recomputing all pairs; not with the landmark method. "
+          "Experimental: on generated capture the update measured slower than a full recompute (docs/hours-scale.md)");
   v.validate(c.Validate());
 }
 
@@ -176,14 +204,17 @@ void visit(V& v, Config& c) {
   v.section("ingest", "reading capture files into the archive", [&](V& s) { visit(s, c.ingest); });
   v.section("segment", "segmentation and time normalisation (paper 4.1)", [&](V& s) { visit(s, c.segment); });
   v.section("derive", "primitives and behaviors (paper 4.2-4.3)", [&](V& s) { visit(s, c.derive); });
-  v.section("global", "one vocabulary across all sessions of an archive (derive --global)", [&](V& s) { visit(s, c.global); });
+  v.section("global", "one vocabulary across all sessions of an archive (derive --global)",
+            [&](V& s) { visit(s, c.global); });
   v.section("synth", "motion synthesis from behaviors (paper 5)", [&](V& s) { visit(s, c.synth); });
   v.field("output", c.output, "output directory of run: archive.h5, synthesised motion, report");
   v.field("threads", c.threads, "worker threads, 0 = all cores");
-  v.field("max_sessions_in_flight", c.max_sessions_in_flight, "sessions processed at once by run (bounds memory), >= 1");
+  v.field("max_sessions_in_flight", c.max_sessions_in_flight,
+          "sessions processed at once by run (bounds memory), >= 1");
   if (c.threads < 0) v.validate("threads = " + std::to_string(c.threads) + "; violated: threads >= 0");
   if (c.max_sessions_in_flight < 1) {
-    v.validate("max_sessions_in_flight = " + std::to_string(c.max_sessions_in_flight) + "; violated: max_sessions_in_flight >= 1");
+    v.validate("max_sessions_in_flight = " + std::to_string(c.max_sessions_in_flight) +
+               "; violated: max_sessions_in_flight >= 1");
   }
 }
 

@@ -9,11 +9,16 @@ namespace {
 
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing (null)";
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a map";
-    default: return "an undefined value";
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -96,9 +101,12 @@ void FieldReader::read(const std::string& key, bool& value) {
   known_.insert(key);
   if (!has(key)) return;
   const std::string text = scalar(key, "true or false").Scalar();
-  if (text == "true") value = true;
-  else if (text == "false") value = false;
-  else fail(key, "expected true or false, found '" + text + "'");
+  if (text == "true")
+    value = true;
+  else if (text == "false")
+    value = false;
+  else
+    fail(key, "expected true or false, found '" + text + "'");
 }
 
 void FieldReader::read(const std::string& key, std::string& value) {
@@ -150,7 +158,8 @@ std::vector<FieldReader> FieldReader::children(const std::string& key) {
   known_.insert(key);
   const YAML::Node list = node_[key];
   if (!list.IsSequence()) fail(key, "expected a list, found " + describe(list));
-  for (std::size_t i = 0; i < list.size(); ++i) out.emplace_back(list[i], key_path(key) + "[" + std::to_string(i) + "]", source_);
+  for (std::size_t i = 0; i < list.size(); ++i)
+    out.emplace_back(list[i], key_path(key) + "[" + std::to_string(i) + "]", source_);
   return out;
 }
 

@@ -13,9 +13,12 @@ SkeletonProfile parse_profile(const std::string& yaml_text, const std::string& s
   top.read("root", profile.root);
   std::string point = "joint";
   top.read("centroid_point", point);
-  if (point == "joint") profile.centroid_point = CentroidPoint::kJoint;
-  else if (point == "bone_end") profile.centroid_point = CentroidPoint::kBoneEnd;
-  else top.fail("centroid_point", "expected joint or bone_end, found '" + point + "'");
+  if (point == "joint")
+    profile.centroid_point = CentroidPoint::kJoint;
+  else if (point == "bone_end")
+    profile.centroid_point = CentroidPoint::kBoneEnd;
+  else
+    top.fail("centroid_point", "expected joint or bone_end, found '" + point + "'");
   for (FieldReader& sub : top.children("substructures")) {
     NamedJointSet set;
     sub.read("name", set.name);

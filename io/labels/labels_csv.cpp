@@ -23,7 +23,8 @@ std::int64_t frame(const std::string& text, const std::string& source, long line
   std::int64_t value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || value < 0) {
-    throw ParseError(source, line, std::string(column) + " '" + text + "' is not a frame number; expected an integer >= 0");
+    throw ParseError(source, line,
+                     std::string(column) + " '" + text + "' is not a frame number; expected an integer >= 0");
   }
   return value;
 }
@@ -43,25 +44,30 @@ LabelsFile parse_labels_csv(const std::string& text, const std::string& source) 
     if (line.empty()) continue;
     const std::vector<std::string> fields = split(line);
     if (columns == 0) {
-      const bool base = fields.size() >= 3 && fields[0] == "session" && fields[1] == "start_frame" && fields[2] == "end_frame";
+      const bool base =
+          fields.size() >= 3 && fields[0] == "session" && fields[1] == "start_frame" && fields[2] == "end_frame";
       file.has_label = base && fields.size() == 4 && fields[3] == "label";
       file.has_primitive_behavior = base && fields.size() == 5 && fields[3] == "primitive" && fields[4] == "behavior";
       if (!base || !(fields.size() == 3 || file.has_label || file.has_primitive_behavior)) {
         throw ParseError(source, number,
                          "unexpected header '" + line +
-                             "'; expected session,start_frame,end_frame[,label] or session,start_frame,end_frame,primitive,behavior");
+                             "'; expected session,start_frame,end_frame[,label] or "
+                             "session,start_frame,end_frame,primitive,behavior");
       }
       columns = fields.size();
       continue;
     }
     if (fields.size() != columns) {
-      throw ParseError(source, number, "row has " + std::to_string(fields.size()) + " fields; expected " + std::to_string(columns));
+      throw ParseError(source, number,
+                       "row has " + std::to_string(fields.size()) + " fields; expected " + std::to_string(columns));
     }
-    LabelRow row{fields[0], frame(fields[1], source, number, "start_frame"), frame(fields[2], source, number, "end_frame"),
-                 columns >= 4 ? fields[3] : std::string(), columns == 5 ? fields[4] : std::string()};
+    LabelRow row{fields[0], frame(fields[1], source, number, "start_frame"),
+                 frame(fields[2], source, number, "end_frame"), columns >= 4 ? fields[3] : std::string(),
+                 columns == 5 ? fields[4] : std::string()};
     if (row.end_frame <= row.start_frame) {
-      throw ParseError(source, number, "end_frame " + fields[2] + " is not after start_frame " + fields[1] +
-                                           "; expected a half-open range [start, end)");
+      throw ParseError(source, number,
+                       "end_frame " + fields[2] + " is not after start_frame " + fields[1] +
+                           "; expected a half-open range [start, end)");
     }
     file.rows.push_back(std::move(row));
   }

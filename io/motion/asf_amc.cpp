@@ -19,8 +19,8 @@ namespace mv::io {
 
 namespace {
 
-using internal::NumberStatus;
 using internal::equals_ignoring_case;
+using internal::NumberStatus;
 
 constexpr std::string_view kRootName = "root";
 
@@ -74,12 +74,9 @@ class AsfParser {
  private:
   enum class Section { none, ignored, units, root, bonedata, hierarchy };
 
-  [[noreturn]] void fail(long line, const std::string& message) const {
-    throw ParseError(source_, line, message);
-  }
+  [[noreturn]] void fail(long line, const std::string& message) const { throw ParseError(source_, line, message); }
   double number(std::string_view token, std::string_view what) const;
-  Eigen::Vector3d vector3(const std::vector<std::string_view>& tokens, std::size_t first,
-                          std::string_view what) const;
+  Eigen::Vector3d vector3(const std::vector<std::string_view>& tokens, std::size_t first, std::string_view what) const;
   void start_section(std::string_view keyword);
   void units_line(const std::vector<std::string_view>& tokens);
   void root_line(const std::vector<std::string_view>& tokens);
@@ -109,8 +106,8 @@ double AsfParser::number(std::string_view token, std::string_view what) const {
   double value = 0.0;
   const NumberStatus status = internal::parse_finite(token, value);
   if (status != NumberStatus::ok) {
-    fail(line_, std::string(what) + " value " + quoted(token) + " " +
-                    std::string(internal::describe(status)) + "; expected a finite number");
+    fail(line_, std::string(what) + " value " + quoted(token) + " " + std::string(internal::describe(status)) +
+                    "; expected a finite number");
   }
   return value;
 }
@@ -118,8 +115,7 @@ double AsfParser::number(std::string_view token, std::string_view what) const {
 Eigen::Vector3d AsfParser::vector3(const std::vector<std::string_view>& tokens, std::size_t first,
                                    std::string_view what) const {
   if (tokens.size() < first + 3) {
-    fail(line_, std::string(what) + " has " + std::to_string(tokens.size() - first) +
-                    " values; expected 3");
+    fail(line_, std::string(what) + " has " + std::to_string(tokens.size() - first) + " values; expected 3");
   }
   return {number(tokens[first], what), number(tokens[first + 1], what), number(tokens[first + 2], what)};
 }
@@ -154,8 +150,8 @@ void AsfParser::start_section(std::string_view keyword) {
     seen = true;
   };
   if (open_bone_) {
-    fail(line_, std::string(keyword) + " inside the bone begun at line " +
-                    std::to_string(open_bone_->line) + "; expected 'end' first");
+    fail(line_, std::string(keyword) + " inside the bone begun at line " + std::to_string(open_bone_->line) +
+                    "; expected 'end' first");
   }
   if (in_hierarchy_block_) {
     fail(line_, std::string(keyword) + " inside the :hierarchy block begun at line " +
@@ -233,8 +229,8 @@ void AsfParser::bonedata_line(const std::vector<std::string_view>& tokens) {
   const std::string_view key = tokens[0];
   if (key == "begin") {
     if (open_bone_) {
-      fail(line_, "'begin' inside the bone begun at line " + std::to_string(open_bone_->line) +
-                      "; expected 'end' first");
+      fail(line_,
+           "'begin' inside the bone begun at line " + std::to_string(open_bone_->line) + "; expected 'end' first");
     }
     open_bone_.emplace();
     open_bone_->line = line_;
@@ -332,21 +328,29 @@ Skeleton AsfParser::parse() {
     switch (section_) {
       case Section::none:
         fail(line_, quoted(tokens[0]) + " before any section; expected a ':' keyword such as :version");
-      case Section::ignored: break;
-      case Section::units: units_line(tokens); break;
-      case Section::root: root_line(tokens); break;
-      case Section::bonedata: bonedata_line(tokens); break;
-      case Section::hierarchy: hierarchy_line(tokens); break;
+      case Section::ignored:
+        break;
+      case Section::units:
+        units_line(tokens);
+        break;
+      case Section::root:
+        root_line(tokens);
+        break;
+      case Section::bonedata:
+        bonedata_line(tokens);
+        break;
+      case Section::hierarchy:
+        hierarchy_line(tokens);
+        break;
     }
   }
   line_ = reader_.line_number();
   if (open_bone_) {
-    fail(line_, "file ends inside the bone begun at line " + std::to_string(open_bone_->line) +
-                    "; expected 'end'");
+    fail(line_, "file ends inside the bone begun at line " + std::to_string(open_bone_->line) + "; expected 'end'");
   }
   if (in_hierarchy_block_) {
-    fail(line_, "file ends inside the :hierarchy block begun at line " +
-                    std::to_string(hierarchy_begin_line_) + "; expected 'end'");
+    fail(line_, "file ends inside the :hierarchy block begun at line " + std::to_string(hierarchy_begin_line_) +
+                    "; expected 'end'");
   }
   for (const auto& [seen, name] : {std::pair{seen_root_, ":root"}, std::pair{seen_bonedata_, ":bonedata"},
                                    std::pair{seen_hierarchy_, ":hierarchy"}}) {
@@ -383,20 +387,18 @@ Skeleton AsfParser::build() const {
   for (const HierarchyLine& entry : hierarchy_) {
     const std::optional<std::size_t> p = node_of(entry.names[0]);
     if (!p) {
-      fail(entry.line, "unknown bone " + quoted(entry.names[0]) +
-                           " in :hierarchy; expected 'root' or a bone from :bonedata");
+      fail(entry.line,
+           "unknown bone " + quoted(entry.names[0]) + " in :hierarchy; expected 'root' or a bone from :bonedata");
     }
     for (std::size_t i = 1; i < entry.names.size(); ++i) {
       const std::optional<std::size_t> c = node_of(entry.names[i]);
       if (!c) {
-        fail(entry.line, "unknown bone " + quoted(entry.names[i]) +
-                             " in :hierarchy; expected a bone from :bonedata");
+        fail(entry.line, "unknown bone " + quoted(entry.names[i]) + " in :hierarchy; expected a bone from :bonedata");
       }
       if (*c == root) fail(entry.line, "'root' listed as a child; expected it only as a parent");
       if (parent_line[*c] != 0) {
-        fail(entry.line, "bone " + quoted(entry.names[i]) + " has a second parent " +
-                             quoted(entry.names[0]) + " (first at line " +
-                             std::to_string(parent_line[*c]) + "); expected one parent per bone");
+        fail(entry.line, "bone " + quoted(entry.names[i]) + " has a second parent " + quoted(entry.names[0]) +
+                             " (first at line " + std::to_string(parent_line[*c]) + "); expected one parent per bone");
       }
       parent_line[*c] = entry.line;
       parent[*c] = *p;
@@ -423,8 +425,8 @@ Skeleton AsfParser::build() const {
         fail(bones_[b].name_line, "bone " + quoted(bones_[b].name) +
                                       " is not in :hierarchy; expected it as a child of root or another bone");
       }
-      fail(parent_line[b], "hierarchy cycle through bone " + quoted(bones_[b].name) +
-                               "; expected a tree rooted at 'root'");
+      fail(parent_line[b],
+           "hierarchy cycle through bone " + quoted(bones_[b].name) + "; expected a tree rooted at 'root'");
     }
   }
 
@@ -505,9 +507,7 @@ class AmcParser {
   Motion parse(double fps);
 
  private:
-  [[noreturn]] void fail(long line, const std::string& message) const {
-    throw ParseError(source_, line, message);
-  }
+  [[noreturn]] void fail(long line, const std::string& message) const { throw ParseError(source_, line, message); }
   unsigned char cls(const char* q) const { return kClasses[static_cast<unsigned char>(*q)]; }
   bool at_line_end() const { return p_ == end_ || cls(p_) == 2; }
   void skip_blanks() {
@@ -577,10 +577,10 @@ void AmcParser::close_frame(bool at_end) {
   for (int j = 0; j < skeleton_.joint_count(); ++j) {
     if (skeleton_.joints[j].channels.empty() || seen_frame_[j] == frame) continue;
     const std::string where = "frame " + std::to_string(last_number_) + " (line " + std::to_string(frame_line_) + ")";
-    fail(at_end ? last_line() : line_,
-         (at_end ? "file ends inside " + where + ", which" : where) + " has no line for bone " +
-             quoted(skeleton_.joints[j].name) + "; expected a line for every bone with dofs" +
-             (at_end ? " (truncated file?)" : ""));
+    fail(at_end ? last_line() : line_, (at_end ? "file ends inside " + where + ", which" : where) +
+                                           " has no line for bone " + quoted(skeleton_.joints[j].name) +
+                                           "; expected a line for every bone with dofs" +
+                                           (at_end ? " (truncated file?)" : ""));
   }
 }
 
@@ -598,8 +598,8 @@ void AmcParser::frame_line() {
   if (frames_ > 0) {
     close_frame(false);
     if (number != last_number_ + 1) {
-      fail(line_, "frame number " + std::to_string(number) + " after " + std::to_string(last_number_) +
-                      "; expected " + std::to_string(last_number_ + 1) + " (frames must be consecutive)");
+      fail(line_, "frame number " + std::to_string(number) + " after " + std::to_string(last_number_) + "; expected " +
+                      std::to_string(last_number_ + 1) + " (frames must be consecutive)");
     }
     if (frames_ == 1) {
       // Reserve for the whole file from the first frame's size: bounded by the real bytes.

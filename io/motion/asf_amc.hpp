@@ -38,8 +38,7 @@ Skeleton parse_asf(std::string_view text, const std::string& source_name);
 Skeleton read_asf(const std::string& path);
 
 /// Parses AMC text against `skeleton`. AMC carries no frame rate: `fps` is recorded.
-Motion parse_amc(std::string_view text, const Skeleton& skeleton, double fps,
-                 const std::string& source_name);
+Motion parse_amc(std::string_view text, const Skeleton& skeleton, double fps, const std::string& source_name);
 Motion read_amc(const std::string& path, const Skeleton& skeleton, double fps = 120.0);
 
 }  // namespace mv::io

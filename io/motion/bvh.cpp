@@ -23,8 +23,7 @@ using internal::equals_ignoring_case;
 using internal::NumberStatus;
 using internal::TextCursor;
 
-constexpr const char* kChannelList =
-    "one of Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation";
+constexpr const char* kChannelList = "one of Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation";
 
 /// A token as quoted in an error message: printable, at most 40 characters.
 std::string quote(std::string_view token, std::string_view when_empty) {
@@ -40,9 +39,12 @@ std::string quote(std::string_view token, std::string_view when_empty) {
 
 std::string number_problem(NumberStatus status) {
   switch (status) {
-    case NumberStatus::not_finite: return "is not finite";
-    case NumberStatus::out_of_range: return "is out of range";
-    default: return "is not a number";
+    case NumberStatus::not_finite:
+      return "is not finite";
+    case NumberStatus::out_of_range:
+      return "is out of range";
+    default:
+      return "is not a number";
   }
 }
 
@@ -88,9 +90,7 @@ class BvhParser {
   }
 
  private:
-  [[noreturn]] void fail(long line, const std::string& message) const {
-    throw ParseError(source_, line, message);
-  }
+  [[noreturn]] void fail(long line, const std::string& message) const { throw ParseError(source_, line, message); }
 
   std::string describe(const Block& block) const {
     if (block.joint < 0) return "End Site of joint '" + joints_[block.owner].name + "'";
@@ -102,8 +102,8 @@ class BvhParser {
   void parse_hierarchy() {
     std::string_view token = cursor_.next_token();
     if (!equals_ignoring_case(token, "HIERARCHY")) {
-      fail(cursor_.line(), "found " + quote(token, "an empty file") +
-                               ", expected HIERARCHY as the first word of a BVH file");
+      fail(cursor_.line(),
+           "found " + quote(token, "an empty file") + ", expected HIERARCHY as the first word of a BVH file");
     }
     token = cursor_.next_token();
     if (!equals_ignoring_case(token, "ROOT")) {
@@ -119,7 +119,8 @@ class BvhParser {
                        ", expected '}' (unbalanced braces or truncated file)");
       }
       if (token == "{") {
-        if (block.brace_open) fail(line, "a second '{' in " + describe(block) + ", expected OFFSET, CHANNELS, JOINT, End Site or '}'");
+        if (block.brace_open)
+          fail(line, "a second '{' in " + describe(block) + ", expected OFFSET, CHANNELS, JOINT, End Site or '}'");
         block.brace_open = true;
         continue;
       }
@@ -150,7 +151,8 @@ class BvhParser {
     if (token.empty()) fail(line, "file ends after the hierarchy, expected MOTION");
     if (token == "}") fail(line, "'}' without a matching '{' (unbalanced braces), expected MOTION");
     if (equals_ignoring_case(token, "ROOT")) fail(line, "a second ROOT; only one root is supported, expected MOTION");
-    if (!equals_ignoring_case(token, "MOTION")) fail(line, "found " + quote(token, "") + " after the hierarchy, expected MOTION");
+    if (!equals_ignoring_case(token, "MOTION"))
+      fail(line, "found " + quote(token, "") + " after the hierarchy, expected MOTION");
     expect_line_end("MOTION");
   }
 
@@ -163,7 +165,9 @@ class BvhParser {
       name.remove_suffix(1);
       while (!name.empty() && internal::is_blank(name.back())) name.remove_suffix(1);
     }
-    if (name.empty()) fail(line, std::string(parent < 0 ? "ROOT" : "JOINT") + " without a name, expected a joint name on the same line");
+    if (name.empty())
+      fail(line,
+           std::string(parent < 0 ? "ROOT" : "JOINT") + " without a name, expected a joint name on the same line");
     const auto [it, inserted] = name_lines_.emplace(std::string(name), line);
     if (!inserted) {
       fail(line, "duplicate joint name " + quote(name, "") + " (first defined at line " + std::to_string(it->second) +
@@ -221,7 +225,8 @@ class BvhParser {
     }
     cursor_.skip_blanks();
     if (!cursor_.at_line_end()) {
-      fail(line, "OFFSET has more than 3 numbers (" + quote(cursor_.token_on_line(), "") + "), expected 'OFFSET x y z'");
+      fail(line,
+           "OFFSET has more than 3 numbers (" + quote(cursor_.token_on_line(), "") + "), expected 'OFFSET x y z'");
     }
     block.has_offset = true;
     if (block.joint >= 0) {
@@ -235,13 +240,16 @@ class BvhParser {
     if (block.joint < 0) fail(line, "CHANNELS in " + describe(block) + ", expected only OFFSET in an End Site");
     if (block.has_channels) fail(line, "a second CHANNELS in " + describe(block) + ", expected one");
     if (block.has_children) {
-      fail(line, "CHANNELS of " + describe(block) + " after its first child JOINT, expected CHANNELS before the children");
+      fail(line,
+           "CHANNELS of " + describe(block) + " after its first child JOINT, expected CHANNELS before the children");
     }
     const std::string_view count_token = cursor_.token_on_line();
     long declared = -1;
     const auto [next, error] = std::from_chars(count_token.data(), count_token.data() + count_token.size(), declared);
-    if (count_token.empty() || error != std::errc() || next != count_token.data() + count_token.size() || declared < 0) {
-      fail(line, "CHANNELS count " + quote(count_token, "missing") + " is not a non-negative integer, expected 'CHANNELS n name...'");
+    if (count_token.empty() || error != std::errc() || next != count_token.data() + count_token.size() ||
+        declared < 0) {
+      fail(line, "CHANNELS count " + quote(count_token, "missing") +
+                     " is not a non-negative integer, expected 'CHANNELS n name...'");
     }
     Joint& joint = joints_[block.joint];
     long listed = 0;
@@ -250,7 +258,8 @@ class BvhParser {
       const std::optional<ChannelType> type = channel_from_token(name);
       if (!type) fail(line, "unknown channel name " + quote(name, "") + ", expected " + kChannelList);
       if (std::find(joint.channels.begin(), joint.channels.end(), *type) != joint.channels.end()) {
-        fail(line, "channel " + quote(name, "") + " listed twice for " + describe(block) + ", expected each channel at most once");
+        fail(line, "channel " + quote(name, "") + " listed twice for " + describe(block) +
+                       ", expected each channel at most once");
       }
       joint.channels.push_back(*type);
     }
@@ -265,7 +274,8 @@ class BvhParser {
   void expect_line_end(const std::string& after) {
     cursor_.skip_blanks();
     if (!cursor_.at_line_end()) {
-      fail(cursor_.line(), "unexpected " + quote(cursor_.token_on_line(), "") + " after " + after + ", expected the end of the line");
+      fail(cursor_.line(),
+           "unexpected " + quote(cursor_.token_on_line(), "") + " after " + after + ", expected the end of the line");
     }
   }
 
@@ -300,8 +310,9 @@ class BvhParser {
     while (!have_frames || !have_frame_time) {
       cursor_.skip_space();
       const long line = cursor_.line();
-      const std::string expected = !have_frames ? (!have_frame_time ? "'Frames: count' and 'Frame Time: seconds'" : "'Frames: count'")
-                                                : "'Frame Time: seconds'";
+      const std::string expected =
+          !have_frames ? (!have_frame_time ? "'Frames: count' and 'Frame Time: seconds'" : "'Frames: count'")
+                       : "'Frame Time: seconds'";
       if (cursor_.at_end()) fail(line, "file ends after MOTION, expected " + expected);
       if (!have_frames && match_label({"Frames"})) {
         parse_frame_count(line);
@@ -386,22 +397,23 @@ class BvhParser {
           cursor_.set_position(p);
           std::size_t extra = 0;
           while (!cursor_.token_on_line().empty()) ++extra;
-          fail(line, "frame " + std::to_string(rows) + " has " + std::to_string(channels + extra) + " values, expected " +
-                         std::to_string(channels) + " (one per channel)");
+          fail(line, "frame " + std::to_string(rows) + " has " + std::to_string(channels + extra) +
+                         " values, expected " + std::to_string(channels) + " (one per channel)");
         }
         const NumberStatus status = internal::parse_float(p, end, out[count]);
         if (status != NumberStatus::ok) {
           cursor_.set_position(p);
-          fail(line, "value " + std::to_string(count + 1) + " of frame " + std::to_string(rows) + " (" + channel_label(count) +
-                         ") " + quote(cursor_.token_on_line(), "") + " " + number_problem(status) +
-                         ", expected a finite decimal number");
+          fail(line, "value " + std::to_string(count + 1) + " of frame " + std::to_string(rows) + " (" +
+                         channel_label(count) + ") " + quote(cursor_.token_on_line(), "") + " " +
+                         number_problem(status) + ", expected a finite decimal number");
         }
         ++count;
       }
       cursor_.set_position(p);
       if (count < channels) {
         fail(line, "frame " + std::to_string(rows) + " has " + std::to_string(count) + " values, expected " +
-                       std::to_string(channels) + " (one per channel)" + (cursor_.at_end() ? "; the file is truncated" : ""));
+                       std::to_string(channels) + " (one per channel)" +
+                       (cursor_.at_end() ? "; the file is truncated" : ""));
       }
       cursor_.skip_line_end();
       ++rows;
@@ -411,7 +423,8 @@ class BvhParser {
                                std::to_string(declared_frames_) + " as declared by 'Frames:' at line " +
                                std::to_string(frames_line_) + " (truncated file?)");
     }
-    if (rows < capacity) frames_.conservativeResize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(channels));
+    if (rows < capacity)
+      frames_.conservativeResize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(channels));
   }
 
   TextCursor cursor_;
@@ -428,9 +441,7 @@ class BvhParser {
 
 }  // namespace
 
-Motion parse_bvh(std::string_view text, const std::string& source_name) {
-  return BvhParser(text, source_name).parse();
-}
+Motion parse_bvh(std::string_view text, const std::string& source_name) { return BvhParser(text, source_name).parse(); }
 
 Motion read_bvh(const std::string& path) { return parse_bvh(read_file_bytes(path), path); }
 

@@ -58,7 +58,8 @@ JointLayout layout_of(const Joint& joint, int index, int depth, bool three_rotat
   }
   if (rotation_axes.empty() || is_identity(joint.axis)) {
     layout.channels = joint.channels;
-    for (std::size_t c = 0; c < joint.channels.size(); ++c) layout.source.push_back(joint.first_channel + static_cast<int>(c));
+    for (std::size_t c = 0; c < joint.channels.size(); ++c)
+      layout.source.push_back(joint.first_channel + static_cast<int>(c));
     if (!three_rotation_channels || rotation_axes.empty() || rotation_axes.size() >= 3) return layout;
     // R_a R_b = R_a R_b R_c(0): the missing axes follow the joint's last rotation, at zero.
     std::size_t after_last = 0;
@@ -144,10 +145,10 @@ class NumberWriter {
   NumberWriter(std::string& out, int precision) : out_(out), precision_(precision) {}
 
   void channel_value(float value) {
-    const std::to_chars_result result =
-        precision_ == 0 ? std::to_chars(buffer_.data(), buffer_.data() + buffer_.size(), value)
-                        : std::to_chars(buffer_.data(), buffer_.data() + buffer_.size(), value,
-                                        std::chars_format::general, precision_);
+    const std::to_chars_result result = precision_ == 0
+                                            ? std::to_chars(buffer_.data(), buffer_.data() + buffer_.size(), value)
+                                            : std::to_chars(buffer_.data(), buffer_.data() + buffer_.size(), value,
+                                                            std::chars_format::general, precision_);
     out_.append(buffer_.data(), result.ptr);
   }
   /// Offsets and the frame time: shortest form that reads back as the same double.
@@ -200,7 +201,8 @@ void write_hierarchy(std::string& out, NumberWriter& numbers, const Skeleton& sk
     if (next_depth > layout.depth) continue;
     // Close this joint and its ancestors down to that depth, walking parent links.
     int closing_joint = layout.joint;
-    for (int depth = layout.depth; depth >= next_depth; --depth, closing_joint = skeleton.joints[closing_joint].parent) {
+    for (int depth = layout.depth; depth >= next_depth;
+         --depth, closing_joint = skeleton.joints[closing_joint].parent) {
       const Joint& closing = skeleton.joints[closing_joint];
       if (closing.end_site) {
         indent(out, depth + 1);
@@ -234,7 +236,8 @@ std::string format_bvh(const Motion& motion, const BvhWriteOptions& options) {
     throw std::invalid_argument("format_bvh: frame_time_s = " + std::to_string(motion.frame_time_s) +
                                 "; violated: 0 < frame_time_s < inf");
   }
-  if (!motion.frames.allFinite()) throw std::invalid_argument("format_bvh: frames contain NaN or Inf; expected finite values");
+  if (!motion.frames.allFinite())
+    throw std::invalid_argument("format_bvh: frames contain NaN or Inf; expected finite values");
 
   const std::vector<JointLayout> layouts = layouts_of(skeleton, options.three_rotation_channels);
   std::string out;
@@ -262,7 +265,9 @@ std::string format_bvh(const Motion& motion, const BvhWriteOptions& options) {
         const int source = layout.source[c];
         if (!first_value) out += ' ';
         first_value = false;
-        double value = source == kZero ? 0.0 : source >= 0 ? row[static_cast<std::size_t>(source)] : angles[-1 - source];
+        double value = source == kZero ? 0.0
+                       : source >= 0   ? row[static_cast<std::size_t>(source)]
+                                       : angles[-1 - source];
         float written = static_cast<float>(value);
         if (options.wrap_angles && is_rotation(layout.channels[c])) {
           written = static_cast<float>(wrapped_degrees(value));

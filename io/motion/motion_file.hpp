@@ -11,8 +11,7 @@ namespace mv::io {
 
 /// Reads `path` (.bvh, or .amc with the given ASF skeleton file; when `asf_path` is empty
 /// the single .asf in the AMC's directory is used). Throws ParseError.
-Motion read_motion_file(const std::string& path, const std::string& asf_path = {},
-                        double amc_fps = 120.0);
+Motion read_motion_file(const std::string& path, const std::string& asf_path = {}, double amc_fps = 120.0);
 
 /// The number of frames of a capture file without parsing it (BVH: its `Frames:` line;
 /// AMC: the lines that hold only a frame number), for balancing work before ingest.

@@ -10,9 +10,7 @@ namespace mv::io {
 class ParseError : public std::runtime_error {
  public:
   ParseError(std::string file, long line, const std::string& message)
-      : std::runtime_error(where(file, line) + message),
-        file_(std::move(file)),
-        line_(line) {}
+      : std::runtime_error(where(file, line) + message), file_(std::move(file)), line_(line) {}
   const std::string& file() const { return file_; }
   /// 1-based line of the problem; 0 when it concerns the whole file (e.g. cannot open).
   long line() const { return line_; }

@@ -37,8 +37,7 @@ std::string sensitivity_section(const SessionReport& s) {
         "<tr><td><code>{}</code></td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{} ({})</td>"
         "<td class=\"n\">{} ({})</td><td class=\"n\">{:.3f}</td><td class=\"n\">{:.3f}</td></tr>\n",
         xml_escape(r.parameter), fmt::format("{:.4g}", r.base_value), fmt::format("{:.4g}", r.value), r.primitives,
-        r.primitive_singletons,
-        r.behaviors, r.behavior_singletons, r.primitive_stability, r.behavior_stability);
+        r.primitive_singletons, r.behaviors, r.behavior_singletons, r.primitive_stability, r.behavior_stability);
   }
   return out + "</tbody>\n</table>\n</section>\n";
 }
@@ -46,7 +45,8 @@ std::string sensitivity_section(const SessionReport& s) {
 std::string stage_times(const std::vector<std::pair<std::string, double>>& times) {
   if (times.empty()) return "<span class=\"muted\">—</span>";
   std::string out;
-  for (const auto& [stage, s] : times) out += fmt::format("{}{} {} s", out.empty() ? "" : ", ", xml_escape(stage), seconds(s));
+  for (const auto& [stage, s] : times)
+    out += fmt::format("{}{} {} s", out.empty() ? "" : ", ", xml_escape(stage), seconds(s));
   return out;
 }
 
@@ -64,7 +64,9 @@ std::string player_section(const Report& report, const SessionReport& s) {
   std::string group;
   for (std::size_t i = 0; i < s.player.size(); ++i) {
     const PlayerSource& p = s.player[i];
-    const std::string name = p.kind == "segment" ? "Source segments" : p.kind == "sample" ? "Primitive samples" : "Synthesised streams";
+    const std::string name = p.kind == "segment"  ? "Source segments"
+                             : p.kind == "sample" ? "Primitive samples"
+                                                  : "Synthesised streams";
     if (name != group) {
       if (!group.empty()) out += "</optgroup>";
       out += "<optgroup label=\"" + name + "\">";
@@ -76,18 +78,26 @@ std::string player_section(const Report& report, const SessionReport& s) {
       "</optgroup></select></label>\n"
       "<button id=\"player-play\" type=\"button\">Pause</button>\n"
       "<input id=\"player-scrub\" type=\"range\" min=\"0\" max=\"0\" step=\"1\" value=\"0\" aria-label=\"frame\">\n"
-      "<label>speed <select id=\"player-speed\"><option value=\"0.25\">0.25×</option><option value=\"0.5\">0.5×</option>"
+      "<label>speed <select id=\"player-speed\"><option value=\"0.25\">0.25×</option><option "
+      "value=\"0.5\">0.5×</option>"
       "<option value=\"1\" selected>1×</option><option value=\"2\">2×</option></select></label>\n"
       "<span id=\"frame-counter\" data-frame=\"-1\">frame –</span>\n"
       "<a id=\"player-download\" href=\"#\" hidden>download BVH</a>\n"
       "</div>\n<p id=\"player-status\" class=\"muted\">starting…</p>\n"
-      "<p class=\"muted small\">Drag to orbit, scroll to zoom, right-drag to pan. Source segments play their frames of the "
-      "stream; samples and synthesised streams hold every channel outside the vocabulary at the session's mean pose, so "
+      "<p class=\"muted small\">Drag to orbit, scroll to zoom, right-drag to pan. Source segments play their frames of "
+      "the "
+      "stream; samples and synthesised streams hold every channel outside the vocabulary at the session's mean pose, "
+      "so "
       "they perform in place.</p>\n</div>\n";
   nlohmann::json sources = nlohmann::json::array();
   for (const PlayerSource& p : s.player) {
-    sources.push_back({{"kind", p.kind}, {"label", p.label}, {"key", p.key}, {"script", p.script},
-                       {"start", p.start_frame}, {"end", p.end_frame}, {"bvh", p.bvh_file}});
+    sources.push_back({{"kind", p.kind},
+                       {"label", p.label},
+                       {"key", p.key},
+                       {"script", p.script},
+                       {"start", p.start_frame},
+                       {"end", p.end_frame},
+                       {"bvh", p.bvh_file}});
   }
   // </script> cannot appear in the JSON text: labels are escaped by dump's ensure_ascii
   // and '/' never starts "</" after we replace it.
@@ -118,8 +128,9 @@ std::string index_html(const Report& report) {
   out += "<section id=\"provenance\"><h2>Run</h2>\n";
   const RunProvenance& run = report.run;
   if (!run.recorded) {
-    out += "<p id=\"no-run\" class=\"note\">No run recorded: this archive was built by individual commands (ingest, "
-           "segment, derive), not by <code>motionvocab run</code>, so there is no configuration or timing to show.</p>\n";
+    out +=
+        "<p id=\"no-run\" class=\"note\">No run recorded: this archive was built by individual commands (ingest, "
+        "segment, derive), not by <code>motionvocab run</code>, so there is no configuration or timing to show.</p>\n";
   } else {
     out += "<table class=\"kv\">\n";
     auto row = [&](const char* key, const std::string& value) {
@@ -134,15 +145,17 @@ std::string index_html(const Report& report) {
     row("stage wall times", stage_times(run.stage_seconds));
     out += "</table>\n<details><summary>configuration</summary><pre>" + xml_escape(run.config) + "</pre></details>\n";
   }
-  out += "</section>\n<section id=\"sessions\"><h2>Sessions</h2>\n<table class=\"grid\" id=\"session-table\">\n"
-         "<thead><tr><th>session</th><th>streams</th><th>frames</th><th>duration (s)</th><th>segments</th>"
-         "<th>primitives</th><th>behaviors</th><th>stage times</th></tr></thead>\n<tbody>\n";
+  out +=
+      "</section>\n<section id=\"sessions\"><h2>Sessions</h2>\n<table class=\"grid\" id=\"session-table\">\n"
+      "<thead><tr><th>session</th><th>streams</th><th>frames</th><th>duration (s)</th><th>segments</th>"
+      "<th>primitives</th><th>behaviors</th><th>stage times</th></tr></thead>\n<tbody>\n";
   for (const SessionReport& s : report.sessions) {
     out += fmt::format(
         "<tr><td><a href=\"{}\">{}</a></td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>"
         "<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td>{}</td></tr>\n",
         xml_escape(s.page), xml_escape(s.name), s.streams.size(), s.frames, seconds(s.duration_s),
-        s.has_segments ? std::to_string(s.segments.size()) : "—", s.has_vocabulary ? std::to_string(s.primitive_count) : "—",
+        s.has_segments ? std::to_string(s.segments.size()) : "—",
+        s.has_vocabulary ? std::to_string(s.primitive_count) : "—",
         s.has_vocabulary ? std::to_string(s.behavior_count) : "—", stage_times(s.stage_seconds));
   }
   out += "</tbody></table>\n";
@@ -158,7 +171,8 @@ std::string session_html(const Report& report, const SessionReport& s) {
   std::string out = head("motionvocab · " + s.name);
   out += "<header><p><a href=\"index.html\">← all sessions</a></p><h1>Session " + xml_escape(s.name) + "</h1>\n";
   out += fmt::format(
-      "<p class=\"muted\">{} streams · {} frames · {} s · {} segments · {} primitives · {} behaviors · skeleton profile "
+      "<p class=\"muted\">{} streams · {} frames · {} s · {} segments · {} primitives · {} behaviors · skeleton "
+      "profile "
       "{}</p></header>\n<main>\n",
       s.streams.size(), s.frames, seconds(s.duration_s), s.segments.size(), s.primitive_count, s.behavior_count,
       s.profile.empty() ? "—" : xml_escape(s.profile));
@@ -167,10 +181,12 @@ std::string session_html(const Report& report, const SessionReport& s) {
     for (const std::string& cap : s.caps) out += "<li>" + xml_escape(cap) + "</li>";
     out += "</ul>\n";
   }
-  out += "<nav class=\"toc\"><a href=\"#player-section\">player</a> · <a href=\"#timeline\">timeline</a> · "
-         "<a href=\"#embedding\">embedding</a> · <a href=\"#primitives\">primitives</a> · <a href=\"#behaviors\">behaviors</a>" +
-         std::string(s.selection ? " · <a href=\"#selection\">selection</a>" : "") +
-         std::string(s.sensitivity.empty() ? "" : " · <a href=\"#sensitivity\">sensitivity</a>") + "</nav>\n";
+  out +=
+      "<nav class=\"toc\"><a href=\"#player-section\">player</a> · <a href=\"#timeline\">timeline</a> · "
+      "<a href=\"#embedding\">embedding</a> · <a href=\"#primitives\">primitives</a> · <a "
+      "href=\"#behaviors\">behaviors</a>" +
+      std::string(s.selection ? " · <a href=\"#selection\">selection</a>" : "") +
+      std::string(s.sensitivity.empty() ? "" : " · <a href=\"#sensitivity\">sensitivity</a>") + "</nav>\n";
   out += player_section(report, s);
 
   out += "<section id=\"timeline\"><h2>Segment timeline</h2>\n";
@@ -185,15 +201,16 @@ std::string session_html(const Report& report, const SessionReport& s) {
   out += figure(primitive_clusters_svg(s),
                 "Primitive feature groups with their bounding boxes in the first embedding (cf. Fig. 4 top right).");
   out += "</div>\n";
-  out += figure(behavior_hierarchy_svg(s),
-                s.behavior_grouping == "transitions"
-                    ? "Behaviors (communities of the primitive transition graph, derive.behavior_grouping: transitions) "
-                      "above the primitives they are made of (cf. Fig. 4 bottom left)."
-                : s.behavior_grouping == "regimes"
-                    ? "Behaviors (regimes of the segments' whole-body statistics in time, derive.behavior_grouping: "
-                      "regimes) above the primitives their segments belong to."
-                    : "Behaviors (second embedding's clusters) above the primitives they are made of (cf. Fig. 4 bottom "
-                      "left).");
+  out +=
+      figure(behavior_hierarchy_svg(s),
+             s.behavior_grouping == "transitions"
+                 ? "Behaviors (communities of the primitive transition graph, derive.behavior_grouping: transitions) "
+                   "above the primitives they are made of (cf. Fig. 4 bottom left)."
+             : s.behavior_grouping == "regimes"
+                 ? "Behaviors (regimes of the segments' whole-body statistics in time, derive.behavior_grouping: "
+                   "regimes) above the primitives their segments belong to."
+                 : "Behaviors (second embedding's clusters) above the primitives they are made of (cf. Fig. 4 bottom "
+                   "left).");
   out += "</section>\n";
   if (s.selection) {
     out += "<section id=\"selection\"><h2>Label-free selection (derive.auto)</h2>\n";
@@ -218,14 +235,16 @@ std::string session_html(const Report& report, const SessionReport& s) {
   out += "<div class=\"cards\">\n";
   for (int p = 0; p < static_cast<int>(s.primitives.size()); ++p) {
     const PrimitiveEntry& m = s.primitives[p];
-    out += fmt::format("<div class=\"card\" id=\"primitive-{}\"><h3><span class=\"swatch\" style=\"background:{}\"></span>"
-                       "Primitive {}</h3><p class=\"muted\">{} exemplars · mean duration {} s · {}",
-                       p, category_color(p), p, m.exemplars.size(), seconds(m.mean_exemplar_duration_s),
-                       m.distinct_samples < m.sample_count
-                           ? fmt::format("{} distinct of {} samples", m.distinct_samples, m.sample_count)
-                           : fmt::format("{} samples", m.sample_count));
+    out += fmt::format(
+        "<div class=\"card\" id=\"primitive-{}\"><h3><span class=\"swatch\" style=\"background:{}\"></span>"
+        "Primitive {}</h3><p class=\"muted\">{} exemplars · mean duration {} s · {}",
+        p, category_color(p), p, m.exemplars.size(), seconds(m.mean_exemplar_duration_s),
+        m.distinct_samples < m.sample_count
+            ? fmt::format("{} distinct of {} samples", m.distinct_samples, m.sample_count)
+            : fmt::format("{} samples", m.sample_count));
     if (report.player_available && has_source(s, fmt::format("sample-p{}-s0", p))) {
-      out += fmt::format(" · <button type=\"button\" class=\"play\" data-play=\"sample-p{}-s0\">play a sample</button>", p);
+      out += fmt::format(" · <button type=\"button\" class=\"play\" data-play=\"sample-p{}-s0\">play a sample</button>",
+                         p);
     }
     out += "</p>" + hand_paths_svg(s, p) + "</div>\n";
   }
@@ -237,16 +256,20 @@ std::string session_html(const Report& report, const SessionReport& s) {
     std::string components;
     for (const int c : be.components) components += (components.empty() ? "P" : ", P") + std::to_string(c);
     out += fmt::format(
-        "<div class=\"card\" id=\"behavior-{}\"><h3><span class=\"swatch\" style=\"background:{}\"></span>Behavior {}</h3>"
+        "<div class=\"card\" id=\"behavior-{}\"><h3><span class=\"swatch\" style=\"background:{}\"></span>Behavior "
+        "{}</h3>"
         "<p class=\"muted\">{} segments · components {}",
         b, category_color(b), b, be.segment_count, components);
     if (report.player_available && has_source(s, fmt::format("synth-behavior_{}", b))) {
-      out += fmt::format(" · <button type=\"button\" class=\"play\" data-play=\"synth-behavior_{}\">play synthesised</button>", b);
+      out += fmt::format(
+          " · <button type=\"button\" class=\"play\" data-play=\"synth-behavior_{}\">play synthesised</button>", b);
     }
     out += "</p>" + transition_graph_svg(s, b) + "</div>\n";
   }
-  out += "</div>\n</section>\n</main>\n<footer class=\"muted\">motionvocab · numbers in <a href=\"report.json\">report.json</a>"
-         "</footer>\n</body>\n</html>\n";
+  out +=
+      "</div>\n</section>\n</main>\n<footer class=\"muted\">motionvocab · numbers in <a "
+      "href=\"report.json\">report.json</a>"
+      "</footer>\n</body>\n</html>\n";
   return out;
 }
 

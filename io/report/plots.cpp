@@ -75,10 +75,13 @@ EmbeddingView embedding_view(const Eigen::MatrixXd& e, const PlotArea& area) {
   for (std::size_t i = 0; i < xs.size(); ++i) view.outside += view.pinned(xs[i], ys[i]);
   const double units_per_px = std::max((x1 - x0) / area.width, (y1 - y0) / area.height);
   const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-  view.x = LinearScale{cx - 0.5 * units_per_px * area.width, cx + 0.5 * units_per_px * area.width, area.left, area.right()};
-  view.y = LinearScale{cy - 0.5 * units_per_px * area.height, cy + 0.5 * units_per_px * area.height, area.bottom(), area.top};
+  view.x =
+      LinearScale{cx - 0.5 * units_per_px * area.width, cx + 0.5 * units_per_px * area.width, area.left, area.right()};
+  view.y = LinearScale{cy - 0.5 * units_per_px * area.height, cy + 0.5 * units_per_px * area.height, area.bottom(),
+                       area.top};
   // The frame is the whole plot area (wider than the data on one axis): pin at its edges.
-  view.x_lo = view.x.domain_lo, view.x_hi = view.x.domain_hi, view.y_lo = view.y.domain_lo, view.y_hi = view.y.domain_hi;
+  view.x_lo = view.x.domain_lo, view.x_hi = view.x.domain_hi, view.y_lo = view.y.domain_lo,
+  view.y_hi = view.y.domain_hi;
   view.outside = 0;
   for (std::size_t i = 0; i < xs.size(); ++i) view.outside += view.pinned(xs[i], ys[i]);
   return view;
@@ -87,8 +90,8 @@ EmbeddingView embedding_view(const Eigen::MatrixXd& e, const PlotArea& area) {
 void pinned_note(Svg& svg, const EmbeddingView& view, const PlotArea& area) {
   if (view.outside == 0) return;
   svg.text(area.right() - 4, area.top + 13,
-           fmt::format("{} far segment{} pinned to the edge (hollow)", view.outside, view.outside == 1 ? "" : "s"), 10.5,
-           "end", "#666");
+           fmt::format("{} far segment{} pinned to the edge (hollow)", view.outside, view.outside == 1 ? "" : "s"),
+           10.5, "end", "#666");
 }
 
 std::string segment_tooltip(const SessionReport& s, std::size_t i) {
@@ -256,8 +259,8 @@ std::string behavior_hierarchy_svg(const SessionReport& s) {
   for (int b = 0; b < B; ++b) {
     for (const int c : s.behaviors[b].components) {
       svg.path(fmt::format("M{},{} C{},{} {},{} {},{}", format_number(bx[b], 6), top_y + 14, format_number(bx[b], 6),
-                           (top_y + bottom_y) / 2, format_number(px[c], 6), (top_y + bottom_y) / 2, format_number(px[c], 6),
-                           bottom_y - 10),
+                           (top_y + bottom_y) / 2, format_number(px[c], 6), (top_y + bottom_y) / 2,
+                           format_number(px[c], 6), bottom_y - 10),
                category_color(b), 1.6, {}, 0.75);
     }
   }
@@ -280,7 +283,8 @@ std::string hand_paths_svg(const SessionReport& s, int primitive) {
   const std::string id = fmt::format("hands-p{}", primitive);
   const std::string title = fmt::format("Primitive {}: hand trajectories of exemplars and samples", primitive);
   const PrimitiveEntry& m = s.primitives.at(primitive);
-  if (m.exemplar_paths.empty() && m.sample_paths.empty()) return empty_plot(id, title, "no hand joints found for this skeleton");
+  if (m.exemplar_paths.empty() && m.sample_paths.empty())
+    return empty_plot(id, title, "no hand joints found for this skeleton");
   // One scale for every primitive of the session, so panels compare.
   Extent x, y;
   for (const PrimitiveEntry& q : s.primitives) {
@@ -308,7 +312,8 @@ std::string hand_paths_svg(const SessionReport& s, int primitive) {
     const LinearScale sy{cy - 0.5 * units_per_px * panel, cy + 0.5 * units_per_px * panel, area.bottom(), area.top};
     svg.axes(area, sx, sy, "x (root frame)", "y (root frame)", 5, 5);
     const std::string& joint = side == 0 ? s.left_hand : s.right_hand;
-    svg.text(area.left, 16, fmt::format("{} hand ({})", side == 0 ? "left" : "right", joint), 12, "start", "#333", "bold");
+    svg.text(area.left, 16, fmt::format("{} hand ({})", side == 0 ? "left" : "right", joint), 12, "start", "#333",
+             "bold");
     auto draw = [&](const std::vector<HandPaths>& all, std::string_view stroke, double width, double opacity) {
       for (const HandPaths& h : all) {
         const Path& path = side == 0 ? h.left : h.right;
@@ -322,8 +327,9 @@ std::string hand_paths_svg(const SessionReport& s, int primitive) {
     draw(m.exemplar_paths, color, 2.2, 0.9);
     draw(m.sample_paths, "#4a4a55", 0.7, 0.45);
   }
-  svg.legend(58, panel + 70, {{fmt::format("exemplars ({} drawn)", m.exemplar_paths.size()), color},
-                              {fmt::format("interpolated samples ({} drawn)", m.sample_paths.size()), "#4a4a55"}},
+  svg.legend(58, panel + 70,
+             {{fmt::format("exemplars ({} drawn)", m.exemplar_paths.size()), color},
+              {fmt::format("interpolated samples ({} drawn)", m.sample_paths.size()), "#4a4a55"}},
              2 * panel);
   return svg.str();
 }
@@ -333,7 +339,8 @@ std::string transition_graph_svg(const SessionReport& s, int behavior) {
   const std::string title = fmt::format("Behavior {}: transitions between its primitives", behavior);
   const std::vector<int>& c = s.behaviors.at(behavior).components;
   const int n = static_cast<int>(c.size());
-  const double width = 440, height = 400, cx = width / 2, cy = height / 2 + 6, radius = n == 1 ? 0.0 : 140.0, node = 19.0;
+  const double width = 440, height = 400, cx = width / 2, cy = height / 2 + 6, radius = n == 1 ? 0.0 : 140.0,
+               node = 19.0;
   Svg svg(width, height, id, title);
   svg.arrow_marker(id + "-arrow", "#555");
   svg.arrow_marker(id + "-arrow-invalid", "#c0392b");
@@ -358,11 +365,13 @@ std::string transition_graph_svg(const SessionReport& s, int behavior) {
         const double ax = nx[i] + node * std::cos(a - 0.45), ay = ny[i] + node * std::sin(a - 0.45);
         const double bx = nx[i] + node * std::cos(a + 0.45), by = ny[i] + node * std::sin(a + 0.45);
         const double far = 62.0;
-        svg.path(fmt::format("M{},{} C{},{} {},{} {},{}", format_number(ax, 6), format_number(ay, 6),
-                             format_number(nx[i] + far * std::cos(a - 0.7), 6), format_number(ny[i] + far * std::sin(a - 0.7), 6),
-                             format_number(nx[i] + far * std::cos(a + 0.7), 6), format_number(ny[i] + far * std::sin(a + 0.7), 6),
-                             format_number(bx, 6), format_number(by, 6)),
-                 stroke, w, marker);
+        svg.path(
+            fmt::format("M{},{} C{},{} {},{} {},{}", format_number(ax, 6), format_number(ay, 6),
+                        format_number(nx[i] + far * std::cos(a - 0.7), 6),
+                        format_number(ny[i] + far * std::sin(a - 0.7), 6),
+                        format_number(nx[i] + far * std::cos(a + 0.7), 6),
+                        format_number(ny[i] + far * std::sin(a + 0.7), 6), format_number(bx, 6), format_number(by, 6)),
+            stroke, w, marker);
         lx = nx[i] + (far - 6) * std::cos(a);
         ly = ny[i] + (far - 6) * std::sin(a);
       } else {
@@ -390,8 +399,9 @@ std::string transition_graph_svg(const SessionReport& s, int behavior) {
     svg.circle(nx[i], ny[i], node, category_color(c[i]), "#ffffff", fmt::format("primitive {}", c[i]));
     svg.text(nx[i], ny[i] + 4.5, fmt::format("P{}", c[i]), 12.5, "middle", "#ffffff", "bold");
   }
-  svg.text(10, height - 10, "arrow width and label: P(next primitive | current); red: no sample pair within the hop threshold", 10, "start",
-           "#666");
+  svg.text(10, height - 10,
+           "arrow width and label: P(next primitive | current); red: no sample pair within the hop threshold", 10,
+           "start", "#666");
   return svg.str();
 }
 

@@ -16,8 +16,8 @@ namespace fs = std::filesystem;
 std::string file_stem(std::string_view name) {
   std::string out;
   for (const char c : name) {
-    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
-                      (c == '.' && !out.empty());
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                      c == '_' || (c == '.' && !out.empty());
     out += safe ? c : '_';
   }
   return out.empty() ? "_" : out;
@@ -43,12 +43,22 @@ void write_bvh_script(const std::string& path, const std::string& key, std::stri
   script.reserve(script.size() + bvh_text.size() + bvh_text.size() / 8 + 8);
   for (const char c : bvh_text) {
     switch (c) {
-      case '\\': script += "\\\\"; break;
-      case '"': script += "\\\""; break;
-      case '\n': script += "\\n"; break;
-      case '\r': break;
-      case '\t': script += "\\t"; break;
-      default: script += c;
+      case '\\':
+        script += "\\\\";
+        break;
+      case '"':
+        script += "\\\"";
+        break;
+      case '\n':
+        script += "\\n";
+        break;
+      case '\r':
+        break;
+      case '\t':
+        script += "\\t";
+        break;
+      default:
+        script += c;
     }
   }
   script += "\";\n";

@@ -44,14 +44,10 @@ json report_json(const Report& report) {
   out["tool_version"] = report.tool_version;
   out["archive"] = report.archive_path;
   const RunProvenance& run = report.run;
-  out["run"] = run.recorded ? json{{"run_id", run.run_id},
-                                   {"config", run.config},
-                                   {"config_hash", run.config_hash},
-                                   {"tool_version", run.tool_version},
-                                   {"threads", run.threads},
-                                   {"started", run.started},
-                                   {"finished", run.finished},
-                                   {"stage_seconds", times_json(run.stage_seconds)}}
+  out["run"] = run.recorded ? json{{"run_id", run.run_id},           {"config", run.config},
+                                   {"config_hash", run.config_hash}, {"tool_version", run.tool_version},
+                                   {"threads", run.threads},         {"started", run.started},
+                                   {"finished", run.finished},       {"stage_seconds", times_json(run.stage_seconds)}}
                             : json(nullptr);
   out["player_available"] = report.player_available;
   if (!report.player_available) out["player_missing_reason"] = report.player_missing_reason;
@@ -72,7 +68,11 @@ json report_json(const Report& report) {
     j["has_vocabulary"] = s.has_vocabulary;
     json segments = json::array();
     for (const SegmentEntry& g : s.segments) {
-      segments.push_back({{"stream", g.stream}, {"start", g.start}, {"end", g.end}, {"primitive", g.primitive}, {"behavior", g.behavior}});
+      segments.push_back({{"stream", g.stream},
+                          {"start", g.start},
+                          {"end", g.end},
+                          {"primitive", g.primitive},
+                          {"behavior", g.behavior}});
     }
     j["segments"] = segments;
     j["embedding1"] = matrix_json(s.embedding1);
@@ -95,17 +95,19 @@ json report_json(const Report& report) {
     j["sensitivity"] = sensitivity;
     json primitives = json::array();
     for (const PrimitiveEntry& p : s.primitives) {
-      primitives.push_back({{"exemplars", p.exemplars},
-                            {"box_min", p.box_min},
-                            {"box_max", p.box_max},
-                            {"sample_count", p.sample_count},
-                            {"distinct_samples", p.distinct_samples},
-                            {"mean_exemplar_duration_s", p.mean_exemplar_duration_s},
-                            {"hand_paths", {{"exemplars", paths_json(p.exemplar_paths)}, {"samples", paths_json(p.sample_paths)}}}});
+      primitives.push_back(
+          {{"exemplars", p.exemplars},
+           {"box_min", p.box_min},
+           {"box_max", p.box_max},
+           {"sample_count", p.sample_count},
+           {"distinct_samples", p.distinct_samples},
+           {"mean_exemplar_duration_s", p.mean_exemplar_duration_s},
+           {"hand_paths", {{"exemplars", paths_json(p.exemplar_paths)}, {"samples", paths_json(p.sample_paths)}}}});
     }
     j["primitives"] = primitives;
     json behaviors = json::array();
-    for (const BehaviorEntry& b : s.behaviors) behaviors.push_back({{"components", b.components}, {"segment_count", b.segment_count}});
+    for (const BehaviorEntry& b : s.behaviors)
+      behaviors.push_back({{"components", b.components}, {"segment_count", b.segment_count}});
     j["behaviors"] = behaviors;
     j["transition_counts"] = matrix_json(s.transition_counts);
     j["transitions"] = matrix_json(s.transitions);
@@ -129,8 +131,13 @@ json report_json(const Report& report) {
     j["hands"] = {{"left", s.left_hand}, {"right", s.right_hand}};
     json player = json::array();
     for (const PlayerSource& p : s.player) {
-      player.push_back({{"kind", p.kind}, {"label", p.label}, {"key", p.key}, {"script", p.script},
-                        {"start_frame", p.start_frame}, {"end_frame", p.end_frame}, {"bvh", p.bvh_file}});
+      player.push_back({{"kind", p.kind},
+                        {"label", p.label},
+                        {"key", p.key},
+                        {"script", p.script},
+                        {"start_frame", p.start_frame},
+                        {"end_frame", p.end_frame},
+                        {"bvh", p.bvh_file}});
     }
     j["player"] = player;
     j["stage_seconds"] = times_json(s.stage_seconds);

@@ -58,7 +58,8 @@ void panel(Svg& svg, const PlotArea& area, const std::vector<double>& x,
 
 std::string selection_svg(const SessionReport& s, bool behaviors) {
   const char* id = behaviors ? "selection-behaviors" : "selection-primitives";
-  const std::string title = behaviors ? "Label-free choice of the behavior pass" : "Label-free choice of the primitive pass";
+  const std::string title =
+      behaviors ? "Label-free choice of the behavior pass" : "Label-free choice of the primitive pass";
   if (!s.selection) {
     Svg svg(kWidth, 60, id, title);
     svg.text(kWidth / 2, 34, "derived without auto: the parameters were given", 13, "middle", "#777");
@@ -76,8 +77,8 @@ std::string selection_svg(const SessionReport& s, bool behaviors) {
         nullptr, false);
   panel(svg, area(2), e.separations, e.scores, e.chosen_separation, true, "log10 relative separation", "", &e.clusters);
   svg.text(60, kHeight + 40,
-           fmt::format("chosen: k = {}, {} dimensions, relative separation {} (dashed lines)", e.chosen_k, e.chosen_dims,
-                       format_number(e.chosen_separation)),
+           fmt::format("chosen: k = {}, {} dimensions, relative separation {} (dashed lines)", e.chosen_k,
+                       e.chosen_dims, format_number(e.chosen_separation)),
            12, "start", "#333");
   return svg.str();
 }

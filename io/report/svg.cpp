@@ -13,12 +13,23 @@ std::string xml_escape(std::string_view text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -97,8 +108,9 @@ void close_element(std::string& body, std::string_view name, std::string_view to
 
 void Svg::rect(double x, double y, double w, double h, std::string_view fill, std::string_view stroke,
                double stroke_width, double opacity, std::string_view tooltip) {
-  body_ += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" stroke=\"{}\" stroke-width=\"{}\"",
-                       n(x), n(y), n(std::max(w, 0.0)), n(std::max(h, 0.0)), fill, stroke, n(stroke_width));
+  body_ +=
+      fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" stroke=\"{}\" stroke-width=\"{}\"",
+                  n(x), n(y), n(std::max(w, 0.0)), n(std::max(h, 0.0)), fill, stroke, n(stroke_width));
   if (opacity != 1.0) body_ += fmt::format(" opacity=\"{}\"", n(opacity));
   close_element(body_, "rect", tooltip);
 }
@@ -114,7 +126,8 @@ void Svg::line(double x1, double y1, double x2, double y2, std::string_view stro
 
 void Svg::circle(double cx, double cy, double r, std::string_view fill, std::string_view stroke,
                  std::string_view tooltip, double opacity) {
-  body_ += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\" stroke=\"{}\"", n(cx), n(cy), n(r), fill, stroke);
+  body_ +=
+      fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"{}\" stroke=\"{}\"", n(cx), n(cy), n(r), fill, stroke);
   if (opacity != 1.0) body_ += fmt::format(" fill-opacity=\"{}\"", n(opacity));
   close_element(body_, "circle", tooltip);
 }
@@ -125,8 +138,9 @@ void Svg::polyline(const std::vector<std::pair<double, double>>& points, std::st
   std::string coordinates;
   for (const auto& [x, y] : points) coordinates += format_number(x, 5) + "," + format_number(y, 5) + " ";
   coordinates.pop_back();
-  body_ += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" stroke-linejoin=\"round\"",
-                       coordinates, stroke, n(width));
+  body_ +=
+      fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" stroke-linejoin=\"round\"",
+                  coordinates, stroke, n(width));
   if (opacity != 1.0) body_ += fmt::format(" stroke-opacity=\"{}\"", n(opacity));
   body_ += "/>";
 }
@@ -192,7 +206,8 @@ void Svg::legend(double x, double y, const std::vector<std::pair<std::string, st
 
 std::string Svg::str() const {
   std::string out = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" id=\"{}\" class=\"plot\" viewBox=\"0 0 {} {}\" width=\"{}\" height=\"{}\" "
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" id=\"{}\" class=\"plot\" viewBox=\"0 0 {} {}\" width=\"{}\" "
+      "height=\"{}\" "
       "role=\"img\" aria-label=\"{}\" font-family=\"Helvetica, Arial, sans-serif\">",
       xml_escape(id_), n(width_), n(height_), n(width_), n(height_), xml_escape(title_));
   out += "<title>" + xml_escape(title_) + "</title>";

@@ -20,8 +20,8 @@ std::string csv(const jobs::ClassifyResult& result) {
   for (const jobs::ClassifiedFile& f : result.files) {
     for (const jobs::ClassifiedSegment& s : f.segments) {
       const PrimitiveAssignment& a = s.assignment;
-      out << fmt::format("{},{},{},{},{:.6g},{},{:.6g},{:.4f},{:.4g}\n", f.input, s.start, s.end, a.primitive, a.distance,
-                         a.runner_up, a.runner_up_distance, a.confidence, s.nearest_rms_deg);
+      out << fmt::format("{},{},{},{},{:.6g},{},{:.6g},{:.4f},{:.4g}\n", f.input, s.start, s.end, a.primitive,
+                         a.distance, a.runner_up, a.runner_up_distance, a.confidence, s.nearest_rms_deg);
     }
   }
   return out.str();

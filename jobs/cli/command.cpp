@@ -7,8 +7,7 @@
 namespace mv::cli {
 
 void add_threads_option(CLI::App& command, GlobalOptions& globals) {
-  command.add_option("--threads", globals.threads, "Worker threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber);
+  command.add_option("--threads", globals.threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
 }
 
 void add_config_options(CLI::App& command, ConfigOptions& options) {

@@ -15,7 +15,8 @@ void add_config_command(CLI::App& app, GlobalOptions&, Action& action) {
   auto check = std::make_shared<std::string>();
   auto overrides = std::make_shared<std::vector<std::string>>();
   command->add_flag("--print-defaults", *print_defaults, "Print every key with its default and a comment");
-  command->add_option("--check", *check, "Validate this config file (- = standard input; exit 1 with the key path on error)");
+  command->add_option("--check", *check,
+                      "Validate this config file (- = standard input; exit 1 with the key path on error)");
   command->add_option("--set", *overrides, "Override a key: key.path=value (with --check)");
   command->callback([=, &action] {
     action = [=]() -> int {

@@ -35,11 +35,16 @@ struct EvaluateArguments {
 };
 
 ordered_json agreement_json(const BoundaryAgreement& a) {
-  return {{"detected", a.detected_count},   {"reference", a.reference_count},
-          {"matched", a.matched_count},     {"reference_hits", a.reference_hits},
-          {"precision", a.precision},       {"recall", a.recall},
-          {"matched_recall", a.matched_recall}, {"f1", a.f1},
-          {"chance_recall", a.chance_recall}, {"covered_frames", a.covered_frames},
+  return {{"detected", a.detected_count},
+          {"reference", a.reference_count},
+          {"matched", a.matched_count},
+          {"reference_hits", a.reference_hits},
+          {"precision", a.precision},
+          {"recall", a.recall},
+          {"matched_recall", a.matched_recall},
+          {"f1", a.f1},
+          {"chance_recall", a.chance_recall},
+          {"covered_frames", a.covered_frames},
           {"frames", a.frame_count}};
 }
 
@@ -159,10 +164,10 @@ void add_evaluate_segments_command(CLI::App& app, GlobalOptions& /*globals*/, Ac
       ->required();
   CLI::Option* frames =
       command->add_option("--tolerance", arguments->tolerance_frames, "Tolerance in frames (default 60)");
-  CLI::Option* seconds =
-      command->add_option("--tolerance-s", arguments->tolerance_s_value,
-                          "Tolerance in seconds (converted with each stream's fps)")
-          ->excludes(frames);
+  CLI::Option* seconds = command
+                             ->add_option("--tolerance-s", arguments->tolerance_s_value,
+                                          "Tolerance in seconds (converted with each stream's fps)")
+                             ->excludes(frames);
   command->add_flag("--json", arguments->json, "Machine-readable output (JSON) instead of a table");
   command->callback([&action, arguments, seconds] {
     if (seconds->count() > 0) arguments->tolerance_s = arguments->tolerance_s_value;

@@ -110,8 +110,10 @@ int run_generate_command(GenerateArguments& arguments) {
       "generate: {} session(s) × {} stream(s), {} frames at {} Hz ({:.1f} min), {} primitives -> {} ({:.2f} s)",
       options.sessions, options.streams_per_session, frame_total, options.fps,
       static_cast<double>(frame_total) / options.fps / 60.0, primitive_total, out.string(), seconds);
-  spdlog::info("generate: each folder is a session (labels.csv names session/stream): "
-               "motionvocab ingest --archive A.h5 --grouping per_directory {}", out.string());
+  spdlog::info(
+      "generate: each folder is a session (labels.csv names session/stream): "
+      "motionvocab ingest --archive A.h5 --grouping per_directory {}",
+      out.string());
   return kOk;
 }
 

@@ -27,8 +27,8 @@ std::vector<jobs::SessionInputs> grouped_sessions(const IngestArguments& argumen
   config.inputs = arguments.options.inputs;
   config.asf = arguments.options.asf_path;
   config.session_pattern = arguments.session_pattern;
-  config.grouping = arguments.grouping == "per_directory" ? io::SessionGrouping::per_directory
-                                                          : io::SessionGrouping::per_pattern;
+  config.grouping =
+      arguments.grouping == "per_directory" ? io::SessionGrouping::per_directory : io::SessionGrouping::per_pattern;
   try {
     jobs::GroupedInputs grouped = jobs::group_inputs(config);
     for (const std::string& rejection : grouped.rejections) spdlog::warn("ingest: {}", rejection);
@@ -72,16 +72,16 @@ int run_ingest_command(IngestArguments& arguments) {
 
 void add_ingest_command(CLI::App& app, GlobalOptions& globals, Action& action) {
   auto arguments = std::make_shared<IngestArguments>();
-  CLI::App* command = app.add_subcommand(
-      "ingest", "Add BVH and ASF/AMC capture files to an archive, one stream per file");
-  command->add_option("--archive", arguments->archive_path, "Archive file (HDF5); created when missing")
-      ->required();
+  CLI::App* command =
+      app.add_subcommand("ingest", "Add BVH and ASF/AMC capture files to an archive, one stream per file");
+  command->add_option("--archive", arguments->archive_path, "Archive file (HDF5); created when missing")->required();
   command->add_option("--session", arguments->options.session,
                       "Make all files streams of one new session of this name (file-name order); "
                       "default: each file is its own session named by its stem");
-  command->add_option("--grouping", arguments->grouping,
-                      "Sessions: per_file (each file by its stem), per_directory (a folder of streams, as generate "
-                      "writes them, is one session named by the folder) or per_pattern (--session-pattern)")
+  command
+      ->add_option("--grouping", arguments->grouping,
+                   "Sessions: per_file (each file by its stem), per_directory (a folder of streams, as generate "
+                   "writes them, is one session named by the folder) or per_pattern (--session-pattern)")
       ->check(CLI::IsMember({"per_file", "per_directory", "per_pattern"}))
       ->excludes("--session")
       ->capture_default_str();
@@ -89,13 +89,13 @@ void add_ingest_command(CLI::App& app, GlobalOptions& globals, Action& action) {
                       "With --grouping per_pattern: regex on file stems whose group 1 names the session");
   command->add_option("--asf", arguments->options.asf_path,
                       "ASF skeleton for the AMC files (default: the single .asf beside each)");
-  command->add_option("--fps", arguments->options.amc_fps, "Frame rate recorded for AMC files")
-      ->capture_default_str();
+  command->add_option("--fps", arguments->options.amc_fps, "Frame rate recorded for AMC files")->capture_default_str();
   command->add_flag("--force", arguments->options.force,
                     "Re-ingest files whose content is already in the archive (rewrite in place)");
   add_threads_option(*command, globals);
-  command->add_option("paths", arguments->options.inputs,
-                      "Capture files, or directories (every *.bvh and *.amc below them)")
+  command
+      ->add_option("paths", arguments->options.inputs,
+                   "Capture files, or directories (every *.bvh and *.amc below them)")
       ->required();
   command->callback([&action, arguments] { action = [arguments] { return run_ingest_command(*arguments); }; });
 }

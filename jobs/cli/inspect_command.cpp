@@ -54,12 +54,13 @@ ordered_json describe_global(const io::ArchiveReader& archive) {
   const auto text = [&](const char* name) {
     return archive.has_attribute(root, name) ? archive.read_attribute<std::string>(root, name) : std::string();
   };
-  return {{"sessions", archive.exists(root + "/session_names") ? archive.read_strings(root + "/session_names").size() : 0},
-          {"primitives", archive.read_attribute<std::int64_t>(root, "primitive_count")},
-          {"behaviors", archive.read_attribute<std::int64_t>(root, "behavior_count")},
-          {"primitive_method", text("primitive_method")},
-          {"behavior_method", text("behavior_method")},
-          {"primitive_update", text("primitive_update")}};
+  return {
+      {"sessions", archive.exists(root + "/session_names") ? archive.read_strings(root + "/session_names").size() : 0},
+      {"primitives", archive.read_attribute<std::int64_t>(root, "primitive_count")},
+      {"behaviors", archive.read_attribute<std::int64_t>(root, "behavior_count")},
+      {"primitive_method", text("primitive_method")},
+      {"behavior_method", text("behavior_method")},
+      {"primitive_update", text("primitive_update")}};
 }
 
 ordered_json describe(const io::ArchiveReader& archive) {
@@ -187,10 +188,11 @@ std::string format_text(const ordered_json& model) {
   text += "\n" + format_table(stages, {false, true});
   if (const auto& global = model["global_vocabulary"]; !global.is_null()) {
     const std::string update = global["primitive_update"].get<std::string>();
-    text += fmt::format("\nglobal vocabulary: {} primitives, {} behaviors over {} sessions (methods {} / {}{})\n",
-                        global["primitives"].get<std::int64_t>(), global["behaviors"].get<std::int64_t>(),
-                        global["sessions"].get<std::size_t>(), global["primitive_method"].get<std::string>(),
-                        global["behavior_method"].get<std::string>(), update.empty() ? "" : "; primitive pass " + update);
+    text +=
+        fmt::format("\nglobal vocabulary: {} primitives, {} behaviors over {} sessions (methods {} / {}{})\n",
+                    global["primitives"].get<std::int64_t>(), global["behaviors"].get<std::int64_t>(),
+                    global["sessions"].get<std::size_t>(), global["primitive_method"].get<std::string>(),
+                    global["behavior_method"].get<std::string>(), update.empty() ? "" : "; primitive pass " + update);
   }
   const auto& runs = model["runs"];
   text += runs.empty() ? std::string("\nruns: none\n") : fmt::format("\nruns: {}\n", runs.size());

@@ -56,7 +56,8 @@ void refuse_existing_output(const std::string& spec, bool force) {
   if (spec == "-") return;
   const auto [file, path] = io::split_dataset_spec(spec);
   if (file.empty()) {
-    if (!force && std::filesystem::exists(spec)) throw io::ParseError(spec, 0, "exists; not overwritten (--force replaces it)");
+    if (!force && std::filesystem::exists(spec))
+      throw io::ParseError(spec, 0, "exists; not overwritten (--force replaces it)");
     return;
   }
   if (std::filesystem::exists(file) && io::has_matrix_dataset(file, path) && !force) {
@@ -94,8 +95,8 @@ ordered_json sizes_json(const Components& c) {
 ordered_json count_json(Eigen::Index value) { return value < 0 ? ordered_json() : ordered_json(value); }
 ordered_json time_json(double value) { return value < 0 ? ordered_json() : ordered_json(value); }
 
-ordered_json summary_json(const IsomapArguments& arguments, const StIsomapResult& result,
-                          double read_s, double write_s, double total_s) {
+ordered_json summary_json(const IsomapArguments& arguments, const StIsomapResult& result, double read_s, double write_s,
+                          double total_s) {
   const StIsomapSummary& s = result.summary;
   const StIsomapOptions& o = arguments.options;
   ordered_json options = {{"mode", std::string(to_string(o.mode))},
@@ -120,30 +121,32 @@ ordered_json summary_json(const IsomapArguments& arguments, const StIsomapResult
           {"sequences", s.sequences},
           {"spatial_neighbors", count_json(s.spatial_neighbors)},
           {"wtn_edges", count_json(s.wtn_edges)},
-          {"ctn", {{"pairs", count_json(s.ctn_pairs)},
-                   {"components", count_json(s.ctn_components)},
-                   {"largest_components", o.mode == EmbeddingMode::st ? sizes_json(result.ctn_components)
-                                                                      : ordered_json()}}},
-          {"graph", {{"edges", count_json(s.graph_edges)},
-                     {"components", count_json(s.graph_components)},
-                     {"component_sizes", s.graph_components > 0 ? sizes_json(result.graph_components)
-                                                                : ordered_json()},
-                     {"joining_links", count_json(s.joining_links)}}},
-          {"eigensolver", {{"status", std::string(to_string(s.eigensolver.status))},
-                           {"iterations", count_json(s.eigensolver.iterations)},
-                           {"matrix_vector_products", count_json(s.eigensolver.matrix_vector_products)},
-                           {"lanczos_vectors", count_json(s.eigensolver.lanczos_vectors)}}},
+          {"ctn",
+           {{"pairs", count_json(s.ctn_pairs)},
+            {"components", count_json(s.ctn_components)},
+            {"largest_components", o.mode == EmbeddingMode::st ? sizes_json(result.ctn_components) : ordered_json()}}},
+          {"graph",
+           {{"edges", count_json(s.graph_edges)},
+            {"components", count_json(s.graph_components)},
+            {"component_sizes", s.graph_components > 0 ? sizes_json(result.graph_components) : ordered_json()},
+            {"joining_links", count_json(s.joining_links)}}},
+          {"eigensolver",
+           {{"status", std::string(to_string(s.eigensolver.status))},
+            {"iterations", count_json(s.eigensolver.iterations)},
+            {"matrix_vector_products", count_json(s.eigensolver.matrix_vector_products)},
+            {"lanczos_vectors", count_json(s.eigensolver.lanczos_vectors)}}},
           {"eigenvalues", vector_json(result.eigenvalues)},
           {"residual_variance", vector_json(result.residual_variance)},
-          {"times_s", {{"read", read_s},
-                       {"neighbors", time_json(s.times.neighbors_s)},
-                       {"temporal_neighbors", time_json(s.times.temporal_neighbors_s)},
-                       {"graph", time_json(s.times.graph_s)},
-                       {"geodesics", time_json(s.times.geodesics_s)},
-                       {"eigensolve", time_json(s.times.eigensolve_s)},
-                       {"residual_variance", time_json(s.times.residual_variance_s)},
-                       {"write", time_json(write_s)},
-                       {"total", total_s}}}};
+          {"times_s",
+           {{"read", read_s},
+            {"neighbors", time_json(s.times.neighbors_s)},
+            {"temporal_neighbors", time_json(s.times.temporal_neighbors_s)},
+            {"graph", time_json(s.times.graph_s)},
+            {"geodesics", time_json(s.times.geodesics_s)},
+            {"eigensolve", time_json(s.times.eigensolve_s)},
+            {"residual_variance", time_json(s.times.residual_variance_s)},
+            {"write", time_json(write_s)},
+            {"total", total_s}}}};
 }
 
 int run_isomap_command(IsomapArguments& arguments) {
@@ -186,8 +189,7 @@ int run_isomap_command(IsomapArguments& arguments) {
     return kInputRejected;
   }
   const double read_s = seconds_since(start);
-  spdlog::debug("isomap: read {} points of dimension {} in {:.3f} s", points.rows(), points.cols(),
-                read_s);
+  spdlog::debug("isomap: read {} points of dimension {} in {:.3f} s", points.rows(), points.cols(), read_s);
 
   StIsomapResult result;
   try {
@@ -225,8 +227,7 @@ int run_isomap_command(IsomapArguments& arguments) {
       break;
   }
   if (arguments.summary) {
-    const std::string text =
-        summary_json(arguments, result, read_s, write_s, seconds_since(start)).dump(2) + "\n";
+    const std::string text = summary_json(arguments, result, read_s, write_s, seconds_since(start)).dump(2) + "\n";
     std::fwrite(text.data(), 1, text.size(), stdout);
     std::fflush(stdout);
   }
@@ -238,44 +239,42 @@ int run_isomap_command(IsomapArguments& arguments) {
 void add_isomap_command(CLI::App& app, GlobalOptions& globals, Action& action) {
   auto arguments = std::make_shared<IsomapArguments>();
   StIsomapOptions& o = arguments->options;
-  CLI::App* command = app.add_subcommand(
-      "isomap", "Embed points given in temporal order with spatio-temporal Isomap (or Isomap, PCA)");
-  command->add_option("--input", arguments->input,
-                      "Points, one per row: CSV without header (- = standard input), or an HDF5 dataset file.h5:/path")
+  CLI::App* command =
+      app.add_subcommand("isomap", "Embed points given in temporal order with spatio-temporal Isomap (or Isomap, PCA)");
+  command
+      ->add_option("--input", arguments->input,
+                   "Points, one per row: CSV without header (- = standard input), or an HDF5 dataset file.h5:/path")
       ->required();
-  command->add_option("--output", arguments->output,
-                      "Embedding, one row per point (CSV, - = standard output, or file.h5:/path: added beside what the file holds)")
+  command
+      ->add_option(
+          "--output", arguments->output,
+          "Embedding, one row per point (CSV, - = standard output, or file.h5:/path: added beside what the file holds)")
       ->required();
   command->add_flag("--force", arguments->force, "Replace an existing output CSV or dataset");
-  CLI::Option* k = command->add_option("--k", o.k, "Nearest neighbours per point")
-                       ->capture_default_str();
-  command->add_option("--epsilon", arguments->epsilon,
-                      "Use an epsilon-ball of this radius instead of k nearest neighbours")
+  CLI::Option* k = command->add_option("--k", o.k, "Nearest neighbours per point")->capture_default_str();
+  command
+      ->add_option("--epsilon", arguments->epsilon,
+                   "Use an epsilon-ball of this radius instead of k nearest neighbours")
       ->excludes(k);
   command->add_option("--dims", o.dims, "Embedding dimensions")->capture_default_str();
   command->add_option("--mode", arguments->mode, "st (spatio-temporal), spatial (Isomap) or pca")
       ->capture_default_str();
-  command->add_option("--c-ctn", o.c_ctn, "Distance divisor for common temporal neighbours")
+  command->add_option("--c-ctn", o.c_ctn, "Distance divisor for common temporal neighbours")->capture_default_str();
+  command->add_option("--c-atn", o.c_atn, "Distance divisor for adjacent temporal neighbours (negative: keep distance)")
       ->capture_default_str();
-  command->add_option("--c-atn", o.c_atn,
-                      "Distance divisor for adjacent temporal neighbours (negative: keep distance)")
+  command
+      ->add_option("--trivial-window", o.trivial_window,
+                   "Same-sequence points within this many rows are not spatial neighbours")
       ->capture_default_str();
-  command->add_option("--trivial-window", o.trivial_window,
-                      "Same-sequence points within this many rows are not spatial neighbours")
-      ->capture_default_str();
-  command->add_option("--breaks", arguments->breaks,
-                      "CSV of row indices where a new sequence starts");
-  command->add_option("--metric", arguments->metric, "euclidean or phase-space")
-      ->capture_default_str();
-  command->add_option("--velocity-weight", o.velocity_weight,
-                      "Weight of velocities in phase space")
+  command->add_option("--breaks", arguments->breaks, "CSV of row indices where a new sequence starts");
+  command->add_option("--metric", arguments->metric, "euclidean or phase-space")->capture_default_str();
+  command->add_option("--velocity-weight", o.velocity_weight, "Weight of velocities in phase space")
       ->capture_default_str();
   command->add_flag("--join-components", o.join_components,
                     "Join a disconnected graph by the shortest links between components");
   command->add_flag("--summary", arguments->summary, "Print the run's summary as JSON on stdout");
   add_threads_option(*command, globals);
-  command->callback(
-      [&action, arguments] { action = [arguments] { return run_isomap_command(*arguments); }; });
+  command->callback([&action, arguments] { action = [arguments] { return run_isomap_command(*arguments); }; });
 }
 
 }  // namespace mv::cli

@@ -19,13 +19,17 @@ void add_report_command(CLI::App& app, GlobalOptions& globals, Action& action) {
     jobs::ReportOptions report;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("report", "Write a static HTML report (plots, 3D player, report.json) of an archive");
+  CLI::App* command =
+      app.add_subcommand("report", "Write a static HTML report (plots, 3D player, report.json) of an archive");
   command->add_option("--archive", o->archive, "Archive (HDF5)")->required()->check(CLI::ExistingFile);
-  command->add_option("-o,--output", o->output, "Directory to write (index.html, one page per session, report.json)")->required();
-  command->add_option("--synth", o->report.synth_dir,
-                      "Synthesised motion to include in the player: DIR/<session>/*.bvh (default: <archive dir>/synth)")
+  command->add_option("-o,--output", o->output, "Directory to write (index.html, one page per session, report.json)")
+      ->required();
+  command
+      ->add_option("--synth", o->report.synth_dir,
+                   "Synthesised motion to include in the player: DIR/<session>/*.bvh (default: <archive dir>/synth)")
       ->check(CLI::ExistingDirectory);
-  command->add_option("--three", o->report.three_bundle, "three.js bundle for the player (default: found beside the binary)");
+  command->add_option("--three", o->report.three_bundle,
+                      "three.js bundle for the player (default: found beside the binary)");
   command->add_option("--path-samples", o->report.max_path_samples, "Interpolated samples drawn per primitive")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--player-samples", o->report.player_samples, "Samples per primitive the player offers")

@@ -92,7 +92,8 @@ int run_command(const RunArguments& arguments, const GlobalOptions& globals) {
   if (!result.report_error.empty()) spdlog::error("report: {}", result.report_error);
   // Finished work is committed; main() maps the stop to 128 + signal.
   if (result.stopped) jobs::throw_if_stop_requested();
-  return result.inputs_rejected > 0 || result.sessions_failed > 0 || !result.report_error.empty() ? kInputRejected : kOk;
+  return result.inputs_rejected > 0 || result.sessions_failed > 0 || !result.report_error.empty() ? kInputRejected
+                                                                                                  : kOk;
 }
 
 }  // namespace
@@ -101,27 +102,31 @@ void add_run_command(CLI::App& app, GlobalOptions& globals, Action& action) {
   auto arguments = std::make_shared<RunArguments>();
   CLI::App* command = app.add_subcommand(
       "run", "Run ingest, segment, derive, synth and report for every session of a config (resumable)");
-  command->add_option("config", arguments->config.path, "Experiment config (YAML)")->required()->check(CLI::ExistingFile);
+  command->add_option("config", arguments->config.path, "Experiment config (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   command->add_option("--input", arguments->inputs,
                       "Replace the config's ingest.inputs: files or directories (repeatable)");
   command->add_option("--output", arguments->output, "Replace the config's output directory");
   command->add_option("--set", arguments->config.overrides, "Override a config key: key.path=value (repeatable)");
   command->add_flag("--force", arguments->force, "Recompute segment, derive and synth even when up to date");
   command->add_flag("--no-report", arguments->no_report, "Skip the report stage (<output>/report/)");
-  command->add_option("--progress", arguments->progress, "Progress display: auto (terminal line or log lines), terminal, lines, none")
+  command
+      ->add_option("--progress", arguments->progress,
+                   "Progress display: auto (terminal line or log lines), terminal, lines, none")
       ->check(CLI::IsMember({"auto", "terminal", "lines", "none"}))
       ->capture_default_str();
   command->add_option("--progress-interval", arguments->progress_interval_s, "Seconds between progress log lines")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command->add_option("--commit-interval", arguments->commit_interval_s,
-                      "Seconds between commits of finished work (a kill loses at most this much)")
+  command
+      ->add_option("--commit-interval", arguments->commit_interval_s,
+                   "Seconds between commits of finished work (a kill loses at most this much)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   add_threads_option(*command, globals);
-  command->callback([&action, &globals, arguments] {
-    action = [arguments, &globals] { return run_command(*arguments, globals); };
-  });
+  command->callback(
+      [&action, &globals, arguments] { action = [arguments, &globals] { return run_command(*arguments, globals); }; });
 }
 
 }  // namespace mv::cli

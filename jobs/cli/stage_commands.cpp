@@ -15,7 +15,8 @@ namespace mv::cli {
 
 namespace {
 
-using StageRunner = std::function<jobs::StageSummary(io::ArchiveWriter&, const io::Config&, const std::vector<std::string>&, bool)>;
+using StageRunner =
+    std::function<jobs::StageSummary(io::ArchiveWriter&, const io::Config&, const std::vector<std::string>&, bool)>;
 
 void add_stage_command(CLI::App& app, GlobalOptions& globals, Action& action, const char* name, const char* description,
                        const char* verb, StageRunner run, StageRunner global_run = nullptr) {
@@ -33,8 +34,9 @@ void add_stage_command(CLI::App& app, GlobalOptions& globals, Action& action, co
   command->add_option("--session", o->sessions, "Only these sessions (repeatable; default all)");
   command->add_flag("--force", o->force, "Recompute even when the stored result is up to date");
   if (global_run) {
-    command->add_flag("--global", o->global,
-                      "One vocabulary across all sessions, under /vocab/_global (the config's global: section)")
+    command
+        ->add_flag("--global", o->global,
+                   "One vocabulary across all sessions, under /vocab/_global (the config's global: section)")
         ->excludes("--session");
     command->add_flag("--auto", o->auto_select,
                       "Choose k, dimensions and separations from the data (derive.auto: true; evidence in the summary; "
@@ -47,8 +49,8 @@ void add_stage_command(CLI::App& app, GlobalOptions& globals, Action& action, co
       io::Config config = load_command_config(o->config);
       if (o->auto_select) config.derive.auto_select = true;
       io::ArchiveWriter archive(o->archive, std::string("motionvocab ") + MV_VERSION);
-      const jobs::StageSummary summary = o->global ? global_run(archive, config, {}, o->force)
-                                                   : run(archive, config, o->sessions, o->force);
+      const jobs::StageSummary summary =
+          o->global ? global_run(archive, config, {}, o->force) : run(archive, config, o->sessions, o->force);
       spdlog::info("{}: {}", name, summary.BriefReport(verb));
       return summary.failed > 0 ? kInputRejected : kOk;
     };
@@ -58,16 +60,16 @@ void add_stage_command(CLI::App& app, GlobalOptions& globals, Action& action, co
 }  // namespace
 
 void add_segment_command(CLI::App& app, GlobalOptions& globals, Action& action) {
-  add_stage_command(app, globals, action, "segment", "Segment streams (KCS) and normalise segments in time", "segmented",
-                    jobs::run_segment_stage);
+  add_stage_command(app, globals, action, "segment", "Segment streams (KCS) and normalise segments in time",
+                    "segmented", jobs::run_segment_stage);
 }
 
 void add_derive_command(CLI::App& app, GlobalOptions& globals, Action& action) {
-  add_stage_command(app, globals, action, "derive", "Derive primitives, behaviors and transitions from segmented sessions",
-                    "derived", jobs::run_derive_stage,
-                    [](io::ArchiveWriter& archive, const io::Config& config, const std::vector<std::string>&, bool force) {
-                      return jobs::run_global_derive_stage(archive, config, force);
-                    });
+  add_stage_command(app, globals, action, "derive",
+                    "Derive primitives, behaviors and transitions from segmented sessions", "derived",
+                    jobs::run_derive_stage,
+                    [](io::ArchiveWriter& archive, const io::Config& config, const std::vector<std::string>&,
+                       bool force) { return jobs::run_global_derive_stage(archive, config, force); });
 }
 
 }  // namespace mv::cli

@@ -21,18 +21,20 @@ double ari(const jobs::TuneScore& s) { return s.behavior_ari; }
 double purity(const jobs::TuneScore& s) { return s.primitive_purity_over_chance; }
 
 void print_report(const jobs::TuneResult& r) {
-  fmt::print("tune: {} labelled session(s), {} settings (#0 is the config's own, #1 with derive.auto flipped, #2 with "
-             "the other behavior grouping)\n",
-             r.sessions.size(), r.settings.size());
+  fmt::print(
+      "tune: {} labelled session(s), {} settings (#0 is the config's own, #1 with derive.auto flipped, #2 with "
+      "the other behavior grouping)\n",
+      r.sessions.size(), r.settings.size());
   if (r.folds.empty()) {
-    fmt::print("  one labelled session: no held-out estimate is possible; the scores below are in-sample (optimistic)\n");
+    fmt::print(
+        "  one labelled session: no held-out estimate is possible; the scores below are in-sample (optimistic)\n");
   } else {
     fmt::print("  leave-one-session-out: the setting chosen on the other sessions, scored on the held-out one\n");
     fmt::print("  {:<24} {:>8} {:>13} {:>7} {:>15}\n", "held out", "setting", "behavior NMI", "ARI", "purity-chance");
     for (const jobs::TuneFold& f : r.folds) {
       fmt::print("  {:<24} {:>8} {:>13.3f} {:>7.3f} {:>15.3f}{}\n", f.held_out, fmt::format("#{}", f.chosen),
-                 f.held_out_score.behavior_nmi, f.held_out_score.behavior_ari, f.held_out_score.primitive_purity_over_chance,
-                 f.held_out_score.failed ? "  (failed: scored 0)" : "");
+                 f.held_out_score.behavior_nmi, f.held_out_score.behavior_ari,
+                 f.held_out_score.primitive_purity_over_chance, f.held_out_score.failed ? "  (failed: scored 0)" : "");
     }
     auto line = [&](const char* name, double (*of)(const jobs::TuneScore&)) {
       const jobs::TuneResult::Summary h = r.held_out(of);
@@ -44,17 +46,17 @@ void print_report(const jobs::TuneResult& r) {
   }
   fmt::print("  the config's own (#0), in-sample: behavior NMI {:.3f}, ARI {:.3f}\n", r.in_sample(nmi, 0),
              r.in_sample(ari, 0));
-  fmt::print("  chosen: setting #{} (best mean over all sessions; in-sample behavior NMI {:.3f}, ARI {:.3f})\n", r.chosen,
-             r.in_sample(nmi), r.in_sample(ari));
-  for (const auto& [key, value] : r.settings[static_cast<size_t>(r.chosen)].values) fmt::print("    {} = {:g}\n", key, value);
+  fmt::print("  chosen: setting #{} (best mean over all sessions; in-sample behavior NMI {:.3f}, ARI {:.3f})\n",
+             r.chosen, r.in_sample(nmi), r.in_sample(ari));
+  for (const auto& [key, value] : r.settings[static_cast<size_t>(r.chosen)].values)
+    fmt::print("    {} = {:g}\n", key, value);
   if (r.settings.size() > 1) {
     fmt::print("  the config's own with derive.auto {} (#1), in-sample: behavior NMI {:.3f}, ARI {:.3f}\n",
                r.settings[1].options.auto_select ? "on" : "off", r.in_sample(nmi, 1), r.in_sample(ari, 1));
   }
   if (r.settings.size() > 2) {
     fmt::print("  the config's own with behavior_grouping {} (#2), in-sample: behavior NMI {:.3f}, ARI {:.3f}\n",
-               to_string(r.settings[2].options.behavior_grouping),
-               r.in_sample(nmi, 2), r.in_sample(ari, 2));
+               to_string(r.settings[2].options.behavior_grouping), r.in_sample(nmi, 2), r.in_sample(ari, 2));
   }
 }
 
@@ -74,12 +76,14 @@ void add_tune_command(CLI::App& app, GlobalOptions& globals, Action& action) {
   CLI::App* command = app.add_subcommand(
       "tune", "Search derive parameters on labelled sessions, with leave-one-session-out cross-validation");
   command->add_option("--archive", o->archive, "Archive (HDF5) with segmented sessions")->required();
-  command->add_option("--labels", o->labels, "Labels CSV: session,start_frame,end_frame then label, or primitive,behavior")
+  command
+      ->add_option("--labels", o->labels, "Labels CSV: session,start_frame,end_frame then label, or primitive,behavior")
       ->required();
   command->add_option("--session", o->sessions, "Only these sessions (default: every session the labels cover)");
   command->add_option("--budget", o->tune.budget, "Settings to try, the config's own included")
       ->check(CLI::PositiveNumber);
-  command->add_option("--steps", o->tune.steps, "Half-width of each parameter's grid around the config's value, in steps")
+  command
+      ->add_option("--steps", o->tune.steps, "Half-width of each parameter's grid around the config's value, in steps")
       ->check(CLI::PositiveNumber);
   command->add_option("--seed", o->tune.seed, "Seed of the settings drawn");
   command->add_option("-o,--output", o->output, "Write the config with the chosen derive parameters (YAML)");

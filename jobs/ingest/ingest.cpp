@@ -160,8 +160,7 @@ IngestSummary run_ingest(const IngestOptions& options, io::ArchiveWriter& archiv
   };
   std::string shared_session;  // the --session target, once created
 
-  const int threads = static_cast<int>(
-      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  const int threads = static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
   const std::size_t batch =
       static_cast<std::size_t>(options.batch_files > 0 ? options.batch_files : 2 * std::max(1, threads));
 
@@ -204,10 +203,9 @@ IngestSummary run_ingest(const IngestOptions& options, io::ArchiveWriter& archiv
       } else {
         const std::string stem = fs::path(path).stem().string();
         if (options.session.empty() || shared_session.empty()) {
-          location.session = unique_name(options.session.empty() ? stem : options.session,
-                                         [&](const std::string& name) {
-                                           return archive.exists(io::layout::session_path(name));
-                                         });
+          location.session =
+              unique_name(options.session.empty() ? stem : options.session,
+                          [&](const std::string& name) { return archive.exists(io::layout::session_path(name)); });
           archive.create_session(location.session);
           ++summary.sessions_created;
           if (!options.session.empty()) shared_session = location.session;
@@ -225,9 +223,8 @@ IngestSummary run_ingest(const IngestOptions& options, io::ArchiveWriter& archiv
       ++summary.added;
       summary.frames_added += motion.frame_count();
       spdlog::info("{}: {} session '{}' stream '{}' ({} frames, {} channels, {:g} fps)", path,
-                   replacing ? "replaced" : "added as",
-                   location.session, location.stream, motion.frame_count(), motion.skeleton.channel_count(),
-                   motion.fps());
+                   replacing ? "replaced" : "added as", location.session, location.stream, motion.frame_count(),
+                   motion.skeleton.channel_count(), motion.fps());
       result.motion.reset();  // memory: the batch keeps only what is still to be written
       // Without --session every file is a finished session: publish it now.
       if (options.session.empty() && options.commit) archive.commit();

@@ -39,12 +39,13 @@ GroupedInputs group_inputs(const io::IngestConfig& config) {
     try {
       pattern = std::regex(config.session_pattern, std::regex::ECMAScript);
     } catch (const std::regex_error& e) {
-      throw std::invalid_argument("ingest.session_pattern: expected an ECMAScript regex, found '" + config.session_pattern +
-                                  "' (" + e.what() + ")");
+      throw std::invalid_argument("ingest.session_pattern: expected an ECMAScript regex, found '" +
+                                  config.session_pattern + "' (" + e.what() + ")");
     }
     if (pattern.mark_count() < 1) {
-      throw std::invalid_argument("ingest.session_pattern: expected a regex with a capture group naming the session, found '" +
-                                  config.session_pattern + "'");
+      throw std::invalid_argument(
+          "ingest.session_pattern: expected a regex with a capture group naming the session, found '" +
+          config.session_pattern + "'");
     }
   }
   IngestOptions expand;
@@ -58,8 +59,8 @@ GroupedInputs group_inputs(const io::IngestConfig& config) {
     }
     const std::string session = session_of(file, config, &pattern);
     if (session.empty()) {
-      grouped.rejections.push_back(file + ": the file stem does not match ingest.session_pattern '" + config.session_pattern +
-                                   "' (its first group names the session)");
+      grouped.rejections.push_back(file + ": the file stem does not match ingest.session_pattern '" +
+                                   config.session_pattern + "' (its first group names the session)");
       continue;
     }
     const auto [it, added] = index_of.try_emplace(session, grouped.sessions.size());

@@ -63,7 +63,7 @@ io::RunRecord merge_parts(const io::Config& config, const PipelineOptions& optio
                           int ranks, const io::RunRecord& own, bool stopped) {
   io::ArchiveWriter archive(run_archive_path(config), options.tool_version);
   std::vector<io::RunRecord> parts;
-  std::vector<std::unique_ptr<io::ArchiveReader>> readers;
+  std::vector<std::unique_ptr<io::ArchiveReader> > readers;
   for (int r = 0; r < ranks; ++r) {
     readers.push_back(std::make_unique<io::ArchiveReader>(part_path(config, r, ranks)));
     const std::vector<io::RunRecord> runs = io::read_run_records(*readers.back());
@@ -83,7 +83,8 @@ io::RunRecord merge_parts(const io::Config& config, const PipelineOptions& optio
     const io::RunSession& session = part.sessions.at(next[static_cast<std::size_t>(r)]++);
     merged.sessions.push_back(session);
     const io::ArchiveReader& reader = *readers[static_cast<std::size_t>(r)];
-    for (const std::string& object : {io::layout::session_path(session.session), io::layout::vocab_path(session.session)}) {
+    for (const std::string& object :
+         {io::layout::session_path(session.session), io::layout::vocab_path(session.session)}) {
       if (reader.exists(object)) archive.copy_object_from(reader, object);
     }
   }
@@ -142,7 +143,8 @@ PipelineResult run_pipeline_distributed(const io::Config& config, const Pipeline
   int local[4] = {result.inputs_rejected, result.sessions_failed, result.stopped ? 1 : 0, failed_here};
   int total[4] = {0, 0, 0, 0};
   MPI_Allreduce(local, total, 4, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-  if (total[3] > 0) throw std::runtime_error(std::to_string(total[3]) + " rank(s) failed; their part archives are kept for a rerun");
+  if (total[3] > 0)
+    throw std::runtime_error(std::to_string(total[3]) + " rank(s) failed; their part archives are kept for a rerun");
   result.inputs_rejected = total[0];
   result.sessions_failed = total[1];
   result.stopped = total[2] > 0;

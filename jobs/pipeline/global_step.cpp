@@ -14,7 +14,8 @@ io::RunSession global_step(io::ArchiveWriter& archive, const io::Config& config,
   run.session = kGlobalVocabulary;
   // The session stages in their provenance order; only derive applies.
   const auto stages = [](const io::RunStage& derive) {
-    return std::vector<io::RunStage>{{"ingest", "n/a", 0.0, ""}, {"segment", "n/a", 0.0, ""}, derive, {"synth", "n/a", 0.0, ""}};
+    return std::vector<io::RunStage>{
+        {"ingest", "n/a", 0.0, ""}, {"segment", "n/a", 0.0, ""}, derive, {"synth", "n/a", 0.0, ""}};
   };
   io::RunStage stage{"derive", "stopped", 0.0, ""};
   if (stopped) {

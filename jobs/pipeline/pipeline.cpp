@@ -43,7 +43,8 @@ std::string host_name() {
 std::string new_run_id(const std::string& config_hash) {
   const auto now = std::chrono::system_clock::now();
   const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
-  const std::string salt = config_hash + host_name() + std::to_string(getpid()) + std::to_string(now.time_since_epoch().count());
+  const std::string salt =
+      config_hash + host_name() + std::to_string(getpid()) + std::to_string(now.time_since_epoch().count());
   return utc_now("%Y%m%dT%H%M%S") + fmt::format(".{:03}Z-", ms) + io::sha256_hex(salt).substr(0, 8);
 }
 
@@ -85,8 +86,8 @@ PipelineResult run_pipeline(const io::Config& config, const PipelineOptions& opt
   record.config_source = options.config_source;
   record.overrides = options.overrides;
   record.tool_version = options.tool_version;
-  record.threads = static_cast<std::int64_t>(
-      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  record.threads =
+      static_cast<std::int64_t>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
   record.host = host_name();
   record.started = utc_now("%Y-%m-%dT%H:%M:%SZ");
   record.status = "running";
@@ -94,7 +95,8 @@ PipelineResult run_pipeline(const io::Config& config, const PipelineOptions& opt
   record.rejections = grouped.rejections;
 
   fs::create_directories(config.output);
-  if (fs::path(result.archive_path).has_parent_path()) fs::create_directories(fs::path(result.archive_path).parent_path());
+  if (fs::path(result.archive_path).has_parent_path())
+    fs::create_directories(fs::path(result.archive_path).parent_path());
   io::ArchiveWriter writer(result.archive_path, options.tool_version);
   SharedArchive archive(writer, options.commit_interval_s);
   archive.with([&](io::ArchiveWriter& w) { io::write_run_record(w, record); });
@@ -149,7 +151,8 @@ PipelineResult run_pipeline(const io::Config& config, const PipelineOptions& opt
     std::lock_guard<std::mutex> lock(claimed_mutex);
     if (!claimed.insert(work.run.session).second) {
       work.halted = true;
-      work.run.stages[0].message = "the same content as another input group of this run: session '" + work.run.session + "'";
+      work.run.stages[0].message =
+          "the same content as another input group of this run: session '" + work.run.session + "'";
       spdlog::warn("{}: {}", work.inputs.files.front(), work.run.stages[0].message);
     }
     return slot;
@@ -209,9 +212,9 @@ PipelineResult run_pipeline(const io::Config& config, const PipelineOptions& opt
     record.sessions.push_back(std::move(global));
   }
   record.finished = utc_now("%Y-%m-%dT%H:%M:%SZ");
-  record.status = result.stopped ? "stopped"
+  record.status = result.stopped                                               ? "stopped"
                   : (result.inputs_rejected > 0 || result.sessions_failed > 0) ? "complete with rejected inputs"
-                                                                                 : "complete";
+                                                                               : "complete";
   record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   archive.with([&](io::ArchiveWriter& w) { io::write_run_record(w, record); });
   archive.commit_now();
@@ -238,15 +241,18 @@ std::string session_table(const io::RunRecord& record) {
     std::string status = "ok";
     for (const io::RunStage& stage : s.stages) {
       t += stage.seconds;
-      if (stage.status == "failed") status = stage.stage + " failed: " + stage.message;
-      else if (stage.status == "stopped" && status == "ok") status = "stopped before " + stage.stage;
-      else if (stage.status == "not run" && status == "ok") status = stage.message.empty() ? "not run" : stage.message;
+      if (stage.status == "failed")
+        status = stage.stage + " failed: " + stage.message;
+      else if (stage.status == "stopped" && status == "ok")
+        status = "stopped before " + stage.stage;
+      else if (stage.status == "not run" && status == "ok")
+        status = stage.message.empty() ? "not run" : stage.message;
     }
     for (const io::RunStage& stage : s.stages) {  // e.g. a duplicate input, the global method
       if (status == "ok" && !stage.message.empty()) status = stage.message;
     }
-    table += fmt::format("{:<24} {:>10} {:>9} {:>11} {:>10} {:>9.2f}  {}\n", s.session, s.frames, s.segments, s.primitives,
-                         s.behaviors, t, status);
+    table += fmt::format("{:<24} {:>10} {:>9} {:>11} {:>10} {:>9.2f}  {}\n", s.session, s.frames, s.segments,
+                         s.primitives, s.behaviors, t, status);
     seconds += t;
     if (s.session == kGlobalVocabulary) continue;  // its segments are the sessions' again
     frames += s.frames;

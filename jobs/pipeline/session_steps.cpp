@@ -20,7 +20,8 @@ namespace mv::jobs {
 namespace {
 
 io::RunStage& stage_entry(SessionWork& work, std::size_t index) {
-  while (work.run.stages.size() <= index) work.run.stages.push_back({kSessionStages[work.run.stages.size()], "not run", 0.0, ""});
+  while (work.run.stages.size() <= index)
+    work.run.stages.push_back({kSessionStages[work.run.stages.size()], "not run", 0.0, ""});
   return work.run.stages[index];
 }
 
@@ -108,15 +109,15 @@ void segment_step(const StepContext& context, SessionWork& work) {
       work.run.segments = context.archive.with([&](io::ArchiveWriter& w) { return stored_segment_count(w, session); });
       return "skipped";
     }
-    const SegmentInput input =
-        context.archive.with([&](io::ArchiveWriter& w) { return read_segment_input(w, session, context.config.segment); });
+    const SegmentInput input = context.archive.with(
+        [&](io::ArchiveWriter& w) { return read_segment_input(w, session, context.config.segment); });
     const SessionSegmentation segmentation =
         segment_session(input.motions, input.profile, context.config.segment.options, input.manual);
     context.archive.with([&](io::ArchiveWriter& w) { write_session_segmentation(w, session, segmentation, stamp); });
     work.run.segments = 0;
     for (const StreamSegmentation& s : segmentation.streams) work.run.segments += static_cast<int>(s.segments.size());
-    spdlog::info("{}: {} segments over {} streams (profile {})", session, work.run.segments, segmentation.streams.size(),
-                 segmentation.profile);
+    spdlog::info("{}: {} segments over {} streams (profile {})", session, work.run.segments,
+                 segmentation.streams.size(), segmentation.profile);
     return "done";
   });
 }
@@ -142,7 +143,8 @@ void derive_step(const StepContext& context, SessionWork& work) {
     for (const std::string& note : v.notes) spdlog::warn("{}: {}", session, note);
     const std::string summary = vocabulary_summary(session, v, input, context.config).dump();
     context.archive.with([&](io::ArchiveWriter& w) {
-      io::write_vocabulary(w, session, v, input.origin, input.dof_names, input.segments.normalized_frames, stamp, summary);
+      io::write_vocabulary(w, session, v, input.origin, input.dof_names, input.segments.normalized_frames, stamp,
+                           summary);
     });
     work.run.primitives = v.primitive_count;
     work.run.behaviors = v.behavior_count;
@@ -160,7 +162,8 @@ void synth_step(const StepContext& context, SessionWork& work) {
     return context.archive.with([&](io::ArchiveWriter& w) -> std::string {
       const io::StageStamp stamp = synth_stamp(w, session, context.config);
       if (!context.force && synthesis_is_current(context.synth_directory, session, stamp)) return "skipped";
-      const std::vector<SynthesizedFile> files = synthesize_session(w, session, context.config, context.synth_directory, stamp);
+      const std::vector<SynthesizedFile> files =
+          synthesize_session(w, session, context.config, context.synth_directory, stamp);
       spdlog::info("{}: {} synthesised streams under {}", session, files.size(),
                    (std::filesystem::path(context.synth_directory) / session).string());
       return "done";

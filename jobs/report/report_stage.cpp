@@ -33,7 +33,8 @@ namespace rp = io::report;
 namespace {
 
 // The last run recorded in the archive, if any.
-rp::RunProvenance provenance(const io::ArchiveReader& archive, std::map<std::string, std::vector<std::pair<std::string, double>>>& per_session) {
+rp::RunProvenance provenance(const io::ArchiveReader& archive,
+                             std::map<std::string, std::vector<std::pair<std::string, double>>>& per_session) {
   rp::RunProvenance out;
   const std::vector<io::RunRecord> runs = io::read_run_records(archive);
   if (runs.empty()) return out;
@@ -52,7 +53,8 @@ rp::RunProvenance provenance(const io::ArchiveReader& archive, std::map<std::str
     auto& mine = per_session[s.session];
     for (const io::RunStage& stage : s.stages) {
       mine.emplace_back(stage.stage, stage.seconds);
-      auto it = std::find_if(out.stage_seconds.begin(), out.stage_seconds.end(), [&](const auto& e) { return e.first == stage.stage; });
+      auto it = std::find_if(out.stage_seconds.begin(), out.stage_seconds.end(),
+                             [&](const auto& e) { return e.first == stage.stage; });
       if (it == out.stage_seconds.end()) {
         out.stage_seconds.emplace_back(stage.stage, stage.seconds);
       } else {
@@ -148,7 +150,8 @@ std::optional<rp::SelectionEvidence> selection_evidence(const io::ArchiveReader&
     std::vector<double> out;
     if (!pass.contains(key)) return out;
     for (const nlohmann::json& v : pass.at(key)) {
-      out.push_back(v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN());  // NaN is stored as null
+      out.push_back(v.is_number() ? v.get<double>()
+                                  : std::numeric_limits<double>::quiet_NaN());  // NaN is stored as null
     }
     return out;
   };
@@ -177,20 +180,23 @@ std::optional<rp::SelectionEvidence> selection_evidence(const io::ArchiveReader&
 
 rp::SessionReport session_report(const io::ArchiveReader& archive, const io::SessionInfo& info, const std::string& page,
                                  const std::string& data_dir, const std::string& data_rel, const std::string& synth_dir,
-                                 bool player, const std::vector<SkeletonProfile>& profiles, const ReportOptions& options) {
+                                 bool player, const std::vector<SkeletonProfile>& profiles,
+                                 const ReportOptions& options) {
   rp::SessionReport s;
   s.name = info.name;
   s.page = page;
   SessionInputs in;
   for (const io::StreamInfo& stream : info.streams) {
-    rp::StreamEntry e{stream.name, stream.source.source_path, static_cast<int>(stream.n_frames), 1.0 / stream.frame_time_s};
+    rp::StreamEntry e{stream.name, stream.source.source_path, static_cast<int>(stream.n_frames),
+                      1.0 / stream.frame_time_s};
     s.frames += stream.n_frames;
     s.duration_s += static_cast<double>(stream.n_frames) * stream.frame_time_s;
     s.streams.push_back(e);
     in.motions.push_back(archive.read_motion(info.name, stream.name));
   }
   s.has_segments = !info.streams.empty();
-  for (const io::StreamInfo& stream : info.streams) s.has_segments = s.has_segments && io::has_stream_segmentation(archive, info.name, stream.name);
+  for (const io::StreamInfo& stream : info.streams)
+    s.has_segments = s.has_segments && io::has_stream_segmentation(archive, info.name, stream.name);
   if (s.has_segments) {
     for (const io::StreamInfo& stream : info.streams) {
       in.segmentations.push_back(io::read_stream_segmentation(archive, info.name, stream.name));
@@ -207,8 +213,8 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
     stored = io::read_vocabulary(archive, info.name);
     const Vocabulary& v = stored.vocabulary;
     for (std::size_t i = 0; i < v.primitive_of.size(); ++i) {
-      s.segments.push_back({stored.origin.stream_of[i], static_cast<int>(stored.origin.start[i]), static_cast<int>(stored.origin.end[i]),
-                            v.primitive_of[i], v.behavior_of[i]});
+      s.segments.push_back({stored.origin.stream_of[i], static_cast<int>(stored.origin.start[i]),
+                            static_cast<int>(stored.origin.end[i]), v.primitive_of[i], v.behavior_of[i]});
     }
     s.embedding1 = v.embedding1;
     s.embedding2 = v.embedding2;
@@ -220,9 +226,11 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
     s.selection = selection_evidence(archive, info.name);
     s.behavior_grouping = std::string(to_string(derived_with(stored, info.name).behavior_grouping));
     if (static_cast<int>(v.primitive_of.size()) <= options.max_sensitivity_segments) {
-      for (const SensitivityScore& step : parameter_sensitivity(archive, stored, derive_input(archive, info.name), info.name)) {
-        s.sensitivity.push_back({step.parameter, step.base_value, step.value, step.primitives, step.primitive_singletons,
-                                 step.behaviors, step.behavior_singletons, step.primitive_stability, step.behavior_stability});
+      for (const SensitivityScore& step :
+           parameter_sensitivity(archive, stored, derive_input(archive, info.name), info.name)) {
+        s.sensitivity.push_back({step.parameter, step.base_value, step.value, step.primitives,
+                                 step.primitive_singletons, step.behaviors, step.behavior_singletons,
+                                 step.primitive_stability, step.behavior_stability});
       }
     } else {
       s.caps.push_back(fmt::format("Sensitivity: left out, {} segments (more than {}, each step a derivation).",
@@ -235,18 +243,21 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
       e.sample_count = m.sample_count();
       e.distinct_samples = distinct_sample_count(m);
       if (m.exemplar_coordinates.rows() > 0) {
-        const Eigen::VectorXd lo = m.exemplar_coordinates.colwise().minCoeff(), hi = m.exemplar_coordinates.colwise().maxCoeff();
+        const Eigen::VectorXd lo = m.exemplar_coordinates.colwise().minCoeff(),
+                              hi = m.exemplar_coordinates.colwise().maxCoeff();
         e.box_min.assign(lo.data(), lo.data() + lo.size());
         e.box_max.assign(hi.data(), hi.data() + hi.size());
       }
       double total = 0.0;
-      for (const int i : m.exemplars) total += (s.segments[i].end - s.segments[i].start) / s.streams[s.segments[i].stream].fps;
+      for (const int i : m.exemplars)
+        total += (s.segments[i].end - s.segments[i].start) / s.streams[s.segments[i].stream].fps;
       e.mean_exemplar_duration_s = m.exemplars.empty() ? 0.0 : total / static_cast<double>(m.exemplars.size());
       s.primitives.push_back(std::move(e));
     }
   } else if (s.has_segments) {
     for (std::size_t t = 0; t < in.segmentations.size(); ++t) {
-      for (const Segment& g : in.segmentations[t].stream.segments) s.segments.push_back({static_cast<int>(t), g.start, g.end, -1, -1});
+      for (const Segment& g : in.segmentations[t].stream.segments)
+        s.segments.push_back({static_cast<int>(t), g.start, g.end, -1, -1});
     }
   }
   if (in.motions.empty()) return s;
@@ -279,7 +290,8 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
       for (const int k : spread(static_cast<int>(m.exemplars.size()), options.max_path_exemplars)) {
         const rp::SegmentEntry& g = s.segments[m.exemplars[k]];
         const Motion& source = in.motions[g.stream];
-        Motion piece{source.skeleton, source.frames.middleRows(g.start, std::max(1, g.end - g.start)), source.frame_time_s};
+        Motion piece{source.skeleton, source.frames.middleRows(g.start, std::max(1, g.end - g.start)),
+                     source.frame_time_s};
         e.exemplar_paths.push_back(hand_paths(piece, left, right, options.path_points));
       }
       for (const int k : spread(e.distinct_samples < e.sample_count ? e.distinct_samples : e.sample_count,
@@ -287,17 +299,26 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
         e.sample_paths.push_back(hand_paths(sample_motion(m, k), left, right, options.path_points));
       }
     }
-    const int most_exemplars = s.primitives.empty() ? 0 : static_cast<int>(std::max_element(s.primitives.begin(), s.primitives.end(), [](const auto& a, const auto& b) { return a.exemplars.size() < b.exemplars.size(); })->exemplars.size());
+    const int most_exemplars =
+        s.primitives.empty()
+            ? 0
+            : static_cast<int>(
+                  std::max_element(s.primitives.begin(), s.primitives.end(), [](const auto& a, const auto& b) {
+                    return a.exemplars.size() < b.exemplars.size();
+                  })->exemplars.size());
     if (most_exemplars > options.max_path_exemplars) {
-      s.caps.push_back(fmt::format("Hand paths: at most {} exemplars per primitive are drawn (evenly chosen); report.json has the "
-                                   "same subset.", options.max_path_exemplars));
+      s.caps.push_back(
+          fmt::format("Hand paths: at most {} exemplars per primitive are drawn (evenly chosen); report.json has the "
+                      "same subset.",
+                      options.max_path_exemplars));
     }
     if (!s.primitives.empty() && s.primitives.front().sample_count > options.max_path_samples) {
-      s.caps.push_back(fmt::format("Hand paths: {} of {} interpolated samples per primitive are drawn.", options.max_path_samples,
-                                   s.primitives.front().sample_count));
+      s.caps.push_back(fmt::format("Hand paths: {} of {} interpolated samples per primitive are drawn.",
+                                   options.max_path_samples, s.primitives.front().sample_count));
     }
   } else if (s.has_vocabulary) {
-    s.caps.push_back("No hand joints: the skeleton matches no profile with arm substructures, so hand paths are not drawn.");
+    s.caps.push_back(
+        "No hand joints: the skeleton matches no profile with arm substructures, so hand paths are not drawn.");
   }
 
   if (!player) return s;
@@ -309,15 +330,18 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
     const int frames = std::min(m.frame_count(), options.max_player_stream_frames);
     if (frames < m.frame_count()) {
       m.frames.conservativeResize(frames, Eigen::NoChange);
-      s.caps.push_back(fmt::format("Player: stream {} is cut to its first {} of {} frames.", s.streams[t].name, frames, s.streams[t].frames));
+      s.caps.push_back(fmt::format("Player: stream {} is cut to its first {} of {} frames.", s.streams[t].name, frames,
+                                   s.streams[t].frames));
     }
     stream_frames.push_back(frames);
     const std::string key = fmt::format("stream-{}", t);
-    io::report::write_bvh_script((fs::path(data_dir) / (key + ".js")).string(), key, io::format_bvh(m, {.precision = 6}));
+    io::report::write_bvh_script((fs::path(data_dir) / (key + ".js")).string(), key,
+                                 io::format_bvh(m, {.precision = 6}));
   }
   const std::vector<int> listed = spread(static_cast<int>(s.segments.size()), options.max_player_segments);
   if (listed.size() < s.segments.size()) {
-    s.caps.push_back(fmt::format("Player: {} of {} source segments are listed (evenly chosen).", listed.size(), s.segments.size()));
+    s.caps.push_back(
+        fmt::format("Player: {} of {} source segments are listed (evenly chosen).", listed.size(), s.segments.size()));
   }
   for (const int i : listed) {
     const rp::SegmentEntry& g = s.segments[i];
@@ -325,8 +349,9 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
     std::string label = fmt::format("segment {} · {} frames {}–{}", i, s.streams[g.stream].name, g.start, g.end);
     if (g.primitive >= 0) label += fmt::format(" · P{} · B{}", g.primitive, g.behavior);
     // End at the boundary frame itself: consecutive segments share their boundary posture.
-    s.player.push_back({"segment", label, fmt::format("stream-{}", g.stream), data_rel + "/" + fmt::format("stream-{}.js", g.stream),
-                        g.start, std::min(g.end + 1, stream_frames[g.stream]), ""});
+    s.player.push_back({"segment", label, fmt::format("stream-{}", g.stream),
+                        data_rel + "/" + fmt::format("stream-{}.js", g.stream), g.start,
+                        std::min(g.end + 1, stream_frames[g.stream]), ""});
   }
   for (int p = 0; p < s.primitive_count; ++p) {
     const PrimitiveModule& m = stored.vocabulary.primitives[p];
@@ -335,13 +360,13 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
       const std::string text = io::format_bvh(sample_motion(m, k), {.precision = 6});
       io::report::write_text_file((fs::path(data_dir) / (key + ".bvh")).string(), text);
       io::report::write_bvh_script((fs::path(data_dir) / (key + ".js")).string(), key, text);
-      s.player.push_back({"sample", fmt::format("primitive {} · sample {}", p, k), key, data_rel + "/" + key + ".js", 0, -1,
-                          data_rel + "/" + key + ".bvh"});
+      s.player.push_back({"sample", fmt::format("primitive {} · sample {}", p, k), key, data_rel + "/" + key + ".js", 0,
+                          -1, data_rel + "/" + key + ".bvh"});
     }
   }
   if (s.primitive_count > 0) {
-    s.caps.push_back(fmt::format("Player: {} interpolated samples per primitive are offered (of {}).", options.player_samples,
-                                 s.primitives.front().sample_count));
+    s.caps.push_back(fmt::format("Player: {} interpolated samples per primitive are offered (of {}).",
+                                 options.player_samples, s.primitives.front().sample_count));
   }
   const fs::path synth = fs::path(synth_dir) / info.name;
   if (!synth_dir.empty() && fs::is_directory(synth)) {
@@ -365,11 +390,12 @@ rp::SessionReport session_report(const io::ArchiveReader& archive, const io::Ses
           label = fmt::format("synthesised · behavior {} · {} frames · {} pieces", j.at("behavior").get<int>(),
                               j.at("frames").get<int>(), j.at("pieces").size());
           if (j.contains("seams") && j.contains("foot_sliding")) {
-            label += fmt::format(" · seams ≤ {:.1f}° (capture p99 {:.1f}°) · feet slide {:.3f} (capture {:.3f}) heights/s",
-                                 j["seams"].at("max_turn_rms_deg").get<double>(),
-                                 j["seams"].at("capture_turn_rms_p99_deg").get<double>(),
-                                 j["foot_sliding"].at("output_heights_per_s").get<double>(),
-                                 j["foot_sliding"].at("capture_heights_per_s").get<double>());
+            label +=
+                fmt::format(" · seams ≤ {:.1f}° (capture p99 {:.1f}°) · feet slide {:.3f} (capture {:.3f}) heights/s",
+                            j["seams"].at("max_turn_rms_deg").get<double>(),
+                            j["seams"].at("capture_turn_rms_p99_deg").get<double>(),
+                            j["foot_sliding"].at("output_heights_per_s").get<double>(),
+                            j["foot_sliding"].at("capture_heights_per_s").get<double>());
           }
         } catch (const nlohmann::json::exception& e) {
           spdlog::warn("{}: unreadable synthesis record ({}); listed by file name", record.string(), e.what());
@@ -412,8 +438,8 @@ ReportSummary write_report(const io::ArchiveReader& archive, const std::string& 
     const std::string data_rel = "data/" + stem;
     const fs::path data_dir = fs::path(out_dir) / data_rel;
     if (fs::exists(data_dir)) fs::remove_all(data_dir);  // no stale motions from an earlier report
-    rp::SessionReport s = session_report(archive, info, "session-" + stem + ".html", data_dir.string(), data_rel, synth_dir,
-                                         report.player_available, profiles, options);
+    rp::SessionReport s = session_report(archive, info, "session-" + stem + ".html", data_dir.string(), data_rel,
+                                         synth_dir, report.player_available, profiles, options);
     if (auto it = per_session.find(info.name); it != per_session.end()) s.stage_seconds = it->second;
     spdlog::info("report: {}: {} segments, {} primitives, {} behaviors, {} player motions", s.name, s.segments.size(),
                  s.primitive_count, s.behavior_count, s.player.size());

@@ -14,7 +14,8 @@ ThreeBundle find_three_bundle(const std::string& explicit_path) {
     return {"", "the three.js bundle " + explicit_path + " does not exist."};
   }
   std::vector<fs::path> candidates;
-  if (const char* env = std::getenv("MOTIONVOCAB_THREE_BUNDLE"); env != nullptr && *env != '\0') candidates.emplace_back(env);
+  if (const char* env = std::getenv("MOTIONVOCAB_THREE_BUNDLE"); env != nullptr && *env != '\0')
+    candidates.emplace_back(env);
   std::error_code error;
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
   if (!error) {

@@ -43,8 +43,9 @@ Reference read_reference(const io::ArchiveReader& archive, const std::string& vo
   const std::string root = io::layout::vocab_path(vocabulary);
   if (!io::has_vocabulary(archive, vocabulary)) {
     throw std::invalid_argument("no vocabulary at " + root + " in " + archive.path() +
-                                (global ? ": run `motionvocab derive --global` first, or name a session with --vocabulary"
-                                        : ": derive the session first"));
+                                (global
+                                     ? ": run `motionvocab derive --global` first, or name a session with --vocabulary"
+                                     : ": derive the session first"));
   }
   Reference r;
   r.stored = io::read_primitive_embedding(archive, vocabulary);
@@ -73,7 +74,8 @@ Reference read_reference(const io::ArchiveReader& archive, const std::string& vo
   const io::SessionInfo first = archive.session(sessions.front());
   const std::string stream_path = sessions.front() + "/" + first.streams.front().name;
   r.segment =
-      config_from_stamp(io::read_segmentation_stamp(archive, sessions.front(), first.streams.front().name), stream_path).segment;
+      config_from_stamp(io::read_segmentation_stamp(archive, sessions.front(), first.streams.front().name), stream_path)
+          .segment;
   if (r.segment.options.method == SegmenterKind::kManual) {
     throw std::invalid_argument("the archive's sessions were segmented manually (" + stream_path +
                                 "); a new take has no boundaries to read: segment the archive with kcs or fixed");
@@ -101,7 +103,8 @@ Eigen::MatrixXf reorder_dofs(const Eigen::MatrixXf& normalized, const std::vecto
   const Eigen::Index d_to = static_cast<Eigen::Index>(to.size());
   Eigen::MatrixXf out(normalized.rows(), frames * d_to);
   for (int f = 0; f < frames; ++f) {
-    for (Eigen::Index d = 0; d < d_to; ++d) out.col(f * d_to + d) = normalized.col(f * d_from + source[static_cast<size_t>(d)]);
+    for (Eigen::Index d = 0; d < d_to; ++d)
+      out.col(f * d_to + d) = normalized.col(f * d_from + source[static_cast<size_t>(d)]);
   }
   return out;
 }
@@ -113,15 +116,15 @@ ClassifiedFile classify_file(const EmbeddingExtension& extension, const Referenc
   const Motion motion = io::read_motion_file(input, request.asf, request.amc_fps);
   file.frame_time_s = motion.frame_time_s;
   const ResolvedProfile profile = resolve_profile(motion.skeleton, io::load_profiles(r.segment.profiles));
-  const SessionSegmentation segmentation = segment_session(std::span<const Motion>(&motion, 1), profile, r.segment.options);
+  const SessionSegmentation segmentation =
+      segment_session(std::span<const Motion>(&motion, 1), profile, r.segment.options);
   const StreamSegmentation& stream = segmentation.streams.front();
   if (stream.segments.empty()) throw std::invalid_argument(input + ": no segments found");
   const int frames = r.stored.normalized_frames;
   const PointMatrix take =
       reorder_dofs(stream.normalized, segmentation.dof_names, r.stored.dof_names, frames, input).cast<double>();
   const std::vector<PrimitiveAssignment> assigned =
-      classify_segments(extension, r.stored.primitive_of, r.stored.primitive_count, take,
-                        r.extension_options);
+      classify_segments(extension, r.stored.primitive_of, r.stored.primitive_count, take, r.extension_options);
   const double values = static_cast<double>(take.cols());
   for (size_t i = 0; i < assigned.size(); ++i) {
     ClassifiedSegment s;
@@ -149,21 +152,21 @@ nlohmann::json ClassifyResult::ToJson() const {
     jf["segments"] = nlohmann::json::array();
     for (const ClassifiedSegment& s : f.segments) {
       const PrimitiveAssignment& a = s.assignment;
-      jf["segments"].push_back({{"start_frame", s.start},
-                                {"end_frame", s.end},
-                                {"start_s", s.start * f.frame_time_s},
-                                {"end_s", s.end * f.frame_time_s},
-                                {"primitive", a.primitive},
-                                {"distance", a.distance},
-                                {"runner_up", a.runner_up},
-                                {"runner_up_distance", a.runner_up_distance},
-                                {"confidence", a.confidence},
-                                {"coordinates", std::vector<double>(a.placement.coordinates.data(),
-                                                                    a.placement.coordinates.data() +
-                                                                        a.placement.coordinates.size())},
-                                {"nearest_segment", a.placement.nearest},
-                                {"nearest_rms_deg", s.nearest_rms_deg},
-                                {"ctn_edges", a.placement.ctn_edges}});
+      jf["segments"].push_back(
+          {{"start_frame", s.start},
+           {"end_frame", s.end},
+           {"start_s", s.start * f.frame_time_s},
+           {"end_s", s.end * f.frame_time_s},
+           {"primitive", a.primitive},
+           {"distance", a.distance},
+           {"runner_up", a.runner_up},
+           {"runner_up_distance", a.runner_up_distance},
+           {"confidence", a.confidence},
+           {"coordinates", std::vector<double>(a.placement.coordinates.data(),
+                                               a.placement.coordinates.data() + a.placement.coordinates.size())},
+           {"nearest_segment", a.placement.nearest},
+           {"nearest_rms_deg", s.nearest_rms_deg},
+           {"ctn_edges", a.placement.ctn_edges}});
     }
     j["files"].push_back(std::move(jf));
   }

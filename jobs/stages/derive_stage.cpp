@@ -96,9 +96,8 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
   // How the behaviors were grouped, and how well they follow the order of performance.
   j["behavior_grouping"] = std::string(to_string(config.derive.behavior_grouping));
   if (!v.regime_counts.empty()) {
-    j["regimes"] = {{"dims", v.embedding2.cols()},
-                    {"behaviors_tried", v.regime_counts},
-                    {"silhouettes", v.regime_silhouettes}};
+    j["regimes"] = {
+        {"dims", v.embedding2.cols()}, {"behaviors_tried", v.regime_counts}, {"silhouettes", v.regime_silhouettes}};
   }
   if (!v.notes.empty()) j["notes"] = v.notes;
   j["behavior_sequence_modularity"] = sequence_modularity(v.behavior_of, input.segments.stream_of);
@@ -121,30 +120,33 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
     p["seconds"] = s.times.total_s;
     return p;
   };
-  j["primitive_pass"] = pass(v.primitive_summary, v.primitive_clustering, v.primitive_k, v.primitive_dims,
-                             v.primitive_separation);
-  j["behavior_pass"] = pass(v.behavior_summary, v.behavior_clustering, v.behavior_k, v.behavior_dims, v.behavior_separation);
+  j["primitive_pass"] =
+      pass(v.primitive_summary, v.primitive_clustering, v.primitive_k, v.primitive_dims, v.primitive_separation);
+  j["behavior_pass"] =
+      pass(v.behavior_summary, v.behavior_clustering, v.behavior_k, v.behavior_dims, v.behavior_separation);
   if (v.selection) {
     // The evidence of the label-free choice (derive.auto), for the report and for people.
     auto evidence = [](const PassSelection& s) {
-      return nlohmann::json{{"k_tried", s.k},
-                            {"graph_components", s.components},
-                            {"geodesic_correlation_with_next_k", s.geodesic_correlation},
-                            {"chosen_k", s.chosen_k},
-                            {"residual_variance", std::vector<double>(s.residual_variance.data(),
-                                                                      s.residual_variance.data() + s.residual_variance.size())},
-                            {"behavior_score_by_dims", s.dims_score},
-                            {"chosen_dims", s.chosen_dims},
-                            {"separations", s.separations},
-                            {"clusters", s.clusters},
-                            {"sequence_modularity", s.modularity},
-                            {"stability", s.stability},
-                            {"behavior_score", s.score},
-                            {"successor_agreement", s.successor_agreement},
-                            {"plateau", {s.plateau_first, s.plateau_last}},
-                            {"chosen_separation", s.chosen_separation}};
+      return nlohmann::json{
+          {"k_tried", s.k},
+          {"graph_components", s.components},
+          {"geodesic_correlation_with_next_k", s.geodesic_correlation},
+          {"chosen_k", s.chosen_k},
+          {"residual_variance",
+           std::vector<double>(s.residual_variance.data(), s.residual_variance.data() + s.residual_variance.size())},
+          {"behavior_score_by_dims", s.dims_score},
+          {"chosen_dims", s.chosen_dims},
+          {"separations", s.separations},
+          {"clusters", s.clusters},
+          {"sequence_modularity", s.modularity},
+          {"stability", s.stability},
+          {"behavior_score", s.score},
+          {"successor_agreement", s.successor_agreement},
+          {"plateau", {s.plateau_first, s.plateau_last}},
+          {"chosen_separation", s.chosen_separation}};
     };
-    j["selection"] = {{"primitives", evidence(v.selection->primitives)}, {"behaviors", evidence(v.selection->behaviors)}};
+    j["selection"] = {{"primitives", evidence(v.selection->primitives)},
+                      {"behaviors", evidence(v.selection->behaviors)}};
   }
   j["parameters"] = io::stage_parameters_yaml(config, "derive");
   return j;
@@ -159,14 +161,16 @@ VocabularyOptions options_chosen(const io::ArchiveReader& archive, const std::st
     embedding.dims = pass.at("dims").get<int>();
     separation = pass.at("relative_separation").get<double>();
   };
-  apply(summary.at("primitive_pass"), derived_with.primitive_embedding, derived_with.primitive_clustering.relative_separation);
-  apply(summary.at("behavior_pass"), derived_with.behavior_embedding, derived_with.behavior_clustering.relative_separation);
+  apply(summary.at("primitive_pass"), derived_with.primitive_embedding,
+        derived_with.primitive_clustering.relative_separation);
+  apply(summary.at("behavior_pass"), derived_with.behavior_embedding,
+        derived_with.behavior_clustering.relative_separation);
   derived_with.auto_select = false;
   return derived_with;
 }
 
-StageSummary run_derive_stage(io::ArchiveWriter& archive, const io::Config& config, const std::vector<std::string>& sessions,
-                              bool force) {
+StageSummary run_derive_stage(io::ArchiveWriter& archive, const io::Config& config,
+                              const std::vector<std::string>& sessions, bool force) {
   StageSummary summary;
   for (const std::string& session : select_sessions(archive, sessions)) {
     throw_if_stop_requested();  // between sessions: earlier ones are committed

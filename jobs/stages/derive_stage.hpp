@@ -41,7 +41,7 @@ nlohmann::json vocabulary_summary(const std::string& session, const Vocabulary& 
 
 /// Runs the stage over `sessions` (empty = all with a segmentation), skipping current ones
 /// unless `force`. Sessions without segments are reported as failed.
-StageSummary run_derive_stage(io::ArchiveWriter& archive, const io::Config& config, const std::vector<std::string>& sessions,
-                              bool force);
+StageSummary run_derive_stage(io::ArchiveWriter& archive, const io::Config& config,
+                              const std::vector<std::string>& sessions, bool force);
 
 }  // namespace mv::jobs

@@ -98,9 +98,9 @@ SegmentEvaluation evaluate_segments(const io::ArchiveReader& archive, const io::
       e.reference = reference_boundaries(rows, e.first_motion_frame, e.n_frames);
       if (e.n_frames <= e.first_motion_frame) continue;  // no motion frames: nothing to compare
       // Compared over the motion frames only, so that chance recall counts only them.
-      e.agreement = compare_boundaries(shifted(e.detected, e.first_motion_frame),
-                                       shifted(e.reference, e.first_motion_frame), e.n_frames - e.first_motion_frame,
-                                       BoundaryMatchOptions{e.tolerance_frames});
+      e.agreement =
+          compare_boundaries(shifted(e.detected, e.first_motion_frame), shifted(e.reference, e.first_motion_frame),
+                             e.n_frames - e.first_motion_frame, BoundaryMatchOptions{e.tolerance_frames});
       parts.push_back(e.agreement);
       all.push_back(e.agreement);
       result.streams.push_back(std::move(e));

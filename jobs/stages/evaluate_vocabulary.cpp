@@ -28,8 +28,8 @@ SessionEvaluation evaluate_session(const io::ArchiveReader& archive, const std::
       options.behavior_embedding.mode = mode;
       options.regimes.embedding.mode = mode;
       options.sampling.samples = 1;  // samples do not enter the scores
-      out.scores.push_back(
-          score_vocabulary(std::string(to_string(mode)), derive_vocabulary(input.segments, options), input.origin, truth));
+      out.scores.push_back(score_vocabulary(std::string(to_string(mode)), derive_vocabulary(input.segments, options),
+                                            input.origin, truth));
     }
   }
   return out;
@@ -48,7 +48,8 @@ nlohmann::json to_json(const SessionEvaluation& e) {
   };
   nlohmann::json j{{"session", e.session}, {"scores", nlohmann::json::array()}};
   for (const VocabularyScore& s : e.scores) {
-    j["scores"].push_back({{"method", s.method}, {"primitives", agreement(s.primitives)}, {"behaviors", agreement(s.behaviors)}});
+    j["scores"].push_back(
+        {{"method", s.method}, {"primitives", agreement(s.primitives)}, {"behaviors", agreement(s.behaviors)}});
   }
   if (!e.sensitivity.empty()) {
     j["sensitivity"] = nlohmann::json::array();

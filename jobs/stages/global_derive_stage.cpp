@@ -21,8 +21,9 @@ GlobalDeriveInput global_derive_input(const io::ArchiveReader& archive) {
     try {
       DeriveInput part = derive_input(archive, session);
       if (!parts.empty() && part.dof_names != parts.front().dof_names) {
-        throw std::invalid_argument("segmented with other DOFs (" + std::to_string(part.dof_names.size()) + ") than session '" +
-                                    g.sessions.front() + "' (" + std::to_string(parts.front().dof_names.size()) + ")");
+        throw std::invalid_argument("segmented with other DOFs (" + std::to_string(part.dof_names.size()) +
+                                    ") than session '" + g.sessions.front() + "' (" +
+                                    std::to_string(parts.front().dof_names.size()) + ")");
       }
 
       g.sessions.push_back(session);
@@ -44,8 +45,8 @@ GlobalDeriveInput global_derive_input(const io::ArchiveReader& archive) {
     if (!parts[p].segments.statistics_missing.empty()) {
       all.segments.statistics_missing = "session '" + g.sessions[p] + "': " + parts[p].segments.statistics_missing;
     } else if (parts[p].statistic_names != all.statistic_names) {
-      all.segments.statistics_missing = "session '" + g.sessions[p] + "' was captured with other channels than session '" +
-                                        g.sessions.front() + "'";
+      all.segments.statistics_missing =
+          "session '" + g.sessions[p] + "' was captured with other channels than session '" + g.sessions.front() + "'";
     }
   }
   const bool statistics = all.segments.statistics_missing.empty();
@@ -111,7 +112,8 @@ io::StageStamp global_stamp(const io::ArchiveReader& archive, const GlobalDerive
 }
 
 // <scratch_dir or the archive's directory>/<archive file name><suffix>
-std::string beside_archive(const io::ArchiveReader& archive, const io::GlobalConfig& global, const std::string& suffix) {
+std::string beside_archive(const io::ArchiveReader& archive, const io::GlobalConfig& global,
+                           const std::string& suffix) {
   const std::filesystem::path archive_path(archive.path());
   const std::filesystem::path dir =
       global.scratch_dir.empty() ? archive_path.parent_path() : std::filesystem::path(global.scratch_dir);
@@ -132,7 +134,8 @@ void write_global_extras(io::ArchiveWriter& archive, const GlobalDeriveInput& g,
   archive.write_strings(root + "/session_names", g.sessions, "session");
   std::vector<std::int32_t> session_of, stream_in_session;
   for (size_t s = 0; s < g.sessions.size(); ++s) {
-    for (Eigen::Index i = g.session_first[s]; i < g.session_first[s + 1]; ++i) session_of.push_back(static_cast<std::int32_t>(s));
+    for (Eigen::Index i = g.session_first[s]; i < g.session_first[s + 1]; ++i)
+      session_of.push_back(static_cast<std::int32_t>(s));
   }
   for (int t : g.session_stream_of) stream_in_session.push_back(t);
   const bool big = session_of.size() > 4096;
@@ -155,8 +158,10 @@ void write_global_extras(io::ArchiveWriter& archive, const GlobalDeriveInput& g,
       continue;
     }
     const std::vector<int> session_labels(stored.values.begin(), stored.values.end());
-    const std::vector<int> global_labels(v.primitive_of.begin() + g.session_first[s], v.primitive_of.begin() + g.session_first[s + 1]);
-    const int primitives = session_labels.empty() ? 0 : *std::max_element(session_labels.begin(), session_labels.end()) + 1;
+    const std::vector<int> global_labels(v.primitive_of.begin() + g.session_first[s],
+                                         v.primitive_of.begin() + g.session_first[s + 1]);
+    const int primitives =
+        session_labels.empty() ? 0 : *std::max_element(session_labels.begin(), session_labels.end()) + 1;
     const PrimitiveMap map = map_primitives(session_labels, global_labels, primitives);
     const std::string group = root + "/session_map/" + session;
     archive.create_group(group);
@@ -198,11 +203,11 @@ StageSummary run_global_derive_stage(io::ArchiveWriter& archive, const io::Confi
     options.regimes.embedding.geodesic_store = factory;  // used when the regimes embed by (ST-)Isomap
     std::unique_ptr<GlobalPrimitivePass> kept;
     if (config.global.incremental) {
-      kept = std::make_unique<GlobalPrimitivePass>(archive, beside_archive(archive, config.global, ".global-geodesics.h5"),
-                                                   stamp.params_hash, config.global.exact_max_points);
-      options.primitive_pass = [&](PointMatrix points, const std::vector<Eigen::Index>& starts, const StIsomapOptions& o) {
-        return (*kept)(std::move(points), starts, o);
-      };
+      kept =
+          std::make_unique<GlobalPrimitivePass>(archive, beside_archive(archive, config.global, ".global-geodesics.h5"),
+                                                stamp.params_hash, config.global.exact_max_points);
+      options.primitive_pass = [&](PointMatrix points, const std::vector<Eigen::Index>& starts,
+                                   const StIsomapOptions& o) { return (*kept)(std::move(points), starts, o); };
     }
     const Vocabulary v = derive_vocabulary(g.input.segments, options);
     nlohmann::json json = vocabulary_summary(kGlobalVocabulary, v, g.input, config);
@@ -214,8 +219,8 @@ StageSummary run_global_derive_stage(io::ArchiveWriter& archive, const io::Confi
     json["primitive_pass"]["update"] = kept ? kept->update() : "full: global.incremental is off";
     json["behavior_pass"]["landmarks"] = v.behavior_summary.landmarks;
     json["parameters"] = io::stage_parameters_yaml(config, "global");
-    io::write_vocabulary(archive, kGlobalVocabulary, v, g.input.origin, g.input.dof_names, g.input.segments.normalized_frames,
-                         stamp, json.dump());
+    io::write_vocabulary(archive, kGlobalVocabulary, v, g.input.origin, g.input.dof_names,
+                         g.input.segments.normalized_frames, stamp, json.dump());
     write_global_extras(archive, g, v);
     archive.write_attribute<std::string>(root, "primitive_update", json["primitive_pass"]["update"].get<std::string>());
     archive.commit();
@@ -225,7 +230,8 @@ StageSummary run_global_derive_stage(io::ArchiveWriter& archive, const io::Confi
       try {
         kept->keep(stamp.input_hash);
       } catch (const io::ArchiveError& e) {
-        spdlog::warn("global vocabulary derived, but its geodesics were not kept (the next derive recomputes): {}", e.what());
+        spdlog::warn("global vocabulary derived, but its geodesics were not kept (the next derive recomputes): {}",
+                     e.what());
       }
     }
     spdlog::info("global vocabulary: {} sessions, {} segments -> {} primitives, {} behaviors (methods {} / {})",

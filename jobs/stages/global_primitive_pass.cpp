@@ -62,9 +62,12 @@ std::string prefix_sha256(const PointMatrix& points, const std::vector<Eigen::In
   return prefix_sha256(row_digests(points.topRows(rows)), points.cols(), starts, rows);
 }
 
-GlobalPrimitivePass::GlobalPrimitivePass(const io::ArchiveReader& archive, std::string kept_path, std::string params_hash,
-                                         Eigen::Index in_memory_max)
-    : archive_(archive), kept_path_(std::move(kept_path)), params_hash_(std::move(params_hash)), in_memory_max_(in_memory_max) {}
+GlobalPrimitivePass::GlobalPrimitivePass(const io::ArchiveReader& archive, std::string kept_path,
+                                         std::string params_hash, Eigen::Index in_memory_max)
+    : archive_(archive),
+      kept_path_(std::move(kept_path)),
+      params_hash_(std::move(params_hash)),
+      in_memory_max_(in_memory_max) {}
 
 GlobalPrimitivePass::~GlobalPrimitivePass() = default;
 
@@ -100,12 +103,13 @@ StIsomapResult GlobalPrimitivePass::operator()(PointMatrix points, const std::ve
     }
     if (old_n != prior.store->points() || stored.embedding.rows() != old_n || stored.embedding.cols() != options.dims ||
         p.value("k", -1) != options.k) {
-      return "the kept geodesics (" + std::to_string(prior.store->points()) + " points, k = " +
-             std::to_string(p.value("k", -1)) + ") do not fit the stored embedding (" +
+      return "the kept geodesics (" + std::to_string(prior.store->points()) +
+             " points, k = " + std::to_string(p.value("k", -1)) + ") do not fit the stored embedding (" +
              std::to_string(stored.embedding.rows()) + " x " + std::to_string(stored.embedding.cols()) +
              ") or this pass (k = " + std::to_string(options.k) + ", " + std::to_string(options.dims) + " dimensions)";
     }
-    if (old_n >= n) return "no segments were appended (" + std::to_string(old_n) + " kept, " + std::to_string(n) + " now)";
+    if (old_n >= n)
+      return "no segments were appended (" + std::to_string(old_n) + " kept, " + std::to_string(n) + " now)";
     const bool starts_there = std::find(starts.begin(), starts.end(), old_n) != starts.end();
     if (!starts_there || prefix_sha256(digests, points.cols(), starts, old_n) != p.value("input_sha256", "")) {
       return "the earlier sessions' segments are not the first " + std::to_string(old_n) + " of this input";
@@ -132,7 +136,8 @@ StIsomapResult GlobalPrimitivePass::operator()(PointMatrix points, const std::ve
       GeodesicMatrix old_rows(old_n, old_n);
       prior.store->read_block(0, 0, old_rows);
       auto appended = std::make_unique<AppendedGeodesicStore>(std::move(old_rows));
-      result = st_isomap_update(std::move(points), starts, options, {nullptr, prior.embedding, prior_graph}, *appended, &graph_);
+      result = st_isomap_update(std::move(points), starts, options, {nullptr, prior.embedding, prior_graph}, *appended,
+                                &graph_);
       geodesics_ = std::move(appended);
     } else {
       geodesics_ = std::make_unique<io::Hdf5GeodesicStore>(temporary_path(kept_path_), n, kTile);
@@ -140,11 +145,12 @@ StIsomapResult GlobalPrimitivePass::operator()(PointMatrix points, const std::ve
                                 *geodesics_, &graph_);
     }
     prior_points_ = old_n;
-    update_ = "incremental: " + std::to_string(old_n) + " of " + std::to_string(n) + " segments from the kept geodesics" +
-              (prior.graph ? "" : " (their graph rebuilt)") +
-              (result.summary.prior_geodesics_recomputed
-                   ? "; every geodesic row computed afresh (most sampled rows would have run again), the eigensolve warm"
-                   : "");
+    update_ =
+        "incremental: " + std::to_string(old_n) + " of " + std::to_string(n) + " segments from the kept geodesics" +
+        (prior.graph ? "" : " (their graph rebuilt)") +
+        (result.summary.prior_geodesics_recomputed
+             ? "; every geodesic row computed afresh (most sampled rows would have run again), the eigensolve warm"
+             : "");
   } else {
     if (n <= in_memory_max_) {
       geodesics_ = std::make_unique<MemoryGeodesicStore>(n);

@@ -37,7 +37,8 @@ class GlobalPrimitivePass {
   GlobalPrimitivePass& operator=(const GlobalPrimitivePass&) = delete;
 
   /// VocabularyOptions::primitive_pass.
-  StIsomapResult operator()(PointMatrix points, const std::vector<Eigen::Index>& starts, const StIsomapOptions& options);
+  StIsomapResult operator()(PointMatrix points, const std::vector<Eigen::Index>& starts,
+                            const StIsomapOptions& options);
 
   /// After the archive commit: the geodesics of the last call become the kept file, stamped
   /// with the vocabulary's input hash. Throws ArchiveError when the file cannot be written.
@@ -57,7 +58,7 @@ class GlobalPrimitivePass {
   Eigen::Index in_memory_max_;
   std::unique_ptr<GeodesicStore> geodesics_;
   NeighborhoodGraph graph_;  // of geodesics_, kept with them
-  std::string provenance_;  // of geodesics_, without the vocabulary's input hash
+  std::string provenance_;   // of geodesics_, without the vocabulary's input hash
   std::string update_ = "not run";
   Eigen::Index prior_points_ = 0;
 };

@@ -12,10 +12,11 @@ VocabularyOptions derived_with(const io::StoredVocabulary& stored, const std::st
   return io::parse_config(stored.stamp.params, root + " parameters").derive;
 }
 
-std::vector<SensitivityScore> parameter_sensitivity(const io::ArchiveReader& archive, const io::StoredVocabulary& stored,
-                                                    const DeriveInput& input, const std::string& session,
-                                                    const SessionTruth* truth) {
-  const VocabularyOptions base = options_chosen(archive, io::layout::vocab_path(session), derived_with(stored, session));
+std::vector<SensitivityScore> parameter_sensitivity(const io::ArchiveReader& archive,
+                                                    const io::StoredVocabulary& stored, const DeriveInput& input,
+                                                    const std::string& session, const SessionTruth* truth) {
+  const VocabularyOptions base =
+      options_chosen(archive, io::layout::vocab_path(session), derived_with(stored, session));
   std::vector<SensitivityScore> out;
   for (const DeriveKnob& knob : derive_knobs()) {
     const double value = knob.get(base);
@@ -23,7 +24,7 @@ std::vector<SensitivityScore> parameter_sensitivity(const io::ArchiveReader& arc
                                              : std::vector<double>{value / knob.factor, value * knob.factor}) {
       VocabularyOptions options = base;
       knob.set(options, stepped);
-      options.sampling.samples = 1;  // samples do not enter the scores
+      options.sampling.samples = 1;               // samples do not enter the scores
       if (!options.Validate().empty()) continue;  // e.g. k = 0
       SensitivityScore s;
       s.parameter = knob.key;

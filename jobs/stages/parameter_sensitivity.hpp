@@ -30,9 +30,9 @@ struct SensitivityScore {
 /// separations × or ÷ 1.5) of the parameters `stored` was derived with (with derive.auto, the
 /// values it chose). Steps that are invalid or whose embedding fails are left out. `truth`
 /// (may be null): also score each against labels.
-std::vector<SensitivityScore> parameter_sensitivity(const io::ArchiveReader& archive, const io::StoredVocabulary& stored,
-                                                    const DeriveInput& input, const std::string& session,
-                                                    const SessionTruth* truth = nullptr);
+std::vector<SensitivityScore> parameter_sensitivity(const io::ArchiveReader& archive,
+                                                    const io::StoredVocabulary& stored, const DeriveInput& input,
+                                                    const std::string& session, const SessionTruth* truth = nullptr);
 
 /// The derive parameters the vocabulary of `session` was derived with (derive.auto as it was).
 VocabularyOptions derived_with(const io::StoredVocabulary& stored, const std::string& session);

@@ -22,8 +22,8 @@ std::string StageSummary::BriefReport(const char* verb) const {
 
 namespace {
 
-std::vector<Segment> manual_segments(const io::LabelsFile& labels, const std::string& session, const std::string& stream,
-                                     bool single) {
+std::vector<Segment> manual_segments(const io::LabelsFile& labels, const std::string& session,
+                                     const std::string& stream, bool single) {
   std::vector<Segment> segments;
   for (const io::LabelRow& row : io::rows_for_stream(labels, session, stream, single)) {
     segments.push_back({static_cast<int>(row.start_frame), static_cast<int>(row.end_frame), 0});
@@ -52,7 +52,8 @@ SegmentInput read_segment_input(const io::ArchiveReader& archive, const std::str
   input.profile = resolve_profile(input.motions[0].skeleton, io::load_profiles(config.profiles));
   spdlog::debug("{}: skeleton profile '{}'", session, input.profile.name);
   if (config.options.method == SegmenterKind::kManual) {
-    if (config.manual_labels.empty()) throw std::invalid_argument("segment.method is manual but segment.manual_labels is empty");
+    if (config.manual_labels.empty())
+      throw std::invalid_argument("segment.method is manual but segment.manual_labels is empty");
     const io::LabelsFile labels = io::read_labels_csv(config.manual_labels);
     for (const io::StreamInfo& stream : info.streams) {
       input.manual.push_back(manual_segments(labels, session, stream.name, info.streams.size() == 1));
@@ -77,7 +78,8 @@ io::StageStamp segment_stamp(const io::ArchiveReader& archive, const std::string
   return make_stamp(params, inputs);
 }
 
-bool segmentation_is_current(const io::ArchiveReader& archive, const std::string& session, const io::StageStamp& stamp) {
+bool segmentation_is_current(const io::ArchiveReader& archive, const std::string& session,
+                             const io::StageStamp& stamp) {
   for (const io::StreamInfo& stream : archive.session(session).streams) {
     const io::StageStamp stored = io::read_segmentation_stamp(archive, session, stream.name);
     if (stored.params_hash != stamp.params_hash || stored.input_hash != stamp.input_hash) return false;
@@ -110,8 +112,8 @@ StageSummary run_segment_stage(io::ArchiveWriter& archive, const io::Config& con
       archive.commit();
       std::size_t segments = 0;
       for (const StreamSegmentation& s : segmentation.streams) segments += s.segments.size();
-      spdlog::info("{}: {} segments over {} streams, {} DOFs (profile {})", session, segments, segmentation.streams.size(),
-                   segmentation.dof_names.size(), segmentation.profile);
+      spdlog::info("{}: {} segments over {} streams, {} DOFs (profile {})", session, segments,
+                   segmentation.streams.size(), segmentation.dof_names.size(), segmentation.profile);
       ++summary.done;
     } catch (const std::invalid_argument& e) {
       ++summary.failed;

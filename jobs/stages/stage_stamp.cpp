@@ -18,8 +18,8 @@ std::vector<std::string> select_sessions(const io::ArchiveReader& archive, const
   if (requested.empty()) return all;
   for (const std::string& name : requested) {
     if (std::find(all.begin(), all.end(), name) == all.end()) {
-      throw UsageError("session '" + name + "' is not in " + archive.path() + " (it has " +
-                            std::to_string(all.size()) + " sessions; see motionvocab inspect)");
+      throw UsageError("session '" + name + "' is not in " + archive.path() + " (it has " + std::to_string(all.size()) +
+                       " sessions; see motionvocab inspect)");
     }
   }
   return requested;

@@ -26,7 +26,8 @@ nlohmann::json synthesis_record(const std::string& session, const Synthesis& s, 
   j["behavior"] = s.behaviors.empty() ? -1 : s.behaviors.front();
   j["behaviors"] = s.behaviors;
   j["frames"] = s.frames.rows();
-  j["requested_frames"] = options.frames_each > 0 ? options.frames_each * static_cast<int>(s.behaviors.size()) : options.frames;
+  j["requested_frames"] =
+      options.frames_each > 0 ? options.frames_each * static_cast<int>(s.behaviors.size()) : options.frames;
   j["fps"] = options.fps;
   j["seed"] = options.seed;
   j["blend_frames"] = options.blend_frames;
@@ -50,7 +51,8 @@ nlohmann::json synthesis_record(const std::string& session, const Synthesis& s, 
   return j;
 }
 
-SynthesisBody synthesis_body(const std::vector<Motion>& streams, const io::SegmentOrigin& origin, int normalized_frames) {
+SynthesisBody synthesis_body(const std::vector<Motion>& streams, const io::SegmentOrigin& origin,
+                             int normalized_frames) {
   SynthesisBody body;
   body.layout = body_layout(streams.front().skeleton);
   body.segments.resize(static_cast<Eigen::Index>(origin.stream_of.size()),
@@ -58,7 +60,8 @@ SynthesisBody synthesis_body(const std::vector<Motion>& streams, const io::Segme
   const std::vector<std::string> channels = streams.front().skeleton.channel_names();
   for (std::size_t i = 0; i < streams.size(); ++i) {
     if (streams[i].skeleton.channel_names() != channels) {
-      throw std::invalid_argument("stream " + std::to_string(i) + " has other channels than stream 0; synthesis plays one skeleton");
+      throw std::invalid_argument("stream " + std::to_string(i) +
+                                  " has other channels than stream 0; synthesis plays one skeleton");
     }
     std::vector<Segment> segments;
     std::vector<Eigen::Index> rows;
@@ -134,7 +137,8 @@ SynthesisSource read_synthesis_source(const io::ArchiveReader& archive, const st
     source.sliding.heights_per_s = sliding_distance / source.sliding.contacts;
   }
   if (!steps.empty()) {
-    const std::size_t at = std::min(steps.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(steps.size())));
+    const std::size_t at =
+        std::min(steps.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(steps.size())));
     std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(at), steps.end());
     source.turn_p99_deg = steps[at];
   }
@@ -159,9 +163,7 @@ nlohmann::json quality_record(const SynthesisSource& source, const Synthesis& sy
   const auto largest = [](const Eigen::VectorXd& v) { return v.size() > 0 ? v.maxCoeff() : 0.0; };
   const FootSliding sliding = foot_sliding(motion);
   nlohmann::json j;
-  j["seams"] = {{"capture_turn_rms_p99_deg", source.turn_p99_deg},
-                {"max_turn_rms_deg", worst},
-                {"at", seams}};
+  j["seams"] = {{"capture_turn_rms_p99_deg", source.turn_p99_deg}, {"max_turn_rms_deg", worst}, {"at", seams}};
   j["steps"] = {{"max_turn_rms_deg", largest(steps.turn_rms_deg)},
                 {"max_turn_deg", largest(steps.max_turn_deg)},
                 {"capture_max_turn_deg", source.turn_max_deg},
@@ -186,13 +188,14 @@ void refuse_foreign_files(const fs::path& bvh, const fs::path& record) {
   const bool ours = is_synthesis_record(record);
   for (const fs::path& path : {bvh, record}) {
     if (!path.empty() && fs::exists(path) && !ours) {
-      throw io::ParseError(path.string(), 0, "exists and was not written by synth; not overwritten (--force replaces it)");
+      throw io::ParseError(path.string(), 0,
+                           "exists and was not written by synth; not overwritten (--force replaces it)");
     }
   }
 }
 
-SynthesizedFile write_synthesis(const SynthesisSource& source, const std::string& session, const SynthesisOptions& options,
-                                const SynthesisTarget& target) {
+SynthesizedFile write_synthesis(const SynthesisSource& source, const std::string& session,
+                                const SynthesisOptions& options, const SynthesisTarget& target) {
   SynthesizedFile out;
   out.synthesis = synthesize(source.stored.vocabulary, source.stored.normalized_frames, options, &source.body);
   Motion motion;
@@ -200,18 +203,19 @@ SynthesizedFile write_synthesis(const SynthesisSource& source, const std::string
   motion.frame_time_s = 1.0 / options.fps;
   motion.frames = play_body_curves(source.skeleton, source.body.layout, out.synthesis.body_frames, options.fps);
   if (options.plant_feet) plant_feet(motion);
-  const int requested = options.frames_each > 0 ? options.frames_each * static_cast<int>(out.synthesis.behaviors.size())
-                                                : options.frames;
+  const int requested =
+      options.frames_each > 0 ? options.frames_each * static_cast<int>(out.synthesis.behaviors.size()) : options.frames;
   if (out.synthesis.stop == SynthesisStop::no_candidates) {
-    spdlog::warn("{}: behavior {}: stopped at {} of {} frames: nothing in the vocabulary starts within the hop threshold "
-                 "({} degrees) of where the motion ended",
-                 session, out.synthesis.pieces.back().behavior, motion.frame_count(), requested, options.hop.threshold_deg);
+    spdlog::warn(
+        "{}: behavior {}: stopped at {} of {} frames: nothing in the vocabulary starts within the hop threshold "
+        "({} degrees) of where the motion ended",
+        session, out.synthesis.pieces.back().behavior, motion.frame_count(), requested, options.hop.threshold_deg);
   }
   const bool to_stdout = target.bvh == "-";
   out.bvh_path = target.bvh;
   out.json_path = !target.record.empty() ? target.record
-                  : to_stdout          ? std::string()
-                                       : fs::path(target.bvh).replace_extension(".json").string();
+                  : to_stdout            ? std::string()
+                                         : fs::path(target.bvh).replace_extension(".json").string();
   if (!target.force) refuse_foreign_files(to_stdout ? fs::path() : fs::path(out.bvh_path), out.json_path);
   io::BvhWriteOptions write;
   write.wrap_angles = true;
@@ -239,8 +243,8 @@ SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::
 }
 
 std::vector<SynthesizedFile> synthesize_every_behavior(const io::ArchiveReader& archive, const std::string& session,
-                                                      const SynthesisOptions& options, const std::string& directory,
-                                                      bool force) {
+                                                       const SynthesisOptions& options, const std::string& directory,
+                                                       bool force) {
   const SynthesisSource source = read_synthesis_source(archive, session, options.fps);
   std::vector<SynthesizedFile> files;
   for (int b = 0; b < source.stored.vocabulary.behavior_count; ++b) {
@@ -248,8 +252,9 @@ std::vector<SynthesizedFile> synthesize_every_behavior(const io::ArchiveReader& 
     o.behaviors = {b};
     const std::string path = (fs::path(directory) / session / ("behavior_" + std::to_string(b) + ".bvh")).string();
     files.push_back(write_synthesis(source, session, o, {path, "", force}));
-    spdlog::info("{}: behavior {} -> {} ({} frames, {} pieces, {})", session, b, path, files.back().synthesis.frames.rows(),
-                 files.back().synthesis.pieces.size(), to_string(files.back().synthesis.stop));
+    spdlog::info("{}: behavior {} -> {} ({} frames, {} pieces, {})", session, b, path,
+                 files.back().synthesis.frames.rows(), files.back().synthesis.pieces.size(),
+                 to_string(files.back().synthesis.stop));
   }
   return files;
 }
@@ -285,8 +290,8 @@ std::vector<SynthesizedFile> synthesize_session(const io::ArchiveReader& archive
   if (config.synth.every_behavior) {
     files = synthesize_every_behavior(archive, session, config.synth.options, directory, /*force=*/true);
   } else {
-    files.push_back(
-        synthesize_to_file(archive, session, config.synth.options, {(session_dir / "synthesized.bvh").string(), "", true}));
+    files.push_back(synthesize_to_file(archive, session, config.synth.options,
+                                       {(session_dir / "synthesized.bvh").string(), "", true}));
   }
   nlohmann::json manifest;
   manifest["session"] = session;

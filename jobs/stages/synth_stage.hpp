@@ -22,7 +22,8 @@ struct SynthesizedFile {
 /// Whole-body curves (engine/synth/body_curves.hpp) of every segment of `origin`, from the
 /// session's streams in stream order. Throws std::invalid_argument when the streams differ
 /// in channels (synthesis plays one skeleton).
-SynthesisBody synthesis_body(const std::vector<Motion>& streams, const io::SegmentOrigin& origin, int normalized_frames);
+SynthesisBody synthesis_body(const std::vector<Motion>& streams, const io::SegmentOrigin& origin,
+                             int normalized_frames);
 
 /// Where one synthesised stream goes: `bvh` ("-" = standard output) and its JSON record
 /// (`record`; default `<bvh minus .bvh>.json`, none for standard output). A BVH or record
@@ -42,8 +43,8 @@ SynthesizedFile synthesize_to_file(const io::ArchiveReader& archive, const std::
 
 /// One stream per behavior of `session` into `directory/<session>/behavior_<b>.bvh`.
 std::vector<SynthesizedFile> synthesize_every_behavior(const io::ArchiveReader& archive, const std::string& session,
-                                                      const SynthesisOptions& options, const std::string& directory,
-                                                      bool force = false);
+                                                       const SynthesisOptions& options, const std::string& directory,
+                                                       bool force = false);
 
 /// The stamp a session's synthesised motion carries: synth parameters over the vocabulary's stamp.
 io::StageStamp synth_stamp(const io::ArchiveReader& archive, const std::string& session, const io::Config& config);
@@ -60,6 +61,7 @@ std::vector<SynthesizedFile> synthesize_session(const io::ArchiveReader& archive
                                                 const io::StageStamp& stamp);
 
 /// The JSON record of a synthesis (behavior, stop reason, pieces with frame ranges).
-nlohmann::json synthesis_record(const std::string& session, const Synthesis& synthesis, const SynthesisOptions& options);
+nlohmann::json synthesis_record(const std::string& session, const Synthesis& synthesis,
+                                const SynthesisOptions& options);
 
 }  // namespace mv::jobs

@@ -49,8 +49,9 @@ std::vector<TuneSetting> draw_settings(const VocabularyOptions& base, const Tune
     const double automatic = values[knobs.size()], transitions = values[knobs.size() + 1];
     s.options.auto_select = automatic != 0;
     // 0 keeps the config's own grouping (second_pass when that is transitions).
-    const BehaviorGrouping own_grouping =
-        base.behavior_grouping == BehaviorGrouping::transitions ? BehaviorGrouping::second_pass : base.behavior_grouping;
+    const BehaviorGrouping own_grouping = base.behavior_grouping == BehaviorGrouping::transitions
+                                              ? BehaviorGrouping::second_pass
+                                              : base.behavior_grouping;
     s.options.behavior_grouping = transitions != 0 ? BehaviorGrouping::transitions : own_grouping;
     s.values.emplace_back("derive.auto", automatic);
     s.values.emplace_back("derive.behavior_grouping.transitions", transitions);
@@ -160,8 +161,10 @@ double TuneResult::in_sample(double (*of)(const TuneScore&), int setting) const 
 
 TuneResult tune_vocabulary(const io::ArchiveReader& archive, const std::vector<std::string>& sessions,
                            const io::LabelsFile& labels, const io::Config& config, const TuneOptions& options) {
-  if (options.budget < 1) throw std::invalid_argument("tune: budget = " + std::to_string(options.budget) + "; violated: budget >= 1");
-  if (options.steps < 1) throw std::invalid_argument("tune: steps = " + std::to_string(options.steps) + "; violated: steps >= 1");
+  if (options.budget < 1)
+    throw std::invalid_argument("tune: budget = " + std::to_string(options.budget) + "; violated: budget >= 1");
+  if (options.steps < 1)
+    throw std::invalid_argument("tune: steps = " + std::to_string(options.steps) + "; violated: steps >= 1");
   if (sessions.empty()) throw std::invalid_argument("tune: no labelled session to tune on");
   TuneResult result;
   result.sessions = sessions;
@@ -218,7 +221,8 @@ nlohmann::json to_json(const TuneResult& r) {
     j["settings"].push_back(row);
   }
   for (const TuneFold& f : r.folds) {
-    j["folds"].push_back({{"held_out", f.held_out}, {"chosen_setting", f.chosen}, {"held_out_score", score(f.held_out_score)}});
+    j["folds"].push_back(
+        {{"held_out", f.held_out}, {"chosen_setting", f.chosen}, {"held_out_score", score(f.held_out_score)}});
   }
   auto summary = [&](double (*of)(const TuneScore&)) -> nlohmann::json {
     const TuneResult::Summary h = r.held_out(of);
@@ -234,8 +238,8 @@ nlohmann::json to_json(const TuneResult& r) {
   j["behavior_nmi"] = summary([](const TuneScore& s) { return s.behavior_nmi; });
   j["behavior_ari"] = summary([](const TuneScore& s) { return s.behavior_ari; });
   j["primitive_purity_over_chance"] = summary([](const TuneScore& s) { return s.primitive_purity_over_chance; });
-  j["held_out_estimate"] = r.folds.empty() ? "none: a single labelled session, no held-out estimate is possible"
-                                           : "leave-one-session-out";
+  j["held_out_estimate"] =
+      r.folds.empty() ? "none: a single labelled session, no held-out estimate is possible" : "leave-one-session-out";
   return j;
 }
 

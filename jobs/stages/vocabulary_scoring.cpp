@@ -15,8 +15,8 @@ int id_of(std::map<std::string, int>& ids, const std::string& name) {
 
 }  // namespace
 
-SessionTruth session_truth(const io::ArchiveReader& archive, const std::string& session,
-                           const io::LabelsFile& labels, const io::SegmentOrigin& origin) {
+SessionTruth session_truth(const io::ArchiveReader& archive, const std::string& session, const io::LabelsFile& labels,
+                           const io::SegmentOrigin& origin) {
   const io::SessionInfo info = archive.session(session);
   SessionTruth t;
   std::map<std::string, int> primitive_ids, behavior_ids;

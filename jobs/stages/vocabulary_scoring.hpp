@@ -32,11 +32,11 @@ struct NoLabelsError : std::invalid_argument {
 };
 
 /// Throws NoLabelsError when no labels cover the session.
-SessionTruth session_truth(const io::ArchiveReader& archive, const std::string& session,
-                           const io::LabelsFile& labels, const io::SegmentOrigin& origin);
+SessionTruth session_truth(const io::ArchiveReader& archive, const std::string& session, const io::LabelsFile& labels,
+                           const io::SegmentOrigin& origin);
 
 struct VocabularyScore {
-  std::string method;  // "st" (the vocabulary), or a baseline "spatial" / "pca"
+  std::string method;              // "st" (the vocabulary), or a baseline "spatial" / "pca"
   ClusteringAgreement primitives;  // segment level, vs primitive (or action) labels
   ClusteringAgreement behaviors;   // frame level, vs behavior (or action) labels
 };
@@ -49,7 +49,7 @@ struct DeriveKnob {
   const char* key;
   double (*get)(const VocabularyOptions&);
   void (*set)(VocabularyOptions&, double);
-  bool integer;   // steps of ±1, else × and ÷ `factor`
+  bool integer;  // steps of ±1, else × and ÷ `factor`
   double factor;
 };
 

@@ -49,14 +49,15 @@ TEST(BehaviorGrouping, TransitionsGroupWholePrimitivesAndAreRecorded) {
   }
   EXPECT_LT(v.behavior_count, v.primitive_count);
 
-  const test::RunResult evaluated = test::run({"evaluate", "--archive", archive, "--labels", sample + "/86_01.labels.csv",
-                                               "--baselines", "--json"});
+  const test::RunResult evaluated =
+      test::run({"evaluate", "--archive", archive, "--labels", sample + "/86_01.labels.csv", "--baselines", "--json"});
   ASSERT_EQ(evaluated.code, 0) << evaluated.err;
   const json scores = json::parse(evaluated.out).at(0).at("scores");
   ASSERT_EQ(scores.size(), 3u);
   for (const json& s : scores) {
     // Behaviors that are unions of primitives are never more than the primitives.
-    EXPECT_LE(s.at("behaviors").at("clusters").get<int>(), s.at("primitives").at("clusters").get<int>()) << s.at("method");
+    EXPECT_LE(s.at("behaviors").at("clusters").get<int>(), s.at("primitives").at("clusters").get<int>())
+        << s.at("method");
   }
 
   // The report says where the behaviors came from.
@@ -64,8 +65,9 @@ TEST(BehaviorGrouping, TransitionsGroupWholePrimitivesAndAreRecorded) {
   ASSERT_EQ(reported.code, 0) << reported.err;
   const json report = json::parse(test::file_bytes(dir / "report" / "report.json"));
   EXPECT_EQ(report.at("sessions").at(0).at("behavior_grouping"), "transitions");
-  EXPECT_NE(test::file_bytes(dir / "report" / "session-86_01.html").find("communities of the primitive transition graph"),
-            std::string::npos);
+  EXPECT_NE(
+      test::file_bytes(dir / "report" / "session-86_01.html").find("communities of the primitive transition graph"),
+      std::string::npos);
 }
 
 }  // namespace

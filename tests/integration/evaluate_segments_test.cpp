@@ -61,9 +61,8 @@ const std::vector<std::string> kTenSecondWindows = {"segment.method=fixed", "seg
 
 TEST(EvaluateSegments, KcsFindsEveryActionBoundaryOf86_01) {
   const fs::path archive = segmented_archive("kcs", {});
-  const RunResult result =
-      run({"evaluate-segments", "--archive", archive.string(), "--labels", (kSample / "86_01.labels.csv").string(),
-           "--json"});
+  const RunResult result = run({"evaluate-segments", "--archive", archive.string(), "--labels",
+                                (kSample / "86_01.labels.csv").string(), "--json"});
   ASSERT_EQ(result.code, 0) << result.err;
   const json model = json::parse(result.out);
   ASSERT_EQ(model["streams"].size(), 1u);
@@ -88,8 +87,8 @@ TEST(EvaluateSegments, KcsFindsEveryActionBoundaryOf86_01) {
             << chance << ", precision " << stream["precision"] << ", detected " << stream["detected"] << "\n";
 
   // The text table reports the same.
-  const RunResult text = run({"evaluate-segments", "--archive", archive.string(), "--labels",
-                              (kSample / "86_01.labels.csv").string()});
+  const RunResult text =
+      run({"evaluate-segments", "--archive", archive.string(), "--labels", (kSample / "86_01.labels.csv").string()});
   ASSERT_EQ(text.code, 0) << text.err;
   EXPECT_NE(text.out.find("chance_recall"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("overall"), std::string::npos) << text.out;
@@ -128,8 +127,8 @@ TEST(EvaluateSegments, DesignedLabelsAgainstFixedWindowsGiveHandCountedScores) {
   EXPECT_EQ(json::parse(seconds.out)["overall"], overall);
 
   // Within 5 frames nothing agrees.
-  const RunResult tight = run({"evaluate-segments", "--archive", archive.string(), "--labels", labels.string(),
-                               "--tolerance", "5", "--json"});
+  const RunResult tight = run(
+      {"evaluate-segments", "--archive", archive.string(), "--labels", labels.string(), "--tolerance", "5", "--json"});
   ASSERT_EQ(tight.code, 0) << tight.err;
   const json none = json::parse(tight.out)["overall"];
   EXPECT_EQ(none["reference_hits"], 0);
@@ -155,8 +154,8 @@ TEST(EvaluateSegments, InspectShowsSegmentCountAndLengths) {
   // Before segmentation there is nothing to show.
   const fs::path bare = fresh_dir("inspect_bare") / "a.h5";
   ASSERT_EQ(run({"ingest", "--archive", bare.string(), (kSample / "86_01.amc").string()}).code, 0);
-  EXPECT_TRUE(json::parse(run({"inspect", bare.string(), "--json"}).out)["sessions"][0]["streams"][0]["segments"]
-                  .is_null());
+  EXPECT_TRUE(
+      json::parse(run({"inspect", bare.string(), "--json"}).out)["sessions"][0]["streams"][0]["segments"].is_null());
 }
 
 TEST(EvaluateSegments, UnknownStreamsAreReportedAndTheRestEvaluated) {
@@ -178,12 +177,11 @@ TEST(EvaluateSegments, BadUsageExitsWithOne) {
   const fs::path archive = segmented_archive("usage", kTenSecondWindows);
   const fs::path labels = write_labels(archive.parent_path() / "designed.csv", kDesignedLabels);
   EXPECT_EQ(run({"evaluate-segments", "--archive", archive.string()}).code, 1);
-  EXPECT_EQ(run({"evaluate-segments", "--archive", archive.string(), "--labels", labels.string(), "--tolerance",
-                 "-1"})
-                .code,
-            1);
-  EXPECT_EQ(run({"evaluate-segments", "--archive", archive.string(), "--labels", labels.string(), "--tolerance",
-                 "5", "--tolerance-s", "0.5"})
+  EXPECT_EQ(
+      run({"evaluate-segments", "--archive", archive.string(), "--labels", labels.string(), "--tolerance", "-1"}).code,
+      1);
+  EXPECT_EQ(run({"evaluate-segments", "--archive", archive.string(), "--labels", labels.string(), "--tolerance", "5",
+                 "--tolerance-s", "0.5"})
                 .code,
             1);
   EXPECT_EQ(run({"evaluate-segments", "--archive", (archive.parent_path() / "missing.h5").string(), "--labels",

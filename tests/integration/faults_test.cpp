@@ -102,8 +102,7 @@ TEST(Faults, DiskFullDuringDeriveKeepsTheArchiveAndARerunCompletes) {
   const RunResult segment = run({"segment", "--archive", archive.string()});
   ASSERT_EQ(segment.code, 0) << segment.err;
   const std::string before = file_bytes(archive);
-  const RunResult full =
-      run_with_file_limit({"derive", "--archive", archive.string()}, before.size() + 4096, dir);
+  const RunResult full = run_with_file_limit({"derive", "--archive", archive.string()}, before.size() + 4096, dir);
   EXPECT_EQ(full.code, 3) << full.err;
   EXPECT_NE(full.err.find(archive.string()), std::string::npos) << full.err;
   EXPECT_EQ(file_bytes(archive), before);

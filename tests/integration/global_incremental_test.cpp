@@ -63,7 +63,8 @@ void append_agrees_with_a_full_run(const std::string& name, std::int64_t exact_m
   EXPECT_EQ(update_of(archive), "full: no kept geodesics yet");
   ASSERT_TRUE(fs::exists(kept));
   EXPECT_FALSE(fs::exists(kept + ".new"));
-  const Eigen::Index first_segments = io::read_primitive_embedding(io::ArchiveReader(archive), jobs::kGlobalVocabulary).embedding.rows();
+  const Eigen::Index first_segments =
+      io::read_primitive_embedding(io::ArchiveReader(archive), jobs::kGlobalVocabulary).embedding.rows();
 
   // Nothing appended: a forced derive recomputes (and says why).
   derive_global(archive, config, true);

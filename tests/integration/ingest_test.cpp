@@ -55,9 +55,7 @@ using test::RunResult;
 using test::spawn;
 using test::wait_for;
 
-void write_bytes(const fs::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+void write_bytes(const fs::path& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
 json inspect_json(const fs::path& archive) {
   const RunResult result = run({"inspect", archive.string(), "--json"});
@@ -126,8 +124,10 @@ TEST(Ingest, AllSampleFilesGoInAndInspectListsThem) {
   }
   EXPECT_EQ(model["totals"]["frames"], total);
   // SHA-256 as published in data/sample/README.md.
-  EXPECT_EQ(streams.at("14_07/14_07")["source_sha256"], "fcc92043e4e1f85e9239c58c2419c02ebf6b781a50945cb619779ea07377cd24");
-  EXPECT_EQ(streams.at("05_01/05_01")["source_sha256"], "6f8ac721348bc843fa88ad7be8eae47e299e0cf3a187c7fbddf0302af6d7c8c1");
+  EXPECT_EQ(streams.at("14_07/14_07")["source_sha256"],
+            "fcc92043e4e1f85e9239c58c2419c02ebf6b781a50945cb619779ea07377cd24");
+  EXPECT_EQ(streams.at("05_01/05_01")["source_sha256"],
+            "6f8ac721348bc843fa88ad7be8eae47e299e0cf3a187c7fbddf0302af6d7c8c1");
   EXPECT_EQ(streams.at("cmu-13_26/cmu-13_26")["source_sha256"],
             "73ac49cfdb65ac0c85a4a931c2c408720ec7e125f2753a68d64e5f0322c3cab4");
   for (const json& session : model["sessions"]) EXPECT_FALSE(session["stages"]["vocab"].get<bool>());
@@ -194,7 +194,8 @@ TEST(Ingest, RejectedFilesAreReportedAndTheOthersGoIn) {
   write_bytes(inputs / "b_truncated.bvh", whole.substr(0, whole.size() / 3));  // ends mid-frame
   write_bytes(inputs / "d_empty.bvh", "");
   const fs::path archive = dir / "a.h5";
-  const RunResult ingest = run({"ingest", "--archive", archive.string(), inputs.string(), (dir / "missing.bvh").string()});
+  const RunResult ingest =
+      run({"ingest", "--archive", archive.string(), inputs.string(), (dir / "missing.bvh").string()});
   EXPECT_EQ(ingest.code, 2) << ingest.err;
   EXPECT_NE(ingest.err.find("2 added, 0 skipped (already present), 3 rejected"), std::string::npos) << ingest.err;
   // file:line: reason, for each rejected file.
@@ -211,9 +212,9 @@ TEST(Ingest, SessionGroupingAndClashSuffixes) {
   const fs::path dir = fresh_dir("sessions");
   const fs::path archive = dir / "a.h5";
   // --session: one session, streams in file-name order whatever the argument order.
-  const RunResult grouped = run({"ingest", "--archive", archive.string(), "--session", "subject",
-                           (kSample / "cmu-13_26.bvh").string(), (kSample / "05_01.bvh").string(),
-                           (kSample / "14_07.bvh").string()});
+  const RunResult grouped =
+      run({"ingest", "--archive", archive.string(), "--session", "subject", (kSample / "cmu-13_26.bvh").string(),
+           (kSample / "05_01.bvh").string(), (kSample / "14_07.bvh").string()});
   ASSERT_EQ(grouped.code, 0) << grouped.err;
   json model = inspect_json(archive);
   ASSERT_EQ(session_names(model), std::vector<std::string>{"subject"});
@@ -232,15 +233,15 @@ TEST(Ingest, SessionGroupingAndClashSuffixes) {
   write_variant(kSample / "05_01.bvh", dir / "y" / "05_01.bvh", 1);
   write_variant(kSample / "14_07.bvh", dir / "x" / "14_07.bvh", 0);
   const RunResult separate = run({"ingest", "--archive", archive.string(), (dir / "x" / "05_01.bvh").string(),
-                            (dir / "y" / "05_01.bvh").string()});
+                                  (dir / "y" / "05_01.bvh").string()});
   ASSERT_EQ(separate.code, 0) << separate.err;
   const RunResult clash = run({"ingest", "--archive", archive.string(), "--session", "subject",
-                         (dir / "x" / "14_07.bvh").string(), (kSample / "86_01.amc").string()});
+                               (dir / "x" / "14_07.bvh").string(), (kSample / "86_01.amc").string()});
   ASSERT_EQ(clash.code, 0) << clash.err;
   write_variant(kSample / "05_01.bvh", dir / "x" / "twin.bvh", 2);
   write_variant(kSample / "05_01.bvh", dir / "y" / "twin.bvh", 3);
   const RunResult twins = run({"ingest", "--archive", archive.string(), "--session", "twins",
-                         (dir / "y" / "twin.bvh").string(), (dir / "x" / "twin.bvh").string()});
+                               (dir / "y" / "twin.bvh").string(), (dir / "x" / "twin.bvh").string()});
   ASSERT_EQ(twins.code, 0) << twins.err;
 
   model = inspect_json(archive);
@@ -252,7 +253,8 @@ TEST(Ingest, SessionGroupingAndClashSuffixes) {
   EXPECT_TRUE(streams.contains("subject_2/86_01"));
   // Equal file names: ordered by full path (x before y), the second gets the suffix.
   EXPECT_EQ(streams.at("twins/twin")["source_path"], fs::absolute(dir / "x" / "twin.bvh").lexically_normal().string());
-  EXPECT_EQ(streams.at("twins/twin_2")["source_path"], fs::absolute(dir / "y" / "twin.bvh").lexically_normal().string());
+  EXPECT_EQ(streams.at("twins/twin_2")["source_path"],
+            fs::absolute(dir / "y" / "twin.bvh").lexically_normal().string());
 }
 
 // What generate writes, ingest reads as it means: each folder a session of its name, so the
@@ -261,7 +263,8 @@ TEST(Ingest, GeneratedFoldersAreSessionsWhoseLabelsScore) {
   const fs::path dir = fresh_dir("generated");
   const fs::path archive = dir / "a.h5";
   ASSERT_EQ(run({"generate", "--out", (dir / "G").string(), "--sessions", "2", "--minutes", "0.2"}).code, 0);
-  const RunResult ingest = run({"ingest", "--archive", archive.string(), "--grouping", "per_directory", (dir / "G").string()});
+  const RunResult ingest =
+      run({"ingest", "--archive", archive.string(), "--grouping", "per_directory", (dir / "G").string()});
   ASSERT_EQ(ingest.code, 0) << ingest.err;
   const json model = inspect_json(archive);
   EXPECT_EQ(session_names(model), (std::vector<std::string>{"session_01", "session_02"}));
@@ -307,7 +310,8 @@ TEST(Ingest, InspectRefusesMissingAndForeignFiles) {
   const RunResult foreign = run({"inspect", (kSample / "05_01.bvh").string()});
   EXPECT_EQ(foreign.code, 2);
   EXPECT_NE(foreign.err.find("not an HDF5 file"), std::string::npos) << foreign.err;
-  EXPECT_EQ(run({"ingest", "--archive", (dir / "a.h5").string(), "--fps", "0", (kSample / "86_01.amc").string()}).code, 1);
+  EXPECT_EQ(run({"ingest", "--archive", (dir / "a.h5").string(), "--fps", "0", (kSample / "86_01.amc").string()}).code,
+            1);
   EXPECT_FALSE(fs::exists(dir / "a.h5"));
 }
 
@@ -355,8 +359,8 @@ TEST(Ingest, SurvivesSigkillAtAnyMomentAndReingestCompletes) {
   for (const SampleFile& file : kSampleFiles) {
     const fs::path source = kSample / file.name;
     for (int copy = 0; copy < kCopies; ++copy) {
-      const fs::path target =
-          inputs / (fs::path(file.name).stem().string() + "_copy" + std::to_string(copy) + fs::path(file.name).extension().string());
+      const fs::path target = inputs / (fs::path(file.name).stem().string() + "_copy" + std::to_string(copy) +
+                                        fs::path(file.name).extension().string());
       write_variant(source, target, copy);
       by_sha[io::sha256_file(target.string())] = {file.frames, target.string()};
     }

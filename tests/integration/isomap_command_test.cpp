@@ -78,17 +78,17 @@ io::RowMatrixXd s_curve_traversals(int samples) {
 }
 
 TEST(IsomapCommand, CsvAndHdf5InputsGiveIdenticalBytesForOneAndTwoThreads) {
-    const io::RowMatrixXd points = s_curve_traversals(100);
+  const io::RowMatrixXd points = s_curve_traversals(100);
   const std::string csv = (test_dir() / "traversals.csv").string();
   const std::string h5 = (test_dir() / "traversals.h5").string();
   io::write_matrix_csv(csv, points);
   io::write_matrix_dataset(h5, "/points", points);
   const std::string common = " --k 4 --trivial-window 12 --dims 2 --mode st";
-  const CommandRun one = run("isomap --input " + csv + " --output " + (test_dir() / "one.csv").string() +
-                      common + " --threads 1");
+  const CommandRun one =
+      run("isomap --input " + csv + " --output " + (test_dir() / "one.csv").string() + common + " --threads 1");
   ASSERT_EQ(one.exit_code, 0) << one.err;
-  const CommandRun two = run("isomap --input " + h5 + ":/points --output " +
-                      (test_dir() / "two.csv").string() + common + " --threads 2 --summary");
+  const CommandRun two = run("isomap --input " + h5 + ":/points --output " + (test_dir() / "two.csv").string() +
+                             common + " --threads 2 --summary");
   ASSERT_EQ(two.exit_code, 0) << two.err;
   const std::string a = slurp(test_dir() / "one.csv"), b = slurp(test_dir() / "two.csv");
   EXPECT_FALSE(a.empty());
@@ -115,13 +115,12 @@ TEST(IsomapCommand, CsvAndHdf5InputsGiveIdenticalBytesForOneAndTwoThreads) {
 TEST(IsomapCommand, SpatialModeAgreesWithScikitLearn) {
   const std::string fixture = std::string(MV_TEST_DATA_DIR) + "/isomap/s_curve";
   const std::string out = (test_dir() / "s_curve.csv").string();
-  const CommandRun r = run("isomap --input " + fixture + ".points.csv --output " + out +
-                    " --mode spatial --k 10 --dims 2");
+  const CommandRun r =
+      run("isomap --input " + fixture + ".points.csv --output " + out + " --mode spatial --k 10 --dims 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Eigen::MatrixXd ours = io::read_matrix_csv(out);
   const Eigen::MatrixXd reference = io::read_matrix_csv(fixture + ".sklearn.csv");
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(ours.transpose() * reference,
-                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(ours.transpose() * reference, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::MatrixXd aligned = ours * svd.matrixU() * svd.matrixV().transpose();
   const double extent = (reference.colwise().maxCoeff() - reference.colwise().minCoeff()).maxCoeff();
   EXPECT_LE((aligned - reference).cwiseAbs().maxCoeff(), 1e-6 * extent);
@@ -132,8 +131,7 @@ TEST(IsomapCommand, ExitCodesAndMessages) {
   std::ofstream(bad) << "1,2\n3,4\n5,x\n";
   CommandRun r = run("isomap --input " + bad + " --output " + (test_dir() / "o.csv").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(bad + ":3: column 2: expected a finite number, got 'x'"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find(bad + ":3: column 2: expected a finite number, got 'x'"), std::string::npos) << r.err;
 
   // Two far clouds: a disconnected graph is rejected input, unless joined.
   io::RowMatrixXd p(40, 2);
@@ -157,8 +155,7 @@ TEST(IsomapCommand, ExitCodesAndMessages) {
   EXPECT_EQ(r.exit_code, 2);
   const std::string breaks = (test_dir() / "breaks.csv").string();
   std::ofstream(breaks) << "10\n90\n";  // 90 is past the 40 points
-  r = run("isomap --k 3 --breaks " + breaks + " --input " + clouds + " --output " +
-          (test_dir() / "o.csv").string());
+  r = run("isomap --k 3 --breaks " + breaks + " --input " + clouds + " --output " + (test_dir() / "o.csv").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("sequence break 90"), std::string::npos) << r.err;
 }

@@ -77,9 +77,11 @@ TEST(ReportSelection, SensitivityMatchesEvaluate) {
   const fs::path dir = reported("report_sensitivity", {"--set", "derive.behavior_grouping=second_pass"});
   const std::string page = test::file_bytes(dir / "report" / "session-86_01.html");
   EXPECT_NE(page.find("id=\"sensitivity-table\""), std::string::npos);
-  const json shown = json::parse(test::file_bytes(dir / "report" / "report.json")).at("sessions").at(0).at("sensitivity");
-  const test::RunResult r = test::run({"evaluate", "--archive", (dir / "a.h5").string(), "--labels",
-                                       std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv", "--sensitivity", "--json"});
+  const json shown =
+      json::parse(test::file_bytes(dir / "report" / "report.json")).at("sessions").at(0).at("sensitivity");
+  const test::RunResult r =
+      test::run({"evaluate", "--archive", (dir / "a.h5").string(), "--labels",
+                 std::string(MV_SAMPLE_DATA_DIR) + "/86_01.labels.csv", "--sensitivity", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const json evaluated = json::parse(r.out).at(0).at("sensitivity");
   ASSERT_EQ(shown.size(), evaluated.size());

@@ -55,7 +55,8 @@ std::vector<std::string> small_job(const fs::path& out, std::vector<std::string>
 }
 
 /// Every dataset under `group` with its values as text: what "the same results" means.
-void collect_datasets(const io::ArchiveReader& archive, const std::string& group, std::map<std::string, std::string>& out) {
+void collect_datasets(const io::ArchiveReader& archive, const std::string& group,
+                      std::map<std::string, std::string>& out) {
   for (const std::string& child : archive.children(group)) {
     const std::string path = group + "/" + child;
     try {
@@ -119,7 +120,8 @@ TEST(Run, DemoConfigEndToEndWithProvenance) {
                                        "--set", "derive.sampling.samples=20", "--threads", "2"});
   ASSERT_EQ(r.code, 0) << r.err;
   // The table: one row per sample file (each its own session) and a total.
-  for (const char* session : {"05_01", "14_07", "86_01", "cmu-13_26"}) EXPECT_NE(r.out.find(session), std::string::npos) << r.out;
+  for (const char* session : {"05_01", "14_07", "86_01", "cmu-13_26"})
+    EXPECT_NE(r.out.find(session), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("total"), std::string::npos);
   // The last stage: the report, with a page per session.
   EXPECT_TRUE(fs::exists(out / "report" / "index.html"));
@@ -280,7 +282,8 @@ TEST(Run, ConfigErrorsAreRejectedBeforeAnyWork) {
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.override_text << ": " << r.err;
     EXPECT_FALSE(fs::exists(out / "archive.h5")) << c.override_text;
   }
-  const test::RunResult pattern = test::run(small_job(out, {"--set", "ingest.grouping=per_pattern", "--set", "ingest.session_pattern=[a-"}));
+  const test::RunResult pattern =
+      test::run(small_job(out, {"--set", "ingest.grouping=per_pattern", "--set", "ingest.session_pattern=[a-"}));
   EXPECT_EQ(pattern.code, 1);
   EXPECT_NE(pattern.err.find("ingest.session_pattern"), std::string::npos) << pattern.err;
 }
@@ -323,9 +326,9 @@ TEST(Run, AShortTakeGetsASmallVocabularyWithAWarning) {
       if (line.rfind("Frame Time:", 0) == 0) motion_lines = 0;
     }
   }
-  const test::RunResult r = test::run({"run", (kConfigs / "demo.yaml").string(), "--input", in.string(), "--output",
-                                       out.string(), "--set", "derive.sampling.samples=4", "--set", "synth.frames=30",
-                                       "--no-report", "--progress", "none"});
+  const test::RunResult r =
+      test::run({"run", (kConfigs / "demo.yaml").string(), "--input", in.string(), "--output", out.string(), "--set",
+                 "derive.sampling.samples=4", "--set", "synth.frames=30", "--no-report", "--progress", "none"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("short: primitive embedding:"), std::string::npos) << r.err;
   io::ArchiveReader archive((out / "archive.h5").string());
@@ -342,9 +345,9 @@ TEST(Run, PerDirectoryGroupingMakesOneSessionOfSeveralStreams) {
   // A second take of the same subject: the same file shifted by one frame would be new
   // content; a copy would be skipped as identical. Use the other DAZ-convention file.
   fs::copy_file(kSample / "14_07.bvh", day / "14_07.bvh");
-  const test::RunResult r = test::run({"--quiet", "run", (kConfigs / "demo.yaml").string(), "--input", day.string(),
-                                       "--output", out.string(), "--set", "ingest.grouping=per_directory", "--set",
-                                       "derive.sampling.samples=12"});
+  const test::RunResult r =
+      test::run({"--quiet", "run", (kConfigs / "demo.yaml").string(), "--input", day.string(), "--output", out.string(),
+                 "--set", "ingest.grouping=per_directory", "--set", "derive.sampling.samples=12"});
   ASSERT_EQ(r.code, 0) << r.err;
   io::ArchiveReader archive((out / "archive.h5").string());
   ASSERT_EQ(archive.session_names(), std::vector<std::string>{"subject05"});
@@ -375,7 +378,8 @@ TEST(Run, GlobalVocabularyAfterTheSessionsWithItsOwnProvenanceEntry) {
   EXPECT_EQ(global.stages[2].message, "method exact / pca");  // the default regimes embed by PCA
   EXPECT_EQ(stage_status(runs[0], "_global", "ingest"), "n/a");
   EXPECT_EQ(global.segments, runs[0].sessions[0].segments + runs[0].sessions[1].segments);
-  EXPECT_EQ(global.primitives, static_cast<int>(archive.read_attribute<std::int64_t>("/vocab/_global", "primitive_count")));
+  EXPECT_EQ(global.primitives,
+            static_cast<int>(archive.read_attribute<std::int64_t>("/vocab/_global", "primitive_count")));
   EXPECT_EQ(archive.read_strings("/vocab/_global/session_names"), archive.session_names());
 
   // Another skeleton convention cannot join: the global vocabulary says which was left out.
@@ -395,7 +399,8 @@ TEST(RunMpi, TwoRanksGiveTheSingleProcessResults) {
   ASSERT_EQ(test::run(small_job(single, {"--set", "global.enabled=true"})).code, 0);
   const fs::path out = fresh_dir("mpi-two");
   std::string command = std::string(mpiexec) + " --allow-run-as-root --oversubscribe -np 2 " + MV_BINARY;
-  for (const std::string& arg : small_job(out, {"--threads", "1", "--set", "global.enabled=true"})) command += " '" + arg + "'";
+  for (const std::string& arg : small_job(out, {"--threads", "1", "--set", "global.enabled=true"}))
+    command += " '" + arg + "'";
   command += " > '" + (out.parent_path() / "mpi.log").string() + "' 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << test::file_bytes(out.parent_path() / "mpi.log");
   EXPECT_EQ(vocabulary_datasets(out / "archive.h5"), vocabulary_datasets(single / "archive.h5"));

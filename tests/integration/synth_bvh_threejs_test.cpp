@@ -128,10 +128,12 @@ void build_archive_and_synthesise() {
     const RunResult r = run(args);
     ASSERT_EQ(r.code, 0) << args[0] << ": " << r.err;
   }
-  for (const auto& [run_name, seed] : std::vector<std::pair<std::string, std::string>>{{"a", "7"}, {"b", "7"}, {"c", "8"}}) {
+  for (const auto& [run_name, seed] :
+       std::vector<std::pair<std::string, std::string>>{{"a", "7"}, {"b", "7"}, {"c", "8"}}) {
     for (const Session& session : sessions()) {
-      const RunResult r = run({"synth", "--archive", archive, "--session", session.name, "--every-behavior", "--frames",
-                               std::to_string(kFrames), "--fps", "30", "--seed", seed, "-o", (kDir / run_name).string()});
+      const RunResult r =
+          run({"synth", "--archive", archive, "--session", session.name, "--every-behavior", "--frames",
+               std::to_string(kFrames), "--fps", "30", "--seed", seed, "-o", (kDir / run_name).string()});
       ASSERT_EQ(r.code, 0) << session.name << ": " << r.err;
     }
   }
@@ -259,8 +261,8 @@ void check_pieces_respect_hops_and_transitions() {
         if (reason == "transition") {
           EXPECT_GT(piece["transition_probability"].get<double>(), 0.0) << "piece " << i;
         }
-        EXPECT_TRUE(std::set<std::string>({"start", "transition", "loop", "within_behavior", "linked_behavior", "nearest",
-                                           "enter_exemplar", "cut_back"})
+        EXPECT_TRUE(std::set<std::string>({"start", "transition", "loop", "within_behavior", "linked_behavior",
+                                           "nearest", "enter_exemplar", "cut_back"})
                         .contains(reason))
             << reason;
         EXPECT_GE(piece["transition_probability"].get<double>(), 0.0) << "piece " << i;
@@ -288,7 +290,8 @@ std::vector<double> body_tilts_deg(const Motion& motion) {
   std::vector<double> tilts;
   for (Eigen::Index f = 0; f < p.rows(); ++f) {
     Eigen::Vector3d mid = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < feet.size(); ++k) mid += p.row(f).segment(3 * static_cast<Eigen::Index>(k), 3).transpose();
+    for (std::size_t k = 0; k < feet.size(); ++k)
+      mid += p.row(f).segment(3 * static_cast<Eigen::Index>(k), 3).transpose();
     const Eigen::Vector3d body = p.row(f).tail(3).transpose() - mid / static_cast<double>(feet.size());
     tilts.push_back(std::acos(std::clamp(body.normalized().y(), -1.0, 1.0)) * 180.0 / 3.14159265358979);
   }
@@ -330,7 +333,8 @@ void check_files_tools_read_with_a_plausible_body() {
       // Seams and feet are measured against the capture.
       EXPECT_GT(record["seams"]["capture_turn_rms_p99_deg"].get<double>(), 0.0);
       EXPECT_GE(record["foot_sliding"]["capture_heights_per_s"].get<double>(), 0.0);
-      EXPECT_GE(record["steps"]["capture_max_turn_deg"].get<double>(), record["seams"]["max_turn_rms_deg"].get<double>());
+      EXPECT_GE(record["steps"]["capture_max_turn_deg"].get<double>(),
+                record["seams"]["max_turn_rms_deg"].get<double>());
     }
   }
 }
@@ -339,8 +343,8 @@ void check_files_tools_read_with_a_plausible_body() {
 // a file synth did not write is refused without --force and kept as it was.
 void check_standard_output_and_refusals() {
   const std::string archive = (kDir / "a.h5").string();
-  const std::vector<std::string> request = {"synth", "--archive", archive, "--session", "86_01", "--behavior", "0",
-                                            "--frames", "60", "--seed", "7"};
+  const std::vector<std::string> request = {"synth", "--archive", archive, "--session", "86_01", "--behavior",
+                                            "0",     "--frames",  "60",    "--seed",    "7"};
   const auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = request;
     args.insert(args.end(), extra.begin(), extra.end());
@@ -357,7 +361,8 @@ void check_standard_output_and_refusals() {
   { std::ofstream(mine) << "my own take\n"; }
   const RunResult refused = with({"-o", mine.string()});
   EXPECT_EQ(refused.code, 2);
-  EXPECT_NE(refused.err.find(mine.string() + ": exists and was not written by synth"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find(mine.string() + ": exists and was not written by synth"), std::string::npos)
+      << refused.err;
   EXPECT_EQ(file_bytes(mine), "my own take\n");
   EXPECT_FALSE(fs::exists(kDir / "mine.json"));
   EXPECT_EQ(with({"-o", mine.string(), "--force"}).code, 0);
@@ -389,7 +394,9 @@ TEST(SynthBvh, StreamsLoadInOurReaderAndThreeJsAreReproducibleAndRespectTheHops)
   }
   // Last, as it may skip: the independent parser needs Node and tests/js/node_modules.
   if (shell("command -v node >/dev/null 2>&1").first != 0) GTEST_SKIP() << "node not found";
-  if (!fs::exists(kJs / "node_modules" / "three")) GTEST_SKIP() << kJs / "node_modules" << " missing (scripts/setup.sh installs it)";
+  if (!fs::exists(kJs / "node_modules" / "three"))
+    GTEST_SKIP() << kJs / "node_modules"
+                 << " missing (scripts/setup.sh installs it)";
   SCOPED_TRACE("three.js BVHLoader");
   check_three_js_loads_every_stream();
 }

@@ -59,9 +59,9 @@ TEST(Tune, LeaveOneSessionOutIsHonestAndWritesTheChosenConfig) {
   const Prepared& p = prepared();
   ASSERT_TRUE(p.ok) << "generate, ingest or segment failed";
   const fs::path best = p.dir / "best.yaml";
-  const test::RunResult r = test::run({"--quiet", "tune", "--archive", p.archive, "--labels",
-                                       (p.dir / "gen" / "labels.csv").string(), "--budget", "6", "--json", "-o",
-                                       best.string()});
+  const test::RunResult r =
+      test::run({"--quiet", "tune", "--archive", p.archive, "--labels", (p.dir / "gen" / "labels.csv").string(),
+                 "--budget", "6", "--json", "-o", best.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["sessions"].size(), 3u);
@@ -83,7 +83,8 @@ TEST(Tune, LeaveOneSessionOutIsHonestAndWritesTheChosenConfig) {
       }
       return sum / 2;
     };
-    for (size_t s = 0; s < settings.size(); ++s) EXPECT_LE(mean_without(s), mean_without(static_cast<size_t>(chosen)) + 1e-12);
+    for (size_t s = 0; s < settings.size(); ++s)
+      EXPECT_LE(mean_without(s), mean_without(static_cast<size_t>(chosen)) + 1e-12);
     // Its held-out score is that setting's score there, at most the best on that session.
     EXPECT_EQ(fold["held_out_score"], settings[static_cast<size_t>(chosen)]["scores"][t]);
     double best_there = -1;
@@ -118,9 +119,9 @@ TEST(Tune, RecoversTheRegimeOfGeneratedSessionsFromAStartOutsideIt) {
   const fs::path start = p.dir / "no-ctn.yaml";
   // The paper's second pass, whose behaviors follow the primitive pass (regimes do not).
   std::ofstream(start) << "derive:\n  primitive_embedding: {c_ctn: 4}\n  behavior_grouping: second_pass\n";
-  const test::RunResult r = test::run({"--quiet", "tune", "--archive", p.archive, "--labels",
-                                       (p.dir / "gen" / "labels.csv").string(), "--config", start.string(), "--budget",
-                                       "24", "--steps", "4", "--json"});
+  const test::RunResult r =
+      test::run({"--quiet", "tune", "--archive", p.archive, "--labels", (p.dir / "gen" / "labels.csv").string(),
+                 "--config", start.string(), "--budget", "24", "--steps", "4", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   const nlohmann::json& settings = j["settings"];
@@ -148,8 +149,9 @@ TEST(Tune, RecoversTheRegimeOfGeneratedSessionsFromAStartOutsideIt) {
 TEST(Tune, OneLabelledSessionSaysNoHeldOutEstimateIsPossible) {
   const Prepared& p = prepared();
   ASSERT_TRUE(p.ok) << "generate, ingest or segment failed";
-  const test::RunResult r = test::run({"--quiet", "tune", "--archive", p.archive, "--labels",
-                                       (p.dir / "gen" / "labels.csv").string(), "--session", "session_02", "--budget", "3"});
+  const test::RunResult r =
+      test::run({"--quiet", "tune", "--archive", p.archive, "--labels", (p.dir / "gen" / "labels.csv").string(),
+                 "--session", "session_02", "--budget", "3"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("no held-out estimate is possible"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("held-out behavior NMI"), std::string::npos) << r.out;

@@ -1,9 +1,8 @@
 // `motionvocab report` end to end (its own executable, as it is slow): a small archive
-// from the sample data (86_01.amc, cmu-13_26.bvh) is ingested, segmented, derived and synthesised by the real binary, then
-// reported. The report's files are checked against the archive (read here through
-// io::ArchiveReader), and the pages are opened in headless Chromium through the DevTools
-// protocol (tests/js/check_report.mjs): no console errors, every plot drawn, the player
-// loads a BVH, its frame counter advances (and stops when paused), its canvas is not
+// from the sample data (86_01.amc, cmu-13_26.bvh) is ingested, segmented, derived and synthesised by the real binary,
+// then reported. The report's files are checked against the archive (read here through io::ArchiveReader), and the
+// pages are opened in headless Chromium through the DevTools protocol (tests/js/check_report.mjs): no console errors,
+// every plot drawn, the player loads a BVH, its frame counter advances (and stops when paused), its canvas is not
 // blank, and samples and synthesised streams play too. Screenshots of the index, of a
 // session page and of the player are left in <build>/tests/tmp/report_browser/.
 
@@ -55,7 +54,8 @@ void build_report() {
       {"ingest", "--archive", archive, (kSample / "86_01.amc").string(), (kSample / "cmu-13_26.bvh").string()},
       {"segment", "--archive", archive},
       {"derive", "--archive", archive, "--set", "derive.sampling.samples=40"},
-      {"synth", "--archive", archive, "--session", "86_01", "--every-behavior", "--frames", "240", "-o", (kDir / "synth").string()},
+      {"synth", "--archive", archive, "--session", "86_01", "--every-behavior", "--frames", "240", "-o",
+       (kDir / "synth").string()},
       // The synthesised streams are found beside the archive (<archive dir>/synth) by default.
       {"report", "--archive", archive, "-o", (kDir / "report").string()}};
   for (const auto& args : pipeline) {
@@ -129,7 +129,8 @@ void check_files_against_archive() {
       EXPECT_TRUE(fs::exists(report / "plots" / name / (id + ".svg"))) << id;
     }
     // Every player motion's script exists.
-    for (const json& source : s["player"]) EXPECT_TRUE(fs::exists(report / source["script"].get<std::string>())) << source["script"];
+    for (const json& source : s["player"])
+      EXPECT_TRUE(fs::exists(report / source["script"].get<std::string>())) << source["script"];
   }
   // The synthesised streams of 86_01 are offered, one per behavior.
   int synth = 0;
@@ -140,7 +141,8 @@ void check_files_against_archive() {
 void check_in_chromium() {
   const fs::path report = kDir / "report";
   const json j = json::parse(file_bytes(report / "report.json"));
-  ASSERT_TRUE(j["player_available"].get<bool>()) << "the three.js bundle was not found: " << j.value("player_missing_reason", "");
+  ASSERT_TRUE(j["player_available"].get<bool>())
+      << "the three.js bundle was not found: " << j.value("player_missing_reason", "");
   const json& session = j["sessions"][0];
   const fs::path shots = kDir;
   const auto [code, out] = shell("node --experimental-websocket --no-warnings '" + (kJs / "check_report.mjs").string() +

@@ -21,9 +21,9 @@ inline int add_joint(Skeleton& skeleton, std::string name, int parent, Eigen::Ve
   return skeleton.joint_count() - 1;
 }
 
-inline constexpr std::initializer_list<ChannelType> kRootChannels = {
-    ChannelType::Xposition, ChannelType::Yposition, ChannelType::Zposition,
-    ChannelType::Zrotation, ChannelType::Yrotation, ChannelType::Xrotation};
+inline constexpr std::initializer_list<ChannelType> kRootChannels = {ChannelType::Xposition, ChannelType::Yposition,
+                                                                     ChannelType::Zposition, ChannelType::Zrotation,
+                                                                     ChannelType::Yrotation, ChannelType::Xrotation};
 inline constexpr std::initializer_list<ChannelType> kZxy = {ChannelType::Zrotation, ChannelType::Xrotation,
                                                             ChannelType::Yrotation};
 

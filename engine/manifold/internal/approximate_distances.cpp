@@ -27,20 +27,19 @@ ApproximateDistances::ApproximateDistances(const Eigen::Ref<const PointMatrix>& 
   std::fill(centred_.get() + n * stride_, centred_.get() + padded_rows * stride_, 0.0f);
   norm_squared_.resize(static_cast<size_t>(n));
   norm_.resize(static_cast<size_t>(n));
-  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 64),
-                    [&](const tbb::blocked_range<Eigen::Index>& r) {
-                      for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
-                        float* out = centred_.get() + i * stride_;
-                        double s = 0;
-                        for (Eigen::Index c = 0; c < dims; ++c) {
-                          out[c] = static_cast<float>(points(i, c) - mean[c]);
-                          s += static_cast<double>(out[c]) * static_cast<double>(out[c]);
-                        }
-                        std::fill(out + dims, out + stride_, 0.0f);
-                        norm_squared_[static_cast<size_t>(i)] = s;
-                        norm_[static_cast<size_t>(i)] = std::sqrt(s);
-                      }
-                    });
+  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 64), [&](const tbb::blocked_range<Eigen::Index>& r) {
+    for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
+      float* out = centred_.get() + i * stride_;
+      double s = 0;
+      for (Eigen::Index c = 0; c < dims; ++c) {
+        out[c] = static_cast<float>(points(i, c) - mean[c]);
+        s += static_cast<double>(out[c]) * static_cast<double>(out[c]);
+      }
+      std::fill(out + dims, out + stride_, 0.0f);
+      norm_squared_[static_cast<size_t>(i)] = s;
+      norm_[static_cast<size_t>(i)] = std::sqrt(s);
+    }
+  });
   const double u = std::ldexp(1.0, -24);
   const double du = static_cast<double>(dims) * u;
   const double gamma = du / (1.0 - du);

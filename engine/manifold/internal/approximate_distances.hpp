@@ -64,19 +64,18 @@ class ApproximateDistances {
     for (Eigen::Index a = 0; a < blocks; ++a) {
       for (Eigen::Index b = a; b < blocks; ++b) tiles.emplace_back(a, b);
     }
-    mv::parallel_for(
-        tbb::blocked_range<size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
-          // Padded so that the kernel's whole blocks fit: see gram_tile().
-          FloatMatrix gram(kTile + 4, kTile + 4);
-          for (size_t t = r.begin(); t != r.end(); ++t) {
-            const Eigen::Index row0 = tiles[t].first * kTile;
-            const Eigen::Index col0 = tiles[t].second * kTile;
-            const Eigen::Index rows = std::min(kTile, n - row0);
-            const Eigen::Index cols = std::min(kTile, n - col0);
-            gram_tile(row(row0), rows, row(col0), cols, dims_, stride_, gram.data(), gram.cols());
-            visit(row0, rows, col0, cols, static_cast<const FloatMatrix&>(gram));
-          }
-        });
+    mv::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
+      // Padded so that the kernel's whole blocks fit: see gram_tile().
+      FloatMatrix gram(kTile + 4, kTile + 4);
+      for (size_t t = r.begin(); t != r.end(); ++t) {
+        const Eigen::Index row0 = tiles[t].first * kTile;
+        const Eigen::Index col0 = tiles[t].second * kTile;
+        const Eigen::Index rows = std::min(kTile, n - row0);
+        const Eigen::Index cols = std::min(kTile, n - col0);
+        gram_tile(row(row0), rows, row(col0), cols, dims_, stride_, gram.data(), gram.cols());
+        visit(row0, rows, col0, cols, static_cast<const FloatMatrix&>(gram));
+      }
+    });
   }
 
  private:
@@ -87,7 +86,7 @@ class ApproximateDistances {
   };
   Eigen::Index rows_ = 0;
   Eigen::Index dims_ = 0;
-  Eigen::Index stride_ = 0;  // floats per row: dims rounded up to 16, zero padded
+  Eigen::Index stride_ = 0;                 // floats per row: dims rounded up to 16, zero padded
   std::unique_ptr<float[], Free> centred_;  // kRowPadding zero rows after the last, 64-byte aligned
   std::vector<double> norm_squared_;
   std::vector<double> norm_;
@@ -95,8 +94,7 @@ class ApproximateDistances {
 };
 
 /// Exact Euclidean distance in double (pair_kernels.hpp: squared_distance).
-inline double exact_distance(const Eigen::Ref<const PointMatrix>& points, Eigen::Index i,
-                             Eigen::Index j) {
+inline double exact_distance(const Eigen::Ref<const PointMatrix>& points, Eigen::Index i, Eigen::Index j) {
   return std::sqrt(squared_distance(points.row(i).data(), points.row(j).data(), points.cols()));
 }
 

@@ -62,8 +62,8 @@ template <int V>
   for (; j + 4 <= n; j += 4) {
     __m256d d = _mm256_cvtps_pd(_mm_loadu_ps(row + j));
     d = _mm256_mul_pd(d, d);
-    const __m256d s[4] = {_mm256_permute4x64_pd(d, 0x00), _mm256_permute4x64_pd(d, 0x55), _mm256_permute4x64_pd(d, 0xAA),
-                          _mm256_permute4x64_pd(d, 0xFF)};
+    const __m256d s[4] = {_mm256_permute4x64_pd(d, 0x00), _mm256_permute4x64_pd(d, 0x55),
+                          _mm256_permute4x64_pd(d, 0xAA), _mm256_permute4x64_pd(d, 0xFF)};
     for (int l = 0; l < 4; ++l) {
       const double* xj = x + (j + l) * B;
       double* zj = z + (j + l) * B;
@@ -74,7 +74,8 @@ template <int V>
     }
   }
   for (int v = 0; v < V; ++v) {
-    _mm256_storeu_pd(y_i + 4 * v, _mm256_add_pd(_mm256_add_pd(acc[0][v], acc[1][v]), _mm256_add_pd(acc[2][v], acc[3][v])));
+    _mm256_storeu_pd(y_i + 4 * v,
+                     _mm256_add_pd(_mm256_add_pd(acc[0][v], acc[1][v]), _mm256_add_pd(acc[2][v], acc[3][v])));
   }
   alignas(32) double xs[B];
   for (int v = 0; v < V; ++v) _mm256_store_pd(xs + 4 * v, xi[v]);
@@ -162,15 +163,24 @@ using FullRowKernel = void (*)(const float*, const double*, double*, Eigen::Inde
 
 FullRowKernel full_row_for(Eigen::Index b) {
   switch (b) {
-    case 1: return full_row<1>;
-    case 2: return full_row<2>;
-    case 3: return full_row<3>;
-    case 4: return full_row<4>;
-    case 5: return full_row<5>;
-    case 6: return full_row<6>;
-    case 7: return full_row<7>;
-    case 8: return full_row<8>;
-    default: throw std::invalid_argument("block product: " + std::to_string(b) + " columns, expected 1 to 8");
+    case 1:
+      return full_row<1>;
+    case 2:
+      return full_row<2>;
+    case 3:
+      return full_row<3>;
+    case 4:
+      return full_row<4>;
+    case 5:
+      return full_row<5>;
+    case 6:
+      return full_row<6>;
+    case 7:
+      return full_row<7>;
+    case 8:
+      return full_row<8>;
+    default:
+      throw std::invalid_argument("block product: " + std::to_string(b) + " columns, expected 1 to 8");
   }
 }
 
@@ -181,15 +191,24 @@ Kernel kernel_for(Eigen::Index b) {
   if (avx2 && b == 4) return row_kernel_avx2<1>;
   if (avx2 && b == 8) return row_kernel_avx2<2>;
   switch (b) {
-    case 1: return row_kernel<1>;
-    case 2: return row_kernel<2>;
-    case 3: return row_kernel<3>;
-    case 4: return row_kernel<4>;
-    case 5: return row_kernel<5>;
-    case 6: return row_kernel<6>;
-    case 7: return row_kernel<7>;
-    case 8: return row_kernel<8>;
-    default: throw std::invalid_argument("block product: " + std::to_string(b) + " columns, expected 1 to 8");
+    case 1:
+      return row_kernel<1>;
+    case 2:
+      return row_kernel<2>;
+    case 3:
+      return row_kernel<3>;
+    case 4:
+      return row_kernel<4>;
+    case 5:
+      return row_kernel<5>;
+    case 6:
+      return row_kernel<6>;
+    case 7:
+      return row_kernel<7>;
+    case 8:
+      return row_kernel<8>;
+    default:
+      throw std::invalid_argument("block product: " + std::to_string(b) + " columns, expected 1 to 8");
   }
 }
 
@@ -206,11 +225,14 @@ void centre_columns(RowBlock& x) {
 
 }  // namespace
 
-BlockDoubleCentredSquaredDistances::BlockDoubleCentredSquaredDistances(const Eigen::Ref<const GeodesicMatrix>& distances)
-    : distances_(distances), appended_(Eigen::Map<const GeodesicMatrix>(nullptr, 0, distances.cols())) {  // nothing appended
+BlockDoubleCentredSquaredDistances::BlockDoubleCentredSquaredDistances(
+    const Eigen::Ref<const GeodesicMatrix>& distances)
+    : distances_(distances),
+      appended_(Eigen::Map<const GeodesicMatrix>(nullptr, 0, distances.cols())) {  // nothing appended
   if (distances.rows() != distances.cols()) {
-    throw std::invalid_argument("BlockDoubleCentredSquaredDistances: distance matrix is " + std::to_string(distances.rows()) +
-                                "x" + std::to_string(distances.cols()) + ", expected square");
+    throw std::invalid_argument("BlockDoubleCentredSquaredDistances: distance matrix is " +
+                                std::to_string(distances.rows()) + "x" + std::to_string(distances.cols()) +
+                                ", expected square");
   }
 }
 
@@ -227,7 +249,8 @@ void BlockDoubleCentredSquaredDistances::add_appended(const RowBlock& x, RowBloc
   if (m == 0) return;
   // Their own rows, whole.
   const FullRowKernel kernel = full_row_for(b);
-  mv::parallel_for(Eigen::Index{0}, m, [&](Eigen::Index r) { kernel(appended_.row(r).data(), x.data(), y.row(n_old + r).data(), n); });
+  mv::parallel_for(Eigen::Index{0}, m,
+                   [&](Eigen::Index r) { kernel(appended_.row(r).data(), x.data(), y.row(n_old + r).data(), n); });
   // Their old columns are the old rows' appended columns: y_j += Σ_r S_rj²·x_(n_old+r), each
   // j summed over r in order, in fixed column ranges.
   constexpr Eigen::Index kColumns = 512;
@@ -253,7 +276,8 @@ void BlockDoubleCentredSquaredDistances::add_appended(const RowBlock& x, RowBloc
 void BlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y) const {
   // The triangle runs over the old block (all of S when nothing is appended).
   const Eigen::Index n_all = rows(), n = distances_.rows(), b = x_in.cols();
-  if (x_in.rows() != n_all) throw std::invalid_argument("block product: block has " + std::to_string(x_in.rows()) + " rows");
+  if (x_in.rows() != n_all)
+    throw std::invalid_argument("block product: block has " + std::to_string(x_in.rows()) + " rows");
   const Kernel kernel = kernel_for(b);
   const bool avx2 = vector_unit() != VectorUnit::sse2;
   const auto four_rows = !avx2 ? nullptr : b == 4 ? four_rows_avx2<1> : b == 8 ? four_rows_avx2<2> : nullptr;
@@ -272,7 +296,8 @@ void BlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y
     const Eigen::Index end = first[static_cast<size_t>(p) + 1];
     Eigen::Index i = first[static_cast<size_t>(p)];
     if (four_rows) {
-      for (; i + 4 <= end; i += 4) four_rows(distances_.row(i).data(), distances_.outerStride(), x.data(), y.data(), z, i, n);
+      for (; i + 4 <= end; i += 4)
+        four_rows(distances_.row(i).data(), distances_.outerStride(), x.data(), y.data(), z, i, n);
     }
     for (; i < end; ++i) kernel(distances_.row(i).data(), x.data(), y.row(i).data(), z, i, n);
   });
@@ -298,7 +323,8 @@ StreamedBlockDoubleCentredSquaredDistances::StreamedBlockDoubleCentredSquaredDis
 
 void StreamedBlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, RowBlock& y) const {
   const Eigen::Index n = rows(), b = x_in.cols();
-  if (x_in.rows() != n) throw std::invalid_argument("block product: block has " + std::to_string(x_in.rows()) + " rows");
+  if (x_in.rows() != n)
+    throw std::invalid_argument("block product: block has " + std::to_string(x_in.rows()) + " rows");
   const FullRowKernel kernel = full_row_for(b);
   RowBlock x = x_in;
   centre_columns(x);
@@ -308,7 +334,8 @@ void StreamedBlockDoubleCentredSquaredDistances::apply(const RowBlock& x_in, Row
     buffer_.resize(count, n);
     store_.read_block(begin, 0, buffer_);
     mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, count, 8), [&](const tbb::blocked_range<Eigen::Index>& r) {
-      for (Eigen::Index i = r.begin(); i != r.end(); ++i) kernel(buffer_.row(i).data(), x.data(), y.row(begin + i).data(), n);
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+        kernel(buffer_.row(i).data(), x.data(), y.row(begin + i).data(), n);
     });
   }
   centre_columns(y);

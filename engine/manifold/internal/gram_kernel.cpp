@@ -20,8 +20,7 @@ constexpr Eigen::Index kDepthChunk = 512;
 /// Adds the 128-bit lanes (0, 2) of x and y to their lanes (1, 3): [x0+x1, x2+x3, y0+y1, y2+y3].
 [[gnu::target("avx512f")]] __m512 fold_lanes(__m512 x, __m512 y) {
   constexpr __mmask16 kAll = 0xFFFF;
-  return _mm512_add_ps(_mm512_mask_shuffle_f32x4(x, kAll, x, y, 0x88),
-                       _mm512_mask_shuffle_f32x4(x, kAll, x, y, 0xDD));
+  return _mm512_add_ps(_mm512_mask_shuffle_f32x4(x, kAll, x, y, 0x88), _mm512_mask_shuffle_f32x4(x, kAll, x, y, 0xDD));
 }
 
 /// Lane sums of the 16 accumulators acc[r][c] (r, c < 4), added to g[r·ldg + c] for r < rows.
@@ -59,9 +58,8 @@ constexpr Eigen::Index kDepthChunk = 512;
 
 /// Six rows of A against four of B: 24 accumulators, 10 loads per 24 FMAs (a 4 × 4 block
 /// needs 8 per 16), which the L2-streamed B rows favour.
-[[gnu::target("avx512f")]] void block_avx512(const float* a, const float* b, Eigen::Index stride,
-                                              Eigen::Index k0, Eigen::Index k1, float* g,
-                                              Eigen::Index ldg) {
+[[gnu::target("avx512f")]] void block_avx512(const float* a, const float* b, Eigen::Index stride, Eigen::Index k0,
+                                             Eigen::Index k1, float* g, Eigen::Index ldg) {
   constexpr int R = 6, C = 4;
   __m512 acc[R][C];
   for (int r = 0; r < R; ++r)
@@ -94,9 +92,8 @@ constexpr Eigen::Index kDepthChunk = 512;
   return _mm_cvtss_f32(_mm_add_ss(t, _mm_shuffle_ps(t, t, 1)));
 }
 
-[[gnu::target("avx2,fma")]] void block_avx2(const float* a, const float* b, Eigen::Index stride,
-                                             Eigen::Index k0, Eigen::Index k1, float* g,
-                                             Eigen::Index ldg) {
+[[gnu::target("avx2,fma")]] void block_avx2(const float* a, const float* b, Eigen::Index stride, Eigen::Index k0,
+                                            Eigen::Index k1, float* g, Eigen::Index ldg) {
   constexpr int R = 4, C = 3;
   __m256 acc[R][C];
   for (int r = 0; r < R; ++r)
@@ -118,8 +115,8 @@ float hsum128(__m128 v) {
   return _mm_cvtss_f32(_mm_add_ss(t, _mm_shuffle_ps(t, t, 1)));
 }
 
-void block_sse2(const float* a, const float* b, Eigen::Index stride, Eigen::Index k0,
-                Eigen::Index k1, float* g, Eigen::Index ldg) {
+void block_sse2(const float* a, const float* b, Eigen::Index stride, Eigen::Index k0, Eigen::Index k1, float* g,
+                Eigen::Index ldg) {
   constexpr int R = 4, C = 3;
   __m128 acc[R][C];
   for (int r = 0; r < R; ++r)
@@ -137,8 +134,8 @@ void block_sse2(const float* a, const float* b, Eigen::Index stride, Eigen::Inde
 }
 
 template <int R, int C, class Block>
-void tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows_b,
-          Eigen::Index depth, Eigen::Index stride, float* g, Eigen::Index ldg, Block block) {
+void tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows_b, Eigen::Index depth,
+          Eigen::Index stride, float* g, Eigen::Index ldg, Block block) {
   const Eigen::Index ra = (rows_a + R - 1) / R * R;
   const Eigen::Index rb = (rows_b + C - 1) / C * C;
   for (Eigen::Index i = 0; i < ra; ++i) std::memset(g + i * ldg, 0, sizeof(float) * rb);
@@ -156,14 +153,17 @@ void tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows
 
 const char* gram_kernel_name() { return to_string(vector_unit()); }
 
-void gram_tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows_b,
-               Eigen::Index depth, Eigen::Index stride, float* g, Eigen::Index ldg) {
+void gram_tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows_b, Eigen::Index depth,
+               Eigen::Index stride, float* g, Eigen::Index ldg) {
   // Depth rounded up to the vector width: the padding is zero.
   const Eigen::Index padded = (depth + 15) / 16 * 16;
   switch (vector_unit()) {
-    case VectorUnit::avx512: return tile<6, 4>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx512);
-    case VectorUnit::avx2: return tile<4, 3>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx2);
-    case VectorUnit::sse2: return tile<4, 3>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_sse2);
+    case VectorUnit::avx512:
+      return tile<6, 4>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx512);
+    case VectorUnit::avx2:
+      return tile<4, 3>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_avx2);
+    case VectorUnit::sse2:
+      return tile<4, 3>(a, rows_a, b, rows_b, padded, stride, g, ldg, block_sse2);
   }
 }
 

@@ -14,8 +14,8 @@ namespace mv::internal {
 /// after the `depth` used values. A has rows_a rows and B rows_b rows, but the kernel reads
 /// up to kRowPadding − 1 rows past either (they must exist; zero rows are fine).
 /// G(i, j) is written to g[i·ldg + j] for i < rows_a, j < rows_b (ldg ≥ rows_b + 3).
-void gram_tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows_b,
-               Eigen::Index depth, Eigen::Index stride, float* g, Eigen::Index ldg);
+void gram_tile(const float* a, Eigen::Index rows_a, const float* b, Eigen::Index rows_b, Eigen::Index depth,
+               Eigen::Index stride, float* g, Eigen::Index ldg);
 
 /// Zero rows the caller must allocate after the last row of A and of B.
 inline constexpr Eigen::Index kRowPadding = 12;

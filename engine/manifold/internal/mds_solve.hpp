@@ -63,8 +63,9 @@ MdsResult solve_mds(Op& op, const MdsOptions& options) {
                                 " dimensions; need at least dims + 2");
   }
   const Eigen::Index nev = options.dims;
-  const Eigen::Index ncv = options.lanczos_vectors > 0 ? std::min<Eigen::Index>(options.lanczos_vectors, n)
-                                                       : std::min<Eigen::Index>(std::max<Eigen::Index>(2 * nev + 1, 20), n);
+  const Eigen::Index ncv = options.lanczos_vectors > 0
+                               ? std::min<Eigen::Index>(options.lanczos_vectors, n)
+                               : std::min<Eigen::Index>(std::max<Eigen::Index>(2 * nev + 1, 20), n);
   Spectra::SymEigsSolver<Op> solver(op, nev, ncv);
   const Eigen::VectorXd v0 = lanczos_start_vector(n);
   solver.init(v0.data());
@@ -74,7 +75,8 @@ MdsResult solve_mds(Op& op, const MdsOptions& options) {
   Eigen::MatrixXd vectors;
   std::string failure;  // why the Lanczos pairs cannot be used; empty when they can
   try {
-    solver.compute(Spectra::SortRule::LargestAlge, options.max_restarts, options.tolerance, Spectra::SortRule::LargestAlge);
+    solver.compute(Spectra::SortRule::LargestAlge, options.max_restarts, options.tolerance,
+                   Spectra::SortRule::LargestAlge);
     result.summary.iterations = solver.num_iterations();
     result.summary.matrix_vector_products = solver.num_operations();
     switch (solver.info()) {

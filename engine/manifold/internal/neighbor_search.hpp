@@ -17,8 +17,7 @@ enum class CandidateSearch {
 
 /// find_neighborhoods() with the search chosen; *projected (when given) tells whether the
 /// projection bounds found the candidates.
-Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points,
-                                 const SequenceLayout& layout, const NeighborhoodOptions& options,
-                                 CandidateSearch search, bool* projected = nullptr);
+Neighborhoods find_neighborhoods(const Eigen::Ref<const PointMatrix>& points, const SequenceLayout& layout,
+                                 const NeighborhoodOptions& options, CandidateSearch search, bool* projected = nullptr);
 
 }  // namespace mv::internal

@@ -5,7 +5,6 @@
 #include <functional>
 #include <limits>
 
-
 namespace mv::internal {
 
 namespace {
@@ -36,7 +35,8 @@ GraphChanges graph_changes(const NeighborhoodGraph& old_graph, const Neighborhoo
     // The new row's columns ≥ n_old (its tail) are edges to new vertices.
     size_t f_old_end = f;
     while (f_old_end < f_end && new_graph.columns[f_old_end] < n_old) ++f_old_end;
-    for (size_t g = f_old_end; g < f_end; ++g) changes.crossing.push_back({new_graph.columns[g], u, new_graph.weights[g]});
+    for (size_t g = f_old_end; g < f_end; ++g)
+      changes.crossing.push_back({new_graph.columns[g], u, new_graph.weights[g]});
     while (e < e_end || f < f_old_end) {
       const Eigen::Index vo = e < e_end ? old_graph.columns[e] : n;
       const Eigen::Index vn = f < f_old_end ? new_graph.columns[f] : n;
@@ -47,8 +47,10 @@ GraphChanges graph_changes(const NeighborhoodGraph& old_graph, const Neighborhoo
         if (vn > u) changes.lowered.push_back({u, vn, new_graph.weights[f]});
         ++f;
       } else {
-        if (vo > u && new_graph.weights[f] > old_graph.weights[e]) changes.raised.push_back({u, vo, old_graph.weights[e]});
-        if (vo > u && new_graph.weights[f] < old_graph.weights[e]) changes.lowered.push_back({u, vo, new_graph.weights[f]});
+        if (vo > u && new_graph.weights[f] > old_graph.weights[e])
+          changes.raised.push_back({u, vo, old_graph.weights[e]});
+        if (vo > u && new_graph.weights[f] < old_graph.weights[e])
+          changes.lowered.push_back({u, vo, new_graph.weights[f]});
         ++e;
         ++f;
       }
@@ -59,7 +61,11 @@ GraphChanges graph_changes(const NeighborhoodGraph& old_graph, const Neighborhoo
 
 OldRowUpdate::OldRowUpdate(const NeighborhoodGraph& old_graph, const NeighborhoodGraph& new_graph,
                            const GraphChanges& changes, double rerun_above)
-    : old_graph_(old_graph), new_graph_(new_graph), changes_(changes), rerun_above_(rerun_above), rerun_paths_(new_graph) {}
+    : old_graph_(old_graph),
+      new_graph_(new_graph),
+      changes_(changes),
+      rerun_above_(rerun_above),
+      rerun_paths_(new_graph) {}
 
 OldRowOutcome OldRowUpdate::update(Eigen::Index s, float* row, const float* tail, Eigen::Index tail_stride,
                                    OldRowWorkspace& work) const {
@@ -104,7 +110,8 @@ OldRowOutcome OldRowUpdate::update(Eigen::Index s, float* row, const float* tail
     lost.push_back(v);
     outcome.rerun = static_cast<double>(lost.size()) > rerun_above_;
     // Its children in the old shortest-path DAG become candidates.
-    for (auto e = old_graph_.row_offsets[static_cast<size_t>(v)]; e < old_graph_.row_offsets[static_cast<size_t>(v) + 1]; ++e) {
+    for (auto e = old_graph_.row_offsets[static_cast<size_t>(v)];
+         e < old_graph_.row_offsets[static_cast<size_t>(v) + 1]; ++e) {
       const Eigen::Index t = old_graph_.columns[static_cast<size_t>(e)];
       if (!d.affected(t) && tight(dv, d.value(t), old_graph_.weights[static_cast<size_t>(e)])) push(d.value(t), t);
     }

@@ -59,7 +59,8 @@ class OldRowUpdate {
   /// `row`: source s's old geodesics (N_old entries), updated in place to the new graph's;
   /// `tail`: its distances to the new vertices (N − N_old entries `tail_stride` apart: column
   /// s of the new vertices' own rows).
-  OldRowOutcome update(Eigen::Index s, float* row, const float* tail, Eigen::Index tail_stride, OldRowWorkspace& work) const;
+  OldRowOutcome update(Eigen::Index s, float* row, const float* tail, Eigen::Index tail_stride,
+                       OldRowWorkspace& work) const;
 
  private:
   const NeighborhoodGraph& old_graph_;

@@ -11,8 +11,8 @@ namespace mv::internal {
 
 namespace {
 
-[[gnu::target("avx512f")]] double dot_tail(__m512d acc, const double* x, const double* y,
-                                             Eigen::Index k, Eigen::Index n) {
+[[gnu::target("avx512f")]] double dot_tail(__m512d acc, const double* x, const double* y, Eigen::Index k,
+                                           Eigen::Index n) {
   alignas(64) double lane[8];
   _mm512_store_pd(lane, acc);
   double sum = ((lane[0] + lane[4]) + (lane[2] + lane[6])) + ((lane[1] + lane[5]) + (lane[3] + lane[7]));
@@ -21,8 +21,8 @@ namespace {
 }
 
 /// Four rows at a time: four independent FMA chains share each load of x.
-[[gnu::target("avx512f")]] void dot_rows_avx512(const double* x, const double* rows,
-                                                 Eigen::Index count, Eigen::Index n, double* out) {
+[[gnu::target("avx512f")]] void dot_rows_avx512(const double* x, const double* rows, Eigen::Index count, Eigen::Index n,
+                                                double* out) {
   Eigen::Index m = 0;
   for (; m + 4 <= count; m += 4) {
     __m512d acc[4] = {_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
@@ -41,8 +41,7 @@ namespace {
   }
 }
 
-void dot_rows_portable(const double* x, const double* rows, Eigen::Index count, Eigen::Index n,
-                       double* out) {
+void dot_rows_portable(const double* x, const double* rows, Eigen::Index count, Eigen::Index n, double* out) {
   for (Eigen::Index m = 0; m < count; ++m) {
     const double* y = rows + m * n;
     double lane[4] = {0, 0, 0, 0};
@@ -58,13 +57,11 @@ void dot_rows_portable(const double* x, const double* rows, Eigen::Index count, 
 
 // Four vectors of columns at a time, so each broadcast of p[c] serves 64 (AVX-512) or 32
 // (AVX2) distances.
-[[gnu::target("avx512f")]] void spread_avx512(const float* p, Eigen::Index directions,
-                                               const float* columns, Eigen::Index width,
-                                               float* out) {
+[[gnu::target("avx512f")]] void spread_avx512(const float* p, Eigen::Index directions, const float* columns,
+                                              Eigen::Index width, float* out) {
   Eigen::Index j = 0;
   for (; j + 64 <= width; j += 64) {
-    __m512 acc[4] = {_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(),
-                     _mm512_setzero_ps()};
+    __m512 acc[4] = {_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps()};
     for (Eigen::Index c = 0; c < directions; ++c) {
       const __m512 pc = _mm512_set1_ps(p[c]);
       const float* column = columns + c * width + j;
@@ -85,9 +82,8 @@ void dot_rows_portable(const double* x, const double* rows, Eigen::Index count, 
   }
 }
 
-[[gnu::target("avx2,fma")]] void spread_avx2(const float* p, Eigen::Index directions,
-                                              const float* columns, Eigen::Index width,
-                                              float* out) {
+[[gnu::target("avx2,fma")]] void spread_avx2(const float* p, Eigen::Index directions, const float* columns,
+                                             Eigen::Index width, float* out) {
   for (Eigen::Index j = 0; j < width; j += 16) {
     __m256 acc0 = _mm256_setzero_ps(), acc1 = _mm256_setzero_ps();
     for (Eigen::Index c = 0; c < directions; ++c) {
@@ -103,8 +99,7 @@ void dot_rows_portable(const double* x, const double* rows, Eigen::Index count, 
   }
 }
 
-void spread_sse2(const float* p, Eigen::Index directions, const float* columns,
-                 Eigen::Index width, float* out) {
+void spread_sse2(const float* p, Eigen::Index directions, const float* columns, Eigen::Index width, float* out) {
   for (Eigen::Index j = 0; j < width; j += 16) {
     __m128 acc[4] = {_mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps()};
     for (Eigen::Index c = 0; c < directions; ++c) {
@@ -142,8 +137,8 @@ double add_lanes(double (&lane)[kLanes]) {
     // Masked-off lanes load 0 from both: they add fma(0, 0, s) = s.
     const Eigen::Index left = std::min<Eigen::Index>(8, n - k - 8 * v);
     const __mmask8 mask = static_cast<__mmask8>((1u << left) - 1);
-    const __m512d d = _mm512_sub_pd(_mm512_maskz_loadu_pd(mask, x + k + 8 * v),
-                                    _mm512_maskz_loadu_pd(mask, y + k + 8 * v));
+    const __m512d d =
+        _mm512_sub_pd(_mm512_maskz_loadu_pd(mask, x + k + 8 * v), _mm512_maskz_loadu_pd(mask, y + k + 8 * v));
     acc[v] = _mm512_fmadd_pd(d, d, acc[v]);
   }
   alignas(64) double lane[kLanes];
@@ -197,8 +192,8 @@ void append_bits(unsigned mask, Eigen::Index base, std::vector<Eigen::Index>& ou
   }
 }
 
-[[gnu::target("avx512f")]] void at_most_avx512(const float* values, Eigen::Index count,
-                                                float threshold, std::vector<Eigen::Index>& out) {
+[[gnu::target("avx512f")]] void at_most_avx512(const float* values, Eigen::Index count, float threshold,
+                                               std::vector<Eigen::Index>& out) {
   const __m512 t = _mm512_set1_ps(threshold);
   Eigen::Index j = 0;
   for (; j + 16 <= count; j += 16) {
@@ -210,8 +205,7 @@ void append_bits(unsigned mask, Eigen::Index base, std::vector<Eigen::Index>& ou
   }
 }
 
-void at_most_sse2(const float* values, Eigen::Index count, float threshold,
-                  std::vector<Eigen::Index>& out) {
+void at_most_sse2(const float* values, Eigen::Index count, float threshold, std::vector<Eigen::Index>& out) {
   const __m128 t = _mm_set1_ps(threshold);
   Eigen::Index j = 0;
   for (; j + 4 <= count; j += 4) {
@@ -225,32 +219,35 @@ void at_most_sse2(const float* values, Eigen::Index count, float threshold,
 
 }  // namespace
 
-void dot_rows(const double* x, const double* rows, Eigen::Index count, Eigen::Index n,
-              double* out) {
+void dot_rows(const double* x, const double* rows, Eigen::Index count, Eigen::Index n, double* out) {
   if (vector_unit() == VectorUnit::avx512) return dot_rows_avx512(x, rows, count, n, out);
   return dot_rows_portable(x, rows, count, n, out);
 }
 
 double squared_distance(const double* x, const double* y, Eigen::Index n) {
   switch (vector_unit()) {
-    case VectorUnit::avx512: return distance_avx512(x, y, n);
-    case VectorUnit::avx2: return distance_avx2(x, y, n);
-    case VectorUnit::sse2: return distance_sse2(x, y, n);
+    case VectorUnit::avx512:
+      return distance_avx512(x, y, n);
+    case VectorUnit::avx2:
+      return distance_avx2(x, y, n);
+    case VectorUnit::sse2:
+      return distance_sse2(x, y, n);
   }
   return distance_sse2(x, y, n);
 }
 
-void squared_spread(const float* p, Eigen::Index directions, const float* columns,
-                    Eigen::Index width, float* out) {
+void squared_spread(const float* p, Eigen::Index directions, const float* columns, Eigen::Index width, float* out) {
   switch (vector_unit()) {
-    case VectorUnit::avx512: return spread_avx512(p, directions, columns, width, out);
-    case VectorUnit::avx2: return spread_avx2(p, directions, columns, width, out);
-    case VectorUnit::sse2: return spread_sse2(p, directions, columns, width, out);
+    case VectorUnit::avx512:
+      return spread_avx512(p, directions, columns, width, out);
+    case VectorUnit::avx2:
+      return spread_avx2(p, directions, columns, width, out);
+    case VectorUnit::sse2:
+      return spread_sse2(p, directions, columns, width, out);
   }
 }
 
-void append_at_most(const float* values, Eigen::Index count, float threshold,
-                    std::vector<Eigen::Index>& out) {
+void append_at_most(const float* values, Eigen::Index count, float threshold, std::vector<Eigen::Index>& out) {
   if (vector_unit() == VectorUnit::avx512) return at_most_avx512(values, count, threshold, out);
   return at_most_sse2(values, count, threshold, out);
 }

@@ -42,9 +42,7 @@ struct ProjectedSearchRequest {
 /// Fills candidates[i] for every point and returns true; or returns false (candidates
 /// unspecified) once more than N²/16 candidates are needed, when the float Gram product
 /// over all pairs costs less. The answer does not depend on the thread count.
-bool projected_candidates(const Eigen::Ref<const PointMatrix>& points,
-                          const ProjectionBounds& bounds,
-                          const ProjectedSearchRequest& request,
-                          std::vector<std::vector<Candidate>>& candidates);
+bool projected_candidates(const Eigen::Ref<const PointMatrix>& points, const ProjectionBounds& bounds,
+                          const ProjectedSearchRequest& request, std::vector<std::vector<Candidate>>& candidates);
 
 }  // namespace mv::internal

@@ -26,8 +26,7 @@ double gamma(double terms, double roundoff) {
 /// Orthonormal directions (rows of a directions × dims matrix) spanned by centred rows at
 /// evenly spaced indices.
 Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> sample_directions(
-    const Eigen::Ref<const PointMatrix>& points, const Eigen::RowVectorXd& mean,
-    Eigen::Index wanted) {
+    const Eigen::Ref<const PointMatrix>& points, const Eigen::RowVectorXd& mean, Eigen::Index wanted) {
   const Eigen::Index n = points.rows();
   const Eigen::Index tries = std::min(n, 2 * wanted);
   std::vector<Eigen::RowVectorXd> basis;
@@ -42,8 +41,8 @@ Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> sample_di
     // Nearly in the span already: its direction would be mostly rounding.
     if (rest > 1e-3 * original) basis.push_back(v / rest);
   }
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> q(
-      static_cast<Eigen::Index>(basis.size()), points.cols());
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> q(static_cast<Eigen::Index>(basis.size()),
+                                                                           points.cols());
   for (size_t c = 0; c < basis.size(); ++c) q.row(static_cast<Eigen::Index>(c)) = basis[c];
   return q;
 }
@@ -63,8 +62,7 @@ ProjectionBounds::ProjectionBounds(const Eigen::Ref<const PointMatrix>& points) 
   const double defect = (gram - Eigen::MatrixXd::Identity(directions_, directions_)).norm();
   orthonormality_ = std::sqrt(1.0 + defect + 1e-15);
   spread_gamma_ = 1.01 * gamma(static_cast<double>(directions_ + 2), kFloatRoundoff);
-  const double dot_error = 1.01 * gamma(static_cast<double>(dims + 1), kDoubleRoundoff) *
-                           std::sqrt(gram.trace());
+  const double dot_error = 1.01 * gamma(static_cast<double>(dims + 1), kDoubleRoundoff) * std::sqrt(gram.trace());
   const double mean_norm = mean.norm();
   std::vector<double> mean_projection(static_cast<size_t>(directions_));
   dot_rows(mean.data(), q.data(), directions_, dims, mean_projection.data());
@@ -72,24 +70,23 @@ ProjectionBounds::ProjectionBounds(const Eigen::Ref<const PointMatrix>& points) 
   columns_.assign(static_cast<size_t>(directions_ * width_), 0.0f);
   error_.assign(static_cast<size_t>(points_), 0.0);
   std::vector<double> sizes(static_cast<size_t>(points_));  // ‖p̂_i‖
-  mv::parallel_for(
-      tbb::blocked_range<Eigen::Index>(0, points_, 64), [&](const tbb::blocked_range<Eigen::Index>& r) {
-        std::vector<double> p(static_cast<size_t>(directions_));
-        for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
-          const double* x = points.row(i).data();
-          dot_rows(x, q.data(), directions_, dims, p.data());
-          double size = 0;
-          for (Eigen::Index c = 0; c < directions_; ++c) {
-            const double value = p[static_cast<size_t>(c)] - mean_projection[static_cast<size_t>(c)];
-            size += value * value;
-            const float rounded = static_cast<float>(value);
-            columns_[static_cast<size_t>(c * width_ + i)] = rounded;
-          }
-          sizes[static_cast<size_t>(i)] = std::sqrt(size);
-          error_[static_cast<size_t>(i)] =
-              1.01 * (kFloatRoundoff * std::sqrt(size) + dot_error * (points.row(i).norm() + mean_norm));
-        }
-      });
+  mv::parallel_for(tbb::blocked_range<Eigen::Index>(0, points_, 64), [&](const tbb::blocked_range<Eigen::Index>& r) {
+    std::vector<double> p(static_cast<size_t>(directions_));
+    for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
+      const double* x = points.row(i).data();
+      dot_rows(x, q.data(), directions_, dims, p.data());
+      double size = 0;
+      for (Eigen::Index c = 0; c < directions_; ++c) {
+        const double value = p[static_cast<size_t>(c)] - mean_projection[static_cast<size_t>(c)];
+        size += value * value;
+        const float rounded = static_cast<float>(value);
+        columns_[static_cast<size_t>(c * width_ + i)] = rounded;
+      }
+      sizes[static_cast<size_t>(i)] = std::sqrt(size);
+      error_[static_cast<size_t>(i)] =
+          1.01 * (kFloatRoundoff * std::sqrt(size) + dot_error * (points.row(i).norm() + mean_norm));
+    }
+  });
   max_error_ = *std::max_element(error_.begin(), error_.end());
   // Squared projections must stay far from float overflow.
   const double largest = *std::max_element(sizes.begin(), sizes.end());
@@ -131,8 +128,7 @@ std::vector<Eigen::Index> ProjectionBounds::locality_order() const {
 }
 
 float ProjectionBounds::admit_threshold(Eigen::Index i, double limit) const {
-  const double reach = std::sqrt(std::max(limit, 0.0)) * orthonormality_ +
-                       error_[static_cast<size_t>(i)] + max_error_;
+  const double reach = std::sqrt(std::max(limit, 0.0)) * orthonormality_ + error_[static_cast<size_t>(i)] + max_error_;
   const double threshold = (1.0 + spread_gamma_) * reach * reach * (1.0 + 1e-6);
   if (!(threshold < static_cast<double>(FLT_MAX))) return FLT_MAX;
   const float rounded = static_cast<float>(threshold);

@@ -66,11 +66,11 @@ class ProjectionBounds {
   Eigen::Index directions_ = 0;
   Eigen::Index width_ = 0;
   bool usable_ = true;
-  std::vector<float> columns_;     // directions × width: projections, column j = point j
-  std::vector<double> error_;      // e_i
+  std::vector<float> columns_;  // directions × width: projections, column j = point j
+  std::vector<double> error_;   // e_i
   double max_error_ = 0;
-  double orthonormality_ = 1;      // √(1 + δ)
-  double spread_gamma_ = 0;        // γ_{r+2}
+  double orthonormality_ = 1;  // √(1 + δ)
+  double spread_gamma_ = 0;    // γ_{r+2}
 };
 
 }  // namespace mv::internal

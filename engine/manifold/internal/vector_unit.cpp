@@ -14,9 +14,12 @@ VectorUnit vector_unit() {
 
 const char* to_string(VectorUnit unit) {
   switch (unit) {
-    case VectorUnit::avx512: return "avx512";
-    case VectorUnit::avx2: return "avx2";
-    case VectorUnit::sse2: return "sse2";
+    case VectorUnit::avx512:
+      return "avx512";
+    case VectorUnit::avx2:
+      return "avx2";
+    case VectorUnit::sse2:
+      return "sse2";
   }
   return "sse2";
 }

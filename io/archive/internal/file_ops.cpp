@@ -49,7 +49,7 @@ bool copy_with_copy_file_range(int in, int out, off_t size) {
     const ssize_t n = ::copy_file_range(in, nullptr, out, nullptr, static_cast<size_t>(size - done), 0);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) return false;  // EXDEV, ENOSYS, EOPNOTSUPP ...: the caller copies by hand
-    if (n == 0) break;  // the source shrank; copy what there is
+    if (n == 0) break;        // the source shrank; copy what there is
     done += n;
   }
   return true;

@@ -63,8 +63,7 @@ herr_t collect_member(hid_t /*group*/, const char* name, const H5L_info_t* info,
 // (H5Dread or H5Aread bound to its object), after checking the type: a refused type is
 // never read. Returns the refusal, or "" with `values` filled.
 template <class Read>
-std::string read_fixed_strings(hid_t file_type, std::size_t count, std::vector<std::string>& values,
-                               Read read) {
+std::string read_fixed_strings(hid_t file_type, std::size_t count, std::vector<std::string>& values, Read read) {
   if (std::string refusal = unreadable_string_type(file_type, count); !refusal.empty()) return refusal;
   const std::size_t width = H5Tget_size(file_type);
   Handle memory = fixed_string_type(width);
@@ -102,8 +101,7 @@ Hdf5File::Hdf5File(const std::string& path, std::string display_name, Mode mode)
   if (mode == Mode::kCreate) {
     Handle creation = property_handle(H5Pcreate(H5P_FILE_CREATE));
     if (!creation.valid() ||
-        H5Pset_link_creation_order(creation.get(),
-                                   H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) < 0) {
+        H5Pset_link_creation_order(creation.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) < 0) {
       fail("", "cannot create file creation properties");
     }
     file_ = file_handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, creation.get(), access.get()));
@@ -115,8 +113,7 @@ Hdf5File::Hdf5File(const std::string& path, std::string display_name, Mode mode)
   if (is_hdf5 == 0) fail("", "not an HDF5 file");
   const unsigned flags = mode == Mode::kRead ? H5F_ACC_RDONLY : H5F_ACC_RDWR;
   file_ = file_handle(H5Fopen(path.c_str(), flags, access.get()));
-  if (!file_.valid()) fail("", mode == Mode::kRead ? "cannot open for reading"
-                                                   : "cannot open for writing");
+  if (!file_.valid()) fail("", mode == Mode::kRead ? "cannot open for reading" : "cannot open for writing");
 }
 
 void Hdf5File::close() {
@@ -171,8 +168,8 @@ std::vector<std::string> Hdf5File::children(const std::string& group_path) const
   // Native order, sorted here: for an ordered walk HDF5 1.10 builds a table of a dense
   // group's links, and frees uninitialised entries when a damaged link stops it.
   std::vector<Member> members;
-  if (H5Literate(group.get(), by_creation ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME, H5_ITER_NATIVE, nullptr,
-                 collect_member, &members) < 0) {
+  if (H5Literate(group.get(), by_creation ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, collect_member,
+                 &members) < 0) {
     fail(group_path, "cannot list members");
   }
   if (!by_creation) {
@@ -208,14 +205,14 @@ ArrayData<T> Hdf5File::read_array(const std::string& dataset_path) const {
   }
   const std::size_t stored = static_cast<std::size_t>(H5Dget_storage_size(dataset.get()));
   if (!storage_can_hold(stored, claimed)) {
-    fail(dataset_path, "the dataset claims " + std::to_string(claimed) + " bytes but stores " +
-                           std::to_string(stored) + " (damaged?)");
+    fail(dataset_path, "the dataset claims " + std::to_string(claimed) + " bytes but stores " + std::to_string(stored) +
+                           " (damaged?)");
   }
   ArrayData<T> data;
   data.shape.assign(dims.begin(), dims.end());
   data.values.resize(claimed / sizeof(T));
-  if (!data.values.empty() && H5Dread(dataset.get(), memory_type<T>(), H5S_ALL, H5S_ALL,
-                                      H5P_DEFAULT, data.values.data()) < 0) {
+  if (!data.values.empty() &&
+      H5Dread(dataset.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.values.data()) < 0) {
     fail(dataset_path, "cannot read dataset (corrupt chunk or checksum mismatch?)");
   }
   return data;
@@ -231,8 +228,8 @@ std::vector<std::string> Hdf5File::read_strings(const std::string& dataset_path)
   const hssize_t count = space.valid() ? H5Sget_simple_extent_npoints(space.get()) : -1;
   if (count < 0) fail(dataset_path, "cannot read the dataset's shape");
   std::vector<std::string> values;
-  const std::string refusal = read_fixed_strings(
-      type.get(), static_cast<std::size_t>(count), values, [&](hid_t memory, void* buffer) {
+  const std::string refusal =
+      read_fixed_strings(type.get(), static_cast<std::size_t>(count), values, [&](hid_t memory, void* buffer) {
         return H5Dread(dataset.get(), memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
       });
   if (!refusal.empty()) fail(dataset_path, refusal);
@@ -249,8 +246,8 @@ bool Hdf5File::has_attribute(const std::string& object_path, const std::string& 
 template <ArchiveAttribute T>
 T Hdf5File::read_attribute(const std::string& object_path, const std::string& name) const {
   if (!has_attribute(object_path, name)) fail(object_path, "no attribute '" + name + "'");
-  Handle attribute = attribute_handle(
-      H5Aopen_by_name(file_.get(), object_path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT));
+  Handle attribute =
+      attribute_handle(H5Aopen_by_name(file_.get(), object_path.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT));
   if (!attribute.valid()) fail(object_path, "cannot open attribute '" + name + "'");
   Handle type = datatype_handle(H5Aget_type(attribute.get()));
   Handle space = dataspace_handle(H5Aget_space(attribute.get()));
@@ -261,9 +258,8 @@ T Hdf5File::read_attribute(const std::string& object_path, const std::string& na
   if constexpr (std::is_same_v<T, std::string>) {
     if (type_class != H5T_STRING) fail(object_path, "attribute '" + name + "' is not a string");
     std::vector<std::string> values;
-    const std::string refusal = read_fixed_strings(type.get(), 1, values, [&](hid_t memory, void* buffer) {
-      return H5Aread(attribute.get(), memory, buffer);
-    });
+    const std::string refusal = read_fixed_strings(
+        type.get(), 1, values, [&](hid_t memory, void* buffer) { return H5Aread(attribute.get(), memory, buffer); });
     if (!refusal.empty()) fail(object_path, "attribute '" + name + "': " + refusal);
     return std::move(values.front());
   } else {
@@ -289,8 +285,7 @@ void Hdf5File::create_group(const std::string& group_path) {
   for (const std::string& part : split_path(group_path)) {
     prefix += "/" + part;
     if (exists(prefix)) continue;
-    Handle group = group_handle(
-        H5Gcreate2(file_.get(), prefix.c_str(), H5P_DEFAULT, creation.get(), H5P_DEFAULT));
+    Handle group = group_handle(H5Gcreate2(file_.get(), prefix.c_str(), H5P_DEFAULT, creation.get(), H5P_DEFAULT));
     if (!group.valid()) fail(prefix, "cannot create group");
   }
 }
@@ -307,7 +302,8 @@ void Hdf5File::copy_from(const Hdf5File& source, const std::string& object_path)
   if (exists(object_path)) fail(object_path, "cannot copy: the object exists already");
   const Handle links(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(links.get(), 1);
-  if (H5Ocopy(source.file_.get(), object_path.c_str(), file_.get(), object_path.c_str(), H5P_DEFAULT, links.get()) < 0) {
+  if (H5Ocopy(source.file_.get(), object_path.c_str(), file_.get(), object_path.c_str(), H5P_DEFAULT, links.get()) <
+      0) {
     fail(object_path, "cannot copy from " + source.name());
   }
 }
@@ -317,8 +313,8 @@ void Hdf5File::write_array(const std::string& dataset_path, const std::vector<st
                            std::span<const T> values, const ArrayOptions& options) {
   const std::vector<hsize_t> dims(shape.begin(), shape.end());
   if (element_count(dims) != values.size()) {
-    fail(dataset_path, "cannot write: shape holds " + std::to_string(element_count(dims)) +
-                           " values, got " + std::to_string(values.size()));
+    fail(dataset_path, "cannot write: shape holds " + std::to_string(element_count(dims)) + " values, got " +
+                           std::to_string(values.size()));
   }
   if (exists(dataset_path)) fail(dataset_path, "cannot write: the dataset exists already");
   Handle space = dataspace_handle(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
@@ -334,11 +330,10 @@ void Hdf5File::write_array(const std::string& dataset_path, const std::vector<st
       fail(dataset_path, "cannot set up chunking and filters");
     }
   }
-  Handle dataset = dataset_handle(H5Dcreate2(file_.get(), dataset_path.c_str(), storage_type<T>(),
-                                             space.get(), H5P_DEFAULT, creation.get(), H5P_DEFAULT));
+  Handle dataset = dataset_handle(H5Dcreate2(file_.get(), dataset_path.c_str(), storage_type<T>(), space.get(),
+                                             H5P_DEFAULT, creation.get(), H5P_DEFAULT));
   if (!dataset.valid()) fail(dataset_path, "cannot create dataset");
-  if (!values.empty() && H5Dwrite(dataset.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                                  values.data()) < 0) {
+  if (!values.empty() && H5Dwrite(dataset.get(), memory_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
     fail(dataset_path, "cannot write dataset");
   }
   dataset.reset();
@@ -355,12 +350,11 @@ void Hdf5File::write_strings(const std::string& dataset_path, const std::vector<
   Handle space = dataspace_handle(H5Screate_simple(1, &count, nullptr));
   Handle type = fixed_string_type(width);
   if (!space.valid() || !type.valid()) fail(dataset_path, "cannot create string type");
-  Handle dataset = dataset_handle(H5Dcreate2(file_.get(), dataset_path.c_str(), type.get(), space.get(),
-                                             H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  Handle dataset = dataset_handle(
+      H5Dcreate2(file_.get(), dataset_path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!dataset.valid()) fail(dataset_path, "cannot create dataset");
   const std::vector<char> bytes = pack_strings(values, width);
-  if (!values.empty() &&
-      H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0) {
+  if (!values.empty() && H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0) {
     fail(dataset_path, "cannot write strings");
   }
   dataset.reset();
@@ -401,9 +395,8 @@ void Hdf5File::write_attribute(const std::string& object_path, const std::string
     memory = H5T_NATIVE_INT64;
   }
   if (!space.valid() || file_type < 0) fail(object_path, "cannot create attribute type");
-  Handle attribute = attribute_handle(H5Acreate_by_name(file_.get(), object_path.c_str(), name.c_str(),
-                                                        file_type, space.get(), H5P_DEFAULT,
-                                                        H5P_DEFAULT, H5P_DEFAULT));
+  Handle attribute = attribute_handle(H5Acreate_by_name(file_.get(), object_path.c_str(), name.c_str(), file_type,
+                                                        space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!attribute.valid()) fail(object_path, "cannot create attribute '" + name + "'");
   herr_t status;
   if constexpr (std::is_same_v<T, std::string>) {
@@ -414,10 +407,10 @@ void Hdf5File::write_attribute(const std::string& object_path, const std::string
   if (status < 0) fail(object_path, "cannot write attribute '" + name + "'");
 }
 
-#define MV_INSTANTIATE_ARRAY(T)                                                               \
-  template ArrayData<T> Hdf5File::read_array<T>(const std::string&) const;                   \
-  template void Hdf5File::write_array<T>(const std::string&, const std::vector<std::size_t>&, \
-                                         std::span<const T>, const ArrayOptions&);
+#define MV_INSTANTIATE_ARRAY(T)                                                                                   \
+  template ArrayData<T> Hdf5File::read_array<T>(const std::string&) const;                                        \
+  template void Hdf5File::write_array<T>(const std::string&, const std::vector<std::size_t>&, std::span<const T>, \
+                                         const ArrayOptions&);
 MV_INSTANTIATE_ARRAY(float)
 MV_INSTANTIATE_ARRAY(double)
 MV_INSTANTIATE_ARRAY(std::int8_t)
@@ -426,7 +419,7 @@ MV_INSTANTIATE_ARRAY(std::int32_t)
 MV_INSTANTIATE_ARRAY(std::int64_t)
 #undef MV_INSTANTIATE_ARRAY
 
-#define MV_INSTANTIATE_ATTRIBUTE(T)                                                      \
+#define MV_INSTANTIATE_ATTRIBUTE(T)                                                     \
   template T Hdf5File::read_attribute<T>(const std::string&, const std::string&) const; \
   template void Hdf5File::write_attribute<T>(const std::string&, const std::string&, const T&);
 MV_INSTANTIATE_ATTRIBUTE(std::string)

@@ -41,10 +41,9 @@ class Hdf5File {
   /// a dataset, attributes included) to the same path here, creating missing parents.
   void copy_from(const Hdf5File& source, const std::string& object_path);
   template <ArchiveNumber T>
-  void write_array(const std::string& dataset_path, const std::vector<std::size_t>& shape,
-                   std::span<const T> values, const ArrayOptions& options);
-  void write_strings(const std::string& dataset_path, const std::vector<std::string>& values,
-                     const std::string& axes);
+  void write_array(const std::string& dataset_path, const std::vector<std::size_t>& shape, std::span<const T> values,
+                   const ArrayOptions& options);
+  void write_strings(const std::string& dataset_path, const std::vector<std::string>& values, const std::string& axes);
   template <ArchiveAttribute T>
   void write_attribute(const std::string& object_path, const std::string& name, const T& value);
 

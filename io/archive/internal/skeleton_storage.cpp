@@ -31,8 +31,7 @@ double rest_height(const Skeleton& skeleton) {
   }
   return high - low;
 }
-constexpr char kChannelCodes[] =
-    "0=Xposition 1=Yposition 2=Zposition 3=Xrotation 4=Yrotation 5=Zrotation";
+constexpr char kChannelCodes[] = "0=Xposition 1=Yposition 2=Zposition 3=Xrotation 4=Yrotation 5=Zrotation";
 constexpr char kRotationConvention[] =
     "local rotation = axis * R(channels) * axis^T; R composes a joint's rotation channels left "
     "to right in channel order (BVH convention); angles in degrees";
@@ -86,8 +85,7 @@ void write_skeleton(Hdf5File& file, const std::string& group_path, const Skeleto
   file.write_array(group_path + "/axis", {n, 3, 3}, view(axis), small("joint,row,column"));
   file.write_array(group_path + "/end_site", {n, 3}, view(end_site), small("joint,xyz", kUnits));
   file.write_array(group_path + "/has_end_site", {n}, view(has_end_site), small("joint"));
-  file.write_array(group_path + "/channel_types", {channel_types.size()}, view(channel_types),
-                   small("channel"));
+  file.write_array(group_path + "/channel_types", {channel_types.size()}, view(channel_types), small("channel"));
   file.write_attribute<std::string>(group_path + "/channel_types", "codes", kChannelCodes);
   file.write_array(group_path + "/first_channel", {n}, view(first_channel), small("joint"));
   file.write_array(group_path + "/channel_count", {n}, view(channel_count), small("joint"));
@@ -109,9 +107,9 @@ Skeleton read_skeleton(const Hdf5File& file, const std::string& group_path) {
   auto read = [&]<class T>(const char* name, std::vector<std::size_t> shape, T /*tag*/) {
     ArrayData<T> data = file.read_array<T>(group_path + "/" + name);
     if (data.shape != shape) {
-      throw ArchiveError(file.name(), group_path + "/" + name,
-                         "shape " + format_shape(data.shape) + ", expected " + format_shape(shape) +
-                             " (one row per joint name)");
+      throw ArchiveError(
+          file.name(), group_path + "/" + name,
+          "shape " + format_shape(data.shape) + ", expected " + format_shape(shape) + " (one row per joint name)");
     }
     return std::move(data.values);
   };
@@ -141,15 +139,14 @@ Skeleton read_skeleton(const Hdf5File& file, const std::string& group_path) {
     if (channel_count[j] < 0 || begin < 0 || end > static_cast<std::int64_t>(types.values.size())) {
       throw ArchiveError(file.name(), group_path + "/first_channel",
                          "joint '" + joint.name + "' has channels [" + std::to_string(begin) + ", " +
-                             std::to_string(end) + "), outside the " +
-                             std::to_string(types.values.size()) + " channel types");
+                             std::to_string(end) + "), outside the " + std::to_string(types.values.size()) +
+                             " channel types");
     }
     for (std::int64_t c = begin; c < end; ++c) {
       const int code = types.values[static_cast<std::size_t>(c)];
       if (code < 0 || code > 5) {
         throw ArchiveError(file.name(), group_path + "/channel_types",
-                           "channel " + std::to_string(c) + " has code " + std::to_string(code) +
-                               ", expected 0..5");
+                           "channel " + std::to_string(c) + " has code " + std::to_string(code) + ", expected 0..5");
       }
       joint.channels.push_back(static_cast<ChannelType>(code));
     }

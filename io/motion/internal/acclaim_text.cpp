@@ -57,10 +57,14 @@ NumberStatus parse_finite(std::string_view token, double& value) {
 
 std::string_view describe(NumberStatus status) {
   switch (status) {
-    case NumberStatus::ok: return "is a number";
-    case NumberStatus::not_a_number: return "is not a number";
-    case NumberStatus::out_of_range: return "is out of range";
-    case NumberStatus::not_finite: return "is not finite (NaN or Inf)";
+    case NumberStatus::ok:
+      return "is a number";
+    case NumberStatus::not_a_number:
+      return "is not a number";
+    case NumberStatus::out_of_range:
+      return "is out of range";
+    case NumberStatus::not_finite:
+      return "is not finite (NaN or Inf)";
   }
   return "is not a number";
 }

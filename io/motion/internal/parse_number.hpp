@@ -16,9 +16,7 @@ enum class NumberStatus { ok, not_a_number, out_of_range, not_finite };
 
 namespace detail {
 
-inline bool ends_token(const char* p, const char* end) {
-  return p == end || is_blank(*p) || is_line_end(*p);
-}
+inline bool ends_token(const char* p, const char* end) { return p == end || is_blank(*p) || is_line_end(*p); }
 
 /// A leading '+' is not accepted by from_chars but is written by some tools.
 inline const char* skip_plus(const char* p, const char* end) {

@@ -46,8 +46,8 @@ void put_variable_attribute(hid_t file, const std::string& object, const std::st
   }
   const hid_t type = variable_string_type();
   const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attribute = H5Acreate_by_name(file, object.c_str(), name.c_str(), type, space, H5P_DEFAULT,
-                                            H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t attribute =
+      H5Acreate_by_name(file, object.c_str(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   EXPECT_GE(H5Awrite(attribute, type, &text), 0);
   H5Aclose(attribute);
   H5Sclose(space);
@@ -68,8 +68,11 @@ fs::path small_archive(const std::string& name) {
   motion.frames = Eigen::MatrixXf::Ones(3, 2);
   ArchiveWriter writer(path.string(), kTool);
   writer.create_session("s", "notes");
-  writer.add_stream("s", "t", motion, {.source_path = "t.bvh", .source_sha256 = std::string(64, 'a'),
-                                       .ingested_at = "2024-05-01T12:00:00Z", .tool_version = kTool});
+  writer.add_stream("s", "t", motion,
+                    {.source_path = "t.bvh",
+                     .source_sha256 = std::string(64, 'a'),
+                     .ingested_at = "2024-05-01T12:00:00Z",
+                     .tool_version = kTool});
   writer.commit();
   return path;
 }
@@ -170,7 +173,8 @@ TEST(ArchiveStrings, AbsurdStringSizeIsRefusedBeforeAllocating) {
 TEST(ArchiveShapes, ShapeClaimingMoreThanItStoresIsRefusedBeforeAllocating) {
   const fs::path path = small_archive("huge_numeric");
   edit_raw(path, [](hid_t file) {
-    test::create_unwritten_dataset(file, "/huge", H5T_NATIVE_DOUBLE, {hsize_t{1} << 21, hsize_t{1} << 10}, {1024, 1024});
+    test::create_unwritten_dataset(file, "/huge", H5T_NATIVE_DOUBLE, {hsize_t{1} << 21, hsize_t{1} << 10},
+                                   {1024, 1024});
   });
   const ArchiveReader reader(path.string());
   expect_refused([&] { (void)reader.read_array<double>("/huge"); },
@@ -185,8 +189,7 @@ TEST(ArchiveShapes, ShapeWhoseSizeOverflowsIsRefused) {
     test::create_unwritten_dataset(file, "/wraps", H5T_NATIVE_FLOAT, {hsize_t{1} << 33, hsize_t{1} << 30}, {1, 1024});
   });
   const ArchiveReader reader(path.string());
-  expect_refused([&] { (void)reader.read_array<float>("/wraps"); },
-                 {path.string() + ":/wraps:", "too large to hold"});
+  expect_refused([&] { (void)reader.read_array<float>("/wraps"); }, {path.string() + ":/wraps:", "too large to hold"});
 }
 
 // A dataset that stores what it claims is read (the bound is not a size limit).

@@ -50,16 +50,15 @@ Joint make_joint(std::string name, int parent, Eigen::Vector3d offset, std::vect
 Motion designed_motion(int frames = 7) {
   using C = ChannelType;
   Skeleton skeleton;
-  skeleton.joints.push_back(make_joint("root", -1, {0.0, 0.0, 0.0},
-                                       {C::Xposition, C::Yposition, C::Zposition, C::Zrotation,
-                                        C::Yrotation, C::Xrotation}));
-  skeleton.joints.push_back(make_joint("lowerback", 0, {0.1, 1.0 / 3.0, -0.2},
-                                       {C::Xrotation, C::Yrotation, C::Zrotation}));
+  skeleton.joints.push_back(
+      make_joint("root", -1, {0.0, 0.0, 0.0},
+                 {C::Xposition, C::Yposition, C::Zposition, C::Zrotation, C::Yrotation, C::Xrotation}));
+  skeleton.joints.push_back(
+      make_joint("lowerback", 0, {0.1, 1.0 / 3.0, -0.2}, {C::Xrotation, C::Yrotation, C::Zrotation}));
   skeleton.joints.back().axis =
       (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(-1.1, Eigen::Vector3d::UnitX()))
           .toRotationMatrix();
-  skeleton.joints.push_back(make_joint("lhumerus", 1, {2.0, 0.0, std::sqrt(2.0)},
-                                       {C::Yposition, C::Zrotation}));
+  skeleton.joints.push_back(make_joint("lhumerus", 1, {2.0, 0.0, std::sqrt(2.0)}, {C::Yposition, C::Zrotation}));
   skeleton.joints.back().axis = Eigen::AngleAxisd(M_PI / 7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   skeleton.joints.back().end_site = Eigen::Vector3d(0.0, -7.25, 1e-300);
   skeleton.joints.push_back(make_joint("lfingers", 2, {0.0, -1.0, 0.0}, {}));
@@ -253,10 +252,10 @@ TEST(Archive, LayoutAttributesAndAxesAsDocumented) {
   EXPECT_NEAR(raw_double_attribute(raw.id, stream + "/skeleton", "metres_per_unit"), 0.0254 / 0.45, 0);
 
   const std::vector<std::pair<std::string, std::string>> axes = {
-      {"frames", "frame,channel"},          {"channels", "channel"},
-      {"skeleton/names", "joint"},          {"skeleton/parents", "joint"},
-      {"skeleton/offsets", "joint,xyz"},    {"skeleton/axis", "joint,row,column"},
-      {"skeleton/end_site", "joint,xyz"},   {"skeleton/has_end_site", "joint"},
+      {"frames", "frame,channel"},           {"channels", "channel"},
+      {"skeleton/names", "joint"},           {"skeleton/parents", "joint"},
+      {"skeleton/offsets", "joint,xyz"},     {"skeleton/axis", "joint,row,column"},
+      {"skeleton/end_site", "joint,xyz"},    {"skeleton/has_end_site", "joint"},
       {"skeleton/channel_types", "channel"}, {"skeleton/first_channel", "joint"},
       {"skeleton/channel_count", "joint"}};
   for (const auto& [name, expected] : axes) {
@@ -335,7 +334,7 @@ TEST(Archive, ChunksHoldAtMost1024RowsAndAboutOneMebibyte) {
   EXPECT_EQ(internal::chunk_rows(5000, 62 * 4), 1024u);
   EXPECT_EQ(internal::chunk_rows(300, 62 * 4), 300u);
   EXPECT_EQ(internal::chunk_rows(5000, 1000 * 4), 262u);  // floor(1048576 / 4000)
-  EXPECT_EQ(internal::chunk_rows(5000, 4 << 20), 1u);      // a row larger than a chunk
+  EXPECT_EQ(internal::chunk_rows(5000, 4 << 20), 1u);     // a row larger than a chunk
   EXPECT_EQ(internal::chunk_rows(1, 8), 1u);
 }
 
@@ -391,8 +390,10 @@ TEST(Archive, GenericArraysAttributesAndGroups) {
     writer.create_group("/vocab/s");
     writer.write_array<std::int64_t>("/vocab/s/segment_range", {3, 2}, segments,
                                      {.axes = "segment,bound", .units = "frames", .compress = true});
-    writer.write_array<double>("/vocab/s/embedding1", {2, 2}, embedding, {.axes = "segment,dimension", .units = "", .compress = true});
-    writer.write_array<float>("/vocab/s/empty", {0, 4}, std::span<const float>(), {.axes = "segment,dof", .units = "", .compress = true});
+    writer.write_array<double>("/vocab/s/embedding1", {2, 2}, embedding,
+                               {.axes = "segment,dimension", .units = "", .compress = true});
+    writer.write_array<float>("/vocab/s/empty", {0, 4}, std::span<const float>(),
+                              {.axes = "segment,dof", .units = "", .compress = true});
     writer.write_strings("/vocab/s/labels", {"walk", "ünïcode", ""}, "primitive");
     writer.write_attribute<std::string>("/vocab/s", "params", "k: 5\n");
     writer.write_attribute<double>("/vocab/s", "c_ctn", 10.5);
@@ -401,8 +402,7 @@ TEST(Archive, GenericArraysAttributesAndGroups) {
     writer.create_group("/vocab/b");
     writer.create_group("/vocab/a");
     EXPECT_TRUE(writer.exists("/vocab/s/embedding1"));  // reads see the uncommitted state
-    EXPECT_THROW(writer.write_array<double>("/vocab/s/embedding1", {1}, std::vector<double>{1.0}, {}),
-                 ArchiveError);
+    EXPECT_THROW(writer.write_array<double>("/vocab/s/embedding1", {1}, std::vector<double>{1.0}, {}), ArchiveError);
     writer.commit();
   }
   const ArchiveReader reader(path.string());
@@ -436,7 +436,8 @@ TEST(Archive, GenericArraysAttributesAndGroups) {
 TEST(Archive, ChildrenOfLargeGroupsKeepCreationOrder) {
   const fs::path path = fresh_dir("large_group") / "a.h5";
   std::vector<std::string> names;
-  for (int i = 20; i > 0; --i) names.push_back(std::string("g").append(std::to_string(i)));  // not "g" + : GCC 12 -Wrestrict
+  for (int i = 20; i > 0; --i)
+    names.push_back(std::string("g").append(std::to_string(i)));  // not "g" + : GCC 12 -Wrestrict
   {
     ArchiveWriter writer(path.string(), kTool);
     for (const std::string& name : names) writer.create_group("/many/" + name);
@@ -459,7 +460,8 @@ TEST(Archive, SessionsAndStreamsKeepTheirOrder) {
   {
     ArchiveWriter writer(path.string(), kTool);
     for (const char* session : {"zeta", "alpha", "mid"}) writer.create_session(session);
-    for (const char* stream : {"c", "a", "b"}) writer.add_stream("alpha", stream, designed_motion(3), source_for(stream));
+    for (const char* stream : {"c", "a", "b"})
+      writer.add_stream("alpha", stream, designed_motion(3), source_for(stream));
     writer.commit();
     // Replacing keeps a stream's place.
     writer.replace_stream("alpha", "c", designed_motion(9), source_for("c2"));
@@ -533,8 +535,7 @@ TEST(Archive, SecondWriterFailsAtOnceNamingTheHolder) {
       ArchiveWriter second(path.string(), kTool);
       FAIL() << "a second writer must not open";
     } catch (const ArchiveBusyError& e) {
-      EXPECT_EQ(std::string(e.what()), "archive " + path.string() +
-                                           " is in use by another motionvocab process (pid " +
+      EXPECT_EQ(std::string(e.what()), "archive " + path.string() + " is in use by another motionvocab process (pid " +
                                            std::to_string(::getpid()) + ")");
     }
     // Readers are not blocked by the writer.

@@ -25,7 +25,9 @@ namespace fs = std::filesystem;
 fs::path fresh_dir(const std::string& name) { return test::fresh_dir("archive_verify", name); }
 
 StreamSource source_for(const std::string& name) {
-  return {.source_path = name, .source_sha256 = std::string(64, 'b'), .ingested_at = "2024-05-01T12:00:00Z",
+  return {.source_path = name,
+          .source_sha256 = std::string(64, 'b'),
+          .ingested_at = "2024-05-01T12:00:00Z",
           .tool_version = "motionvocab test"};
 }
 

@@ -100,7 +100,8 @@ TEST(DatasetMatrix, AddsToAFileAndReplacesOnlyWhenAsked) {
 
   const std::string text = temp_file("text.h5");
   { std::ofstream(text) << "not hdf5"; }
-  EXPECT_THROW(write_matrix_dataset(text, "/p", RowMatrixXd::Zero(1, 1), false, ExistingDataset::replace), ArchiveError);
+  EXPECT_THROW(write_matrix_dataset(text, "/p", RowMatrixXd::Zero(1, 1), false, ExistingDataset::replace),
+               ArchiveError);
   EXPECT_EQ(fs::file_size(text), 8u);
 }
 

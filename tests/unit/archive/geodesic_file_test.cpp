@@ -36,7 +36,8 @@ TEST(Hdf5GeodesicStore, RowsInBlocksReadBackAsAnyRectangle) {
       const Eigen::Index count = std::min(size, n - begin);
       store.write_rows(begin, m.middleRows(begin, count));
     }
-    for (auto [r0, c0, rows, cols] : std::vector<std::array<Eigen::Index, 4>>{{0, 0, n, n}, {5, 200, 70, 101}, {300, 0, 1, n}, {0, 64, 64, 64}}) {
+    for (auto [r0, c0, rows, cols] :
+         std::vector<std::array<Eigen::Index, 4>>{{0, 0, n, n}, {5, 200, 70, 101}, {300, 0, 1, n}, {0, 64, 64, 64}}) {
       GeodesicMatrix out(rows, cols);
       store.read_block(r0, c0, out);
       EXPECT_TRUE(out == m.block(r0, c0, rows, cols)) << r0 << " " << c0;

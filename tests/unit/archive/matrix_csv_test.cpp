@@ -68,8 +68,7 @@ TEST(MatrixCsv, ErrorsSayFileAndLine) {
 }
 
 TEST(IndexCsv, ReadsIndicesAndRejectsTheRest) {
-  EXPECT_EQ(read_index_csv(write_text("breaks.csv", "100\n250, 300\n\n")),
-            (std::vector<long>{100, 250, 300}));
+  EXPECT_EQ(read_index_csv(write_text("breaks.csv", "100\n250, 300\n\n")), (std::vector<long>{100, 250, 300}));
   EXPECT_TRUE(read_index_csv(write_text("no_breaks.csv", "")).empty());
   const std::string bad = write_text("bad_breaks.csv", "10\n-3\n");
   try {

@@ -96,8 +96,7 @@ TEST(SweepAndPruneOptions, EachBadValueIsNamed) {
   options.relative_separation = std::nan("");
   EXPECT_NE(options.Validate().find("violated: relative_separation > 0"), std::string::npos);
   options.relative_separation = INFINITY;
-  EXPECT_EQ(options.Validate(),
-            "relative_separation = inf; violated: relative_separation is finite");
+  EXPECT_EQ(options.Validate(), "relative_separation = inf; violated: relative_separation is finite");
 
   options = SweepAndPruneOptions{};
   options.mode = SeparationMode::absolute;  // absolute_separation left unset
@@ -107,8 +106,7 @@ TEST(SweepAndPruneOptions, EachBadValueIsNamed) {
   options.relative_separation = -1;  // unused in absolute mode
   EXPECT_EQ(options.Validate(), "");
 
-  EXPECT_THROW(cluster_sweep_and_prune(Eigen::MatrixXd::Zero(3, 2), absolute(0.0)),
-               std::invalid_argument);
+  EXPECT_THROW(cluster_sweep_and_prune(Eigen::MatrixXd::Zero(3, 2), absolute(0.0)), std::invalid_argument);
 }
 
 TEST(SweepAndPruneOptions, ModeSpellingRoundTrips) {
@@ -131,8 +129,7 @@ TEST(SweepAndPrune, MatchesBruteForceOnRandomPointsInOneToFiveDims) {
       ASSERT_EQ(clustering.label, expected.label) << "dims " << dims << " sep " << sep;
       EXPECT_EQ(clustering.overlapping_pairs, expected.edges);
       EXPECT_GE(clustering.candidate_pairs, clustering.overlapping_pairs);
-      EXPECT_EQ(clustering.cluster_count,
-                *std::max_element(expected.label.begin(), expected.label.end()) + 1);
+      EXPECT_EQ(clustering.cluster_count, *std::max_element(expected.label.begin(), expected.label.end()) + 1);
       EXPECT_EQ(clustering.separation_used, sep);
       EXPECT_GT(clustering.cluster_count, 1);    // neither all merged
       EXPECT_LT(clustering.cluster_count, 400);  // nor all apart
@@ -196,8 +193,7 @@ TEST(SweepAndPrune, LabelsFollowFirstTemporalAppearance) {
 
   // Reversing time renumbers the groups by their new first appearance.
   const Eigen::MatrixXd reversed = points.colwise().reverse();
-  EXPECT_EQ(cluster_sweep_and_prune(reversed, absolute(1.0)).label,
-            (std::vector<int>{0, 1, 0, 2, 1, 2}));
+  EXPECT_EQ(cluster_sweep_and_prune(reversed, absolute(1.0)).label, (std::vector<int>{0, 1, 0, 2, 1, 2}));
 }
 
 TEST(SweepAndPrune, RelativeSeparationIsAFractionOfTheRmsRadius) {

@@ -31,7 +31,8 @@ TEST(Config, CommittedDefaultYamlIsThePrintedDefaults) {
   std::ifstream in(std::string(MV_CONFIGS_DIR) + "/default.yaml");
   std::stringstream text;
   text << in.rdbuf();
-  EXPECT_EQ(text.str(), default_config_yaml()) << "regenerate with: motionvocab config --print-defaults > configs/default.yaml";
+  EXPECT_EQ(text.str(), default_config_yaml())
+      << "regenerate with: motionvocab config --print-defaults > configs/default.yaml";
 }
 
 TEST(Config, ValuesMapOntoTheOptionStructs) {
@@ -90,10 +91,11 @@ TEST(Config, UnknownKeysAreRejectedWithTheirPath) {
 }
 
 TEST(Config, WrongTypesSayWhatWasExpectedAndFound) {
-  EXPECT_NE(error_of("derive: {primitive_embedding: {k: eight}}").find(
-                "key derive.primitive_embedding.k: expected an integer, found 'eight'"),
+  EXPECT_NE(error_of("derive: {primitive_embedding: {k: eight}}")
+                .find("key derive.primitive_embedding.k: expected an integer, found 'eight'"),
             std::string::npos);
-  EXPECT_NE(error_of("segment: {kcs: 3}").find("key segment.kcs: expected a map of keys, found '3'"), std::string::npos);
+  EXPECT_NE(error_of("segment: {kcs: 3}").find("key segment.kcs: expected a map of keys, found '3'"),
+            std::string::npos);
   EXPECT_NE(error_of("segment: {method: kmeans}").find("expected one of kcs, fixed, manual, found 'kmeans'"),
             std::string::npos);
   EXPECT_NE(error_of("segment: {exclude_reference_pose: maybe}").find("expected true or false"), std::string::npos);
@@ -102,7 +104,8 @@ TEST(Config, WrongTypesSayWhatWasExpectedAndFound) {
 
 TEST(Config, OutOfRangeValuesNameTheKeyAndTheViolatedBound) {
   const std::string e = error_of("segment:\n  kcs:\n    threshold: -0.5\n");
-  EXPECT_NE(e.find("key segment.kcs.threshold: invalid value: kcs.threshold = -0.5; violated: threshold > 0"), std::string::npos)
+  EXPECT_NE(e.find("key segment.kcs.threshold: invalid value: kcs.threshold = -0.5; violated: threshold > 0"),
+            std::string::npos)
       << e;
   EXPECT_NE(error_of("derive: {sampling: {samples: 0}}").find("key derive.sampling.samples"), std::string::npos);
   EXPECT_NE(error_of("segment: {kcs: {tie_tolerance: 1}}").find("key segment.kcs.tie_tolerance: invalid value"),
@@ -134,7 +137,8 @@ TEST(Config, SyntaxErrorsGiveTheLine) {
 }
 
 TEST(Config, OverridesSetAnyKey) {
-  const Config c = parse_config("", "empty", {"derive.primitive_embedding.k=5", "synth.fps=60", "ingest.inputs=[a, b]"});
+  const Config c =
+      parse_config("", "empty", {"derive.primitive_embedding.k=5", "synth.fps=60", "ingest.inputs=[a, b]"});
   EXPECT_EQ(c.derive.primitive_embedding.k, 5);
   EXPECT_DOUBLE_EQ(c.synth.options.fps, 60.0);
   EXPECT_EQ(c.ingest.inputs, (std::vector<std::string>{"a", "b"}));

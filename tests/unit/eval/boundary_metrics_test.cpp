@@ -13,8 +13,8 @@ namespace {
 
 using Boundaries = std::vector<std::int64_t>;
 
-BoundaryAgreement compare(const Boundaries& detected, const Boundaries& reference,
-                          std::int64_t frame_count, std::int64_t tolerance) {
+BoundaryAgreement compare(const Boundaries& detected, const Boundaries& reference, std::int64_t frame_count,
+                          std::int64_t tolerance) {
   BoundaryMatchOptions options;
   options.tolerance_frames = tolerance;
   return compare_boundaries(detected, reference, frame_count, options);
@@ -100,10 +100,8 @@ TEST(BoundaryMetrics, ChanceRecallIsTheRecallOfUniformRandomReferences) {
   const Boundaries detected = {37, 90, 95, 300, 512};
   const std::int64_t frames = 600;
   std::int64_t hits = 0;
-  for (std::int64_t r = 0; r < frames; ++r)
-    hits += compare(detected, {r}, frames, 12).reference_hits;
-  EXPECT_DOUBLE_EQ(compare(detected, {}, frames, 12).chance_recall,
-                   static_cast<double>(hits) / frames);
+  for (std::int64_t r = 0; r < frames; ++r) hits += compare(detected, {r}, frames, 12).reference_hits;
+  EXPECT_DOUBLE_EQ(compare(detected, {}, frames, 12).chance_recall, static_cast<double>(hits) / frames);
 }
 
 TEST(BoundaryMetrics, EmptySides) {
@@ -141,8 +139,7 @@ TEST(BoundaryMetrics, PoolingSumsCountsAcrossStreams) {
 
 // Independent statement of the rule: repeatedly take the closest free pair, ties by
 // reference index then detected index (O(n^3), fine for the sizes here).
-std::int64_t greedy_oracle(const Boundaries& detected, const Boundaries& reference,
-                           std::int64_t tolerance) {
+std::int64_t greedy_oracle(const Boundaries& detected, const Boundaries& reference, std::int64_t tolerance) {
   std::vector<bool> d_free(detected.size(), true), r_free(reference.size(), true);
   std::int64_t matched = 0;
   while (true) {

@@ -31,8 +31,7 @@ TEST(ContingencyTable, CountsWithSortedDistinctLabels) {
   EXPECT_EQ(table.cluster_sizes(), (Eigen::Matrix<std::int64_t, 3, 1>(1, 3, 2)));
   EXPECT_EQ(singleton_cluster_count(table), 1);
 
-  EXPECT_THROW(contingency_table(std::vector<int>{1, 2}, std::vector<int>{1}),
-               std::invalid_argument);
+  EXPECT_THROW(contingency_table(std::vector<int>{1, 2}, std::vector<int>{1}), std::invalid_argument);
   EXPECT_THROW(contingency_table(std::vector<int>{}, std::vector<int>{}), std::invalid_argument);
 }
 
@@ -49,8 +48,7 @@ TEST(ClusteringMetrics, HandComputedSixItems) {
   EXPECT_NEAR(agreement.adjusted_rand_index, (2.0 - 1.2) / (4.5 - 1.2), 1e-15);
   // I = 2 * (2/6 log 2 + 1/6 log 1) nats; H(reference) = log 2; H(clusters) = log 3.
   const double mi = 2.0 * (2.0 / 6.0) * std::log(2.0);
-  EXPECT_NEAR(agreement.normalized_mutual_information, mi / (0.5 * (std::log(2.0) + std::log(3.0))),
-              1e-15);
+  EXPECT_NEAR(agreement.normalized_mutual_information, mi / (0.5 * (std::log(2.0) + std::log(3.0))), 1e-15);
   EXPECT_EQ(agreement.class_count, 2);
   EXPECT_EQ(agreement.cluster_count, 3);
   EXPECT_EQ(agreement.singleton_clusters, 0);
@@ -59,15 +57,13 @@ TEST(ClusteringMetrics, HandComputedSixItems) {
 
 TEST(ClusteringMetrics, HandComputedFourItemsWithZeroAri) {
   // Classes {0,0 | 1,1}, clusters {0,0,0 | 1}: together in both 1 pair, expected 2 * 3 / 6.
-  const ContingencyTable table =
-      contingency_table(std::vector<int>{0, 0, 1, 1}, std::vector<int>{0, 0, 0, 1});
+  const ContingencyTable table = contingency_table(std::vector<int>{0, 0, 1, 1}, std::vector<int>{0, 0, 0, 1});
   EXPECT_NEAR(adjusted_rand_index(table), 0.0, 1e-15);
   EXPECT_DOUBLE_EQ(purity(table), 3.0 / 4.0);
   EXPECT_EQ(singleton_cluster_count(table), 1);
   const double mi = 0.5 * std::log(4.0 / 3.0) + 0.25 * std::log(2.0 / 3.0) + 0.25 * std::log(2.0);
   const double h_clusters = -(0.75 * std::log(0.75) + 0.25 * std::log(0.25));
-  EXPECT_NEAR(normalized_mutual_information(table), mi / (0.5 * (std::log(2.0) + h_clusters)),
-              1e-15);
+  EXPECT_NEAR(normalized_mutual_information(table), mi / (0.5 * (std::log(2.0) + h_clusters)), 1e-15);
   // Cluster of 3 from {2, 2}: max is always 2. Singleton: 1. (2 + 1) / 4.
   EXPECT_NEAR(chance_purity(table), 0.75, 1e-15);
 }
@@ -75,8 +71,7 @@ TEST(ClusteringMetrics, HandComputedFourItemsWithZeroAri) {
 TEST(ClusteringMetrics, LimitCases) {
   const std::vector<int> reference = {0, 0, 1, 1, 2};
   // Perfect up to renaming.
-  const ClusteringAgreement renamed =
-      compare_clusterings(reference, std::vector<int>{5, 5, 3, 3, 9});
+  const ClusteringAgreement renamed = compare_clusterings(reference, std::vector<int>{5, 5, 3, 3, 9});
   EXPECT_NEAR(renamed.normalized_mutual_information, 1.0, 1e-15);
   EXPECT_EQ(renamed.adjusted_rand_index, 1.0);
   EXPECT_EQ(renamed.purity, 1.0);
@@ -87,14 +82,12 @@ TEST(ClusteringMetrics, LimitCases) {
   EXPECT_DOUBLE_EQ(one.purity, 0.4);
   EXPECT_DOUBLE_EQ(one.chance_purity, 0.4);  // nothing to permute
   // All singletons: purity 1 and chance purity 1 -- why purity alone rewards singletons.
-  const ClusteringAgreement singles =
-      compare_clusterings(reference, std::vector<int>{0, 1, 2, 3, 4});
+  const ClusteringAgreement singles = compare_clusterings(reference, std::vector<int>{0, 1, 2, 3, 4});
   EXPECT_EQ(singles.purity, 1.0);
   EXPECT_EQ(singles.chance_purity, 1.0);
   EXPECT_EQ(singles.singleton_clusters, 5);
   // Neither labeling splits the data.
-  const ClusteringAgreement both =
-      compare_clusterings(std::vector<int>(4, 1), std::vector<int>(4, 2));
+  const ClusteringAgreement both = compare_clusterings(std::vector<int>(4, 1), std::vector<int>(4, 2));
   EXPECT_EQ(both.normalized_mutual_information, 1.0);
   EXPECT_EQ(both.adjusted_rand_index, 1.0);
 }
@@ -116,14 +109,14 @@ TEST(ChancePurity, EqualsTheMeanOverAllPermutations) {
   {
     const std::vector<int> reference = {0, 0, 0, 1, 1, 1, 2, 2};  // 560 arrangements
     const std::vector<int> clusters = {0, 0, 0, 1, 1, 2, 2, 3};
-    EXPECT_NEAR(chance_purity(contingency_table(reference, clusters)),
-                enumerated_chance_purity(reference, clusters), 1e-13);
+    EXPECT_NEAR(chance_purity(contingency_table(reference, clusters)), enumerated_chance_purity(reference, clusters),
+                1e-13);
   }
   {
     const std::vector<int> reference = {3, 3, 3, 3, 1, 1, 1, 0, 0, 8};  // 12,600 arrangements
     const std::vector<int> clusters = {0, 0, 0, 0, 0, 1, 1, 1, 2, 2};
-    EXPECT_NEAR(chance_purity(contingency_table(reference, clusters)),
-                enumerated_chance_purity(reference, clusters), 1e-13);
+    EXPECT_NEAR(chance_purity(contingency_table(reference, clusters)), enumerated_chance_purity(reference, clusters),
+                1e-13);
   }
 }
 

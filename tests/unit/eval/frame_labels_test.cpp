@@ -56,8 +56,7 @@ TEST(MajorityLabels, AgreesWithCountingFrameByFrame) {
   std::vector<LabelledRange> labels;
   for (std::int64_t f = 0; f < 3000;) {
     const std::int64_t length = 1 + static_cast<std::int64_t>(rng() % 120);
-    if (rng() % 5 != 0)
-      labels.push_back({f, std::min<std::int64_t>(f + length, 3000), static_cast<int>(rng() % 4)});
+    if (rng() % 5 != 0) labels.push_back({f, std::min<std::int64_t>(f + length, 3000), static_cast<int>(rng() % 4)});
     f += length;
   }
   const std::vector<int> per_frame = frame_labels(labels, 3000);
@@ -78,8 +77,7 @@ TEST(MajorityLabels, AgreesWithCountingFrameByFrame) {
     int best = -1;
     for (int label = 0; label < 4; ++label) {
       if (count[label] == 0) continue;
-      if (best < 0 || count[label] > count[best] ||
-          (count[label] == count[best] && first[label] < first[best])) {
+      if (best < 0 || count[label] > count[best] || (count[label] == count[best] && first[label] < first[best])) {
         best = label;
       }
     }

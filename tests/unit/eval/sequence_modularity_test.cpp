@@ -9,7 +9,9 @@
 namespace mv {
 namespace {
 
-double q(const std::vector<int>& label, const std::vector<int>& stream_of) { return sequence_modularity(label, stream_of); }
+double q(const std::vector<int>& label, const std::vector<int>& stream_of) {
+  return sequence_modularity(label, stream_of);
+}
 
 TEST(SequenceModularity, DesignedSequences) {
   // a a b b: 2 of 3 links inside; each cluster holds 3 of the 6 link ends: 2/3 - 1/2.

@@ -68,11 +68,12 @@ TEST(ClassifyQuality, HeldOutSegmentsGetThePrimitiveOfTheirKind) {
     }
   }
   const double accuracy = static_cast<double>(correct) / total;
-  std::printf("[ classify ] %d held-out segments into %d primitives (%ld training segments): %.3f correct "
-              "(nearest exemplar in input space: %.3f); mean confidence %.3f right, %.3f wrong\n",
-              total, v.primitive_count, static_cast<long>(train.set.vectors.rows()), accuracy,
-              static_cast<double>(exemplar_correct) / total, confidence_right / std::max(1, correct),
-              confidence_wrong / std::max(1, total - correct));
+  std::printf(
+      "[ classify ] %d held-out segments into %d primitives (%ld training segments): %.3f correct "
+      "(nearest exemplar in input space: %.3f); mean confidence %.3f right, %.3f wrong\n",
+      total, v.primitive_count, static_cast<long>(train.set.vectors.rows()), accuracy,
+      static_cast<double>(exemplar_correct) / total, confidence_right / std::max(1, correct),
+      confidence_wrong / std::max(1, total - correct));
   EXPECT_GT(total, 100);
   EXPECT_GE(accuracy, 0.95);
 }
@@ -86,8 +87,9 @@ TEST(ClassifyQuality, TrainingSegmentsGetTheirOwnPrimitive) {
   const EmbeddingExtension extension = primitive_extension(train.set, v.embedding1, vo);
   // The first take again, as a new take: every segment lands on itself.
   const Eigen::Index m = train.segmentation.streams[0].normalized.rows();
-  const std::vector<PrimitiveAssignment> assigned = classify_segments(
-      extension, v.primitive_of, v.primitive_count, train.segmentation.streams[0].normalized.cast<double>(), {.k = 8, .c_ctn = 100.0});
+  const std::vector<PrimitiveAssignment> assigned =
+      classify_segments(extension, v.primitive_of, v.primitive_count,
+                        train.segmentation.streams[0].normalized.cast<double>(), {.k = 8, .c_ctn = 100.0});
   const double extent = v.embedding1.cwiseAbs().maxCoeff();
   for (Eigen::Index t = 0; t < m; ++t) {
     const PrimitiveAssignment& a = assigned[static_cast<size_t>(t)];

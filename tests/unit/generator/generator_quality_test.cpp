@@ -132,10 +132,9 @@ BehaviorReading behavior_agreement(std::uint64_t seed, bool automatic, bool tran
       "ARI %.3f\n",
       static_cast<unsigned long long>(seed),
       automatic ? (transitions ? ", auto, transitions" : ", auto") : (transitions ? ", transitions" : ""),
-      b.class_count, b.cluster_count,
-      b.singleton_clusters, v.primitive_count, b.purity, b.normalized_mutual_information, chance,
-      b.adjusted_rand_index, f.normalized_mutual_information, f.adjusted_rand_index, p.normalized_mutual_information,
-      p.adjusted_rand_index);
+      b.class_count, b.cluster_count, b.singleton_clusters, v.primitive_count, b.purity,
+      b.normalized_mutual_information, chance, b.adjusted_rand_index, f.normalized_mutual_information,
+      f.adjusted_rand_index, p.normalized_mutual_information, p.adjusted_rand_index);
   return {b, chance};
 }
 

@@ -38,7 +38,8 @@ TEST(IncrementalOnGeneratedCapture, AnAppendedSessionAgreesWithAFullRun) {
   MemoryGeodesicStore old_store(n_old), updated_store(rows), full_store(rows);
   const StIsomapResult before = st_isomap_keeping(points.topRows(n_old), old_starts, options, old_store);
   ASSERT_EQ(before.summary.status, StIsomapStatus::ok) << before.summary.message;
-  const StIsomapResult updated = st_isomap_update(points, starts, options, {&old_store, before.embedding}, updated_store);
+  const StIsomapResult updated =
+      st_isomap_update(points, starts, options, {&old_store, before.embedding}, updated_store);
   const StIsomapResult full = st_isomap_keeping(points, starts, options, full_store);
   ASSERT_EQ(updated.summary.status, StIsomapStatus::ok) << updated.summary.message;
   const Eigen::ArrayXXd truth = full_store.matrix().cast<double>().array();

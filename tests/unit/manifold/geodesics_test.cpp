@@ -15,8 +15,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-NeighborhoodGraph random_graph(Eigen::Index n, int edges_per_vertex, unsigned seed,
-                               bool connect_chain) {
+NeighborhoodGraph random_graph(Eigen::Index n, int edges_per_vertex, unsigned seed, bool connect_chain) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<Eigen::Index> vertex(0, n - 1);
   std::uniform_real_distribution<double> weight(0.1, 10.0);
@@ -97,8 +96,7 @@ TEST(Geodesics, DisconnectedGraphIsAStatusNamingTheComponents) {
   EXPECT_EQ(r.status, GeodesicStatus::disconnected_graph);
   EXPECT_EQ(r.distances.size(), 0);
   EXPECT_EQ(r.components.count(), 3);
-  EXPECT_NE(r.message.find("3 connected components (sizes 3, 2, 1)"), std::string::npos)
-      << r.message;
+  EXPECT_NE(r.message.find("3 connected components (sizes 3, 2, 1)"), std::string::npos) << r.message;
 }
 
 TEST(Geodesics, IdenticalBytesForOneAndTwoThreads) {

@@ -146,8 +146,11 @@ TEST(StreamedMds, EqualsInMemoryClassicalMdsAndResidualVariance) {
   small.perform_op(x.data(), y1.data());
   large.perform_op(x.data(), y2.data());
   EXPECT_EQ((y1.array() != y2.array()).count(), 0);
-  EXPECT_LT((streamed_residual_variance(store, in_memory.embedding) -
-             residual_variance(exact.distances, in_memory.embedding)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(
+      (streamed_residual_variance(store, in_memory.embedding) - residual_variance(exact.distances, in_memory.embedding))
+          .cwiseAbs()
+          .maxCoeff(),
+      1e-12);
 }
 
 TEST(StIsomapMethods, BlockwiseEqualsExact) {
@@ -216,7 +219,8 @@ TEST(LandmarkIsomap, AllPointsAsLandmarksIsClassicalMds) {
   // The landmark rows are textbook double Dijkstra, the exact matrix float with seeds
   // rounded (geodesics.hpp: ≤ 2.3e-7 relative): the embeddings differ by that much.
   EXPECT_LT(relative_difference(landmark.embedding, classical.embedding), 1e-6);
-  EXPECT_EQ(landmark.weights, Eigen::VectorXd::Constant(graph.vertex_count(), 1.0 / static_cast<double>(graph.vertex_count())));
+  EXPECT_EQ(landmark.weights,
+            Eigen::VectorXd::Constant(graph.vertex_count(), 1.0 / static_cast<double>(graph.vertex_count())));
 }
 
 TEST(LandmarkIsomap, VoronoiWeightsAreTheShareOfPointsNearestEachLandmark) {
@@ -240,7 +244,7 @@ TEST(LandmarkIsomap, VoronoiWeightsAreTheShareOfPointsNearestEachLandmark) {
   }
   EXPECT_EQ(r.weights, count / static_cast<double>(graph.vertex_count()));
   EXPECT_DOUBLE_EQ(r.weights.sum(), 1.0);
-  EXPECT_GT(r.weights.minCoeff(), 0.0);  // max–min: each landmark owns at least itself
+  EXPECT_GT(r.weights.minCoeff(), 0.0);                         // max–min: each landmark owns at least itself
   EXPECT_GT(r.weights.maxCoeff(), 1.5 * r.weights.minCoeff());  // cells differ: not 1/m in disguise
   lo.weights = LandmarkWeights::uniform;
   const LandmarkResult u = landmark_isomap(graph, lo, mds);

@@ -38,8 +38,8 @@ GeodesicMatrix incremental(const NeighborhoodGraph& old_graph, const Neighborhoo
   const GeodesicResult old_exact = geodesic_distances(old_graph);
   MemoryGeodesicStore old_store(old_graph.vertex_count()), out(new_graph.vertex_count());
   old_store.write_rows(0, old_exact.distances);
-  const IncrementalGeodesicResult result = incremental_geodesic_distances(old_graph, old_store, new_graph, out, GeodesicOptions{},
-                                                                          rerun_fraction, recompute_fraction);
+  const IncrementalGeodesicResult result = incremental_geodesic_distances(
+      old_graph, old_store, new_graph, out, GeodesicOptions{}, rerun_fraction, recompute_fraction);
   EXPECT_EQ(result.status, GeodesicStatus::ok) << result.message;
   if (summary != nullptr) *summary = result;
   return out.matrix();
@@ -103,8 +103,11 @@ GraphPair random_pair(Eigen::Index n_old, Eigen::Index n_new, unsigned seed) {
     if (a == b) continue;
     const double w = weight(rng), fate = unit(rng);
     old_edges.spatial.push_back({a, b, w});
-    if (fate < 0.15) continue;                                                     // removed
-    new_edges.spatial.push_back({a, b, fate < 0.3 ? 1.7 * w : fate < 0.4 ? 0.4 * w : w});  // lengthened, shortened, kept
+    if (fate < 0.15) continue;  // removed
+    new_edges.spatial.push_back({a, b,
+                                 fate < 0.3   ? 1.7 * w
+                                 : fate < 0.4 ? 0.4 * w
+                                              : w});  // lengthened, shortened, kept
   }
   for (Eigen::Index e = 0; e < n_old / 10; ++e) {  // new edges between old vertices
     const Eigen::Index a = old_vertex(rng), b = old_vertex(rng);
@@ -156,7 +159,8 @@ GeodesicMatrix in_place(const NeighborhoodGraph& old_graph, const NeighborhoodGr
                         IncrementalGeodesicResult& summary, double rerun_fraction,
                         double recompute_fraction = std::numeric_limits<double>::infinity()) {
   AppendedGeodesicStore store(geodesic_distances(old_graph).distances);
-  summary = update_geodesics_in_place(old_graph, new_graph, store, GeodesicOptions{}, rerun_fraction, recompute_fraction);
+  summary =
+      update_geodesics_in_place(old_graph, new_graph, store, GeodesicOptions{}, rerun_fraction, recompute_fraction);
   EXPECT_EQ(summary.status, GeodesicStatus::ok) << summary.message;
   EXPECT_EQ(store.points(), new_graph.vertex_count());
   GeodesicMatrix whole(store.points(), store.points());
@@ -224,7 +228,8 @@ TEST(IncrementalGeodesics, MostRowsRunningAgainRecomputesThemAll) {
   IncrementalGeodesicResult repaired, repaired_in_place;
   const double never = std::numeric_limits<double>::infinity();
   const GeodesicMatrix c = incremental(pair.old_graph, pair.new_graph, &repaired, never, kDefaultRecomputeFraction);
-  const GeodesicMatrix d = in_place(pair.old_graph, pair.new_graph, repaired_in_place, never, kDefaultRecomputeFraction);
+  const GeodesicMatrix d =
+      in_place(pair.old_graph, pair.new_graph, repaired_in_place, never, kDefaultRecomputeFraction);
   EXPECT_FALSE(repaired.recomputed_all);
   EXPECT_EQ(repaired.sampled_reruns, 0);
   EXPECT_EQ(repaired.sampled_sources, 16);

@@ -15,15 +15,13 @@ namespace {
 GeodesicMatrix euclidean_distances(const Eigen::MatrixXd& y) {
   GeodesicMatrix d(y.rows(), y.rows());
   for (Eigen::Index i = 0; i < y.rows(); ++i)
-    for (Eigen::Index j = 0; j < y.rows(); ++j)
-      d(i, j) = static_cast<float>((y.row(i) - y.row(j)).norm());
+    for (Eigen::Index j = 0; j < y.rows(); ++j) d(i, j) = static_cast<float>((y.row(i) - y.row(j)).norm());
   return d;
 }
 
 Eigen::MatrixXd explicit_b(const GeodesicMatrix& d) {
   const Eigen::Index n = d.rows();
-  const Eigen::MatrixXd h =
-      Eigen::MatrixXd::Identity(n, n) - Eigen::MatrixXd::Constant(n, n, 1.0 / n);
+  const Eigen::MatrixXd h = Eigen::MatrixXd::Identity(n, n) - Eigen::MatrixXd::Constant(n, n, 1.0 / n);
   const Eigen::MatrixXd squared = d.cast<double>().array().square().matrix();
   return -0.5 * h * squared * h;
 }
@@ -117,8 +115,7 @@ TEST(ClassicalMds, FindsTheLargestAlgebraicEigenvaluesOfAnIndefiniteMatrix) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> dense(explicit_b(d));
   ASSERT_LT(dense.eigenvalues()[0], -1.0);  // indefinite indeed
   for (int m = 0; m < 4; ++m) {
-    EXPECT_NEAR(r.eigenvalues[m], dense.eigenvalues()[n - 1 - m],
-                1e-8 * dense.eigenvalues()[n - 1]);
+    EXPECT_NEAR(r.eigenvalues[m], dense.eigenvalues()[n - 1 - m], 1e-8 * dense.eigenvalues()[n - 1]);
   }
 }
 

@@ -14,8 +14,7 @@
 namespace mv {
 namespace {
 
-void expect_knn_matches_brute_force(const PointMatrix& p, const SequenceLayout& layout, int k,
-                                    int window) {
+void expect_knn_matches_brute_force(const PointMatrix& p, const SequenceLayout& layout, int k, int window) {
   NeighborhoodOptions options;
   options.k = k;
   options.trivial_window = window;
@@ -62,8 +61,7 @@ TEST(KNearest, BreaksExactTiesByIndex) {
   options.k = 6;
   const Neighborhoods nb = find_neighborhoods(p, layout, options);
   const auto got = nb.neighbors_of(43);
-  EXPECT_EQ(std::vector<Eigen::Index>(got.begin(), got.end()),
-            (std::vector<Eigen::Index>{7, 37, 42, 44, 49, 79}));
+  EXPECT_EQ(std::vector<Eigen::Index>(got.begin(), got.end()), (std::vector<Eigen::Index>{7, 37, 42, 44, 49, 79}));
   // A duplicate's nearest neighbour is its twin at distance 0.
   EXPECT_EQ(nb.neighbors_of(216)[0], 0);
   EXPECT_EQ(nb.distances_of(216)[0], 0.0);

@@ -65,7 +65,8 @@ TEST(EmbeddingExtension, NewPointsOnALineLandAtTheirCentredArcCoordinate) {
     // The nearest embedded point is the closest grid position.
     const Eigen::Index grid = static_cast<Eigen::Index>(std::lround(new_t[i] / 0.25));
     EXPECT_EQ(placed[static_cast<size_t>(i)].nearest, grid);
-    EXPECT_NEAR(placed[static_cast<size_t>(i)].nearest_distance, std::abs(new_t[i] - 0.25 * static_cast<double>(grid)), 1e-12);
+    EXPECT_NEAR(placed[static_cast<size_t>(i)].nearest_distance, std::abs(new_t[i] - 0.25 * static_cast<double>(grid)),
+                1e-12);
   }
 }
 

@@ -27,8 +27,7 @@ void expect_pca_matches_dense(const PointMatrix& points, int dims) {
     const Eigen::VectorXd axis = dense.eigenvectors().col(d - 1 - m);
     const Eigen::VectorXd projected = centred * axis;
     const double sign = projected.dot(r.embedding.col(m)) < 0 ? -1.0 : 1.0;
-    EXPECT_LT((sign * projected - r.embedding.col(m)).cwiseAbs().maxCoeff(),
-              1e-7 * projected.cwiseAbs().maxCoeff());
+    EXPECT_LT((sign * projected - r.embedding.col(m)).cwiseAbs().maxCoeff(), 1e-7 * projected.cwiseAbs().maxCoeff());
   }
 }
 

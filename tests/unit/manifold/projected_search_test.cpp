@@ -38,8 +38,8 @@ PointMatrix motion_like(Eigen::Index n, int frames, int dofs, unsigned seed) {
       const double offset = 15.0 * std::sin(mix[2]);
       for (int f = 0; f < frames; ++f) {
         const double t = f / (frames - 1.0);
-        p(i, f * dofs + d) = amplitude * std::sin(2 * M_PI * freq[static_cast<size_t>(d)] * t + 2.0 * mix[0]) +
-                             offset + 0.05 * normal(rng);
+        p(i, f * dofs + d) = amplitude * std::sin(2 * M_PI * freq[static_cast<size_t>(d)] * t + 2.0 * mix[0]) + offset +
+                             0.05 * normal(rng);
       }
     }
   }
@@ -51,8 +51,7 @@ struct Search {
   bool projected = false;
 };
 
-Search search(const PointMatrix& p, const SequenceLayout& layout, const NeighborhoodOptions& o,
-              CandidateSearch how) {
+Search search(const PointMatrix& p, const SequenceLayout& layout, const NeighborhoodOptions& o, CandidateSearch how) {
   Search s;
   s.neighborhoods = internal::find_neighborhoods(p, layout, o, how, &s.projected);
   return s;
@@ -106,12 +105,10 @@ TEST(ProjectedSearch, LowDimensionalPointsSpanEveryDirection) {
 TEST(ProjectedSearch, AutomaticChoiceUsesItForManyHighDimensionalPoints) {
   const PointMatrix p = motion_like(300, 30, 6, 2);
   bool projected = false;
-  internal::find_neighborhoods(p, SequenceLayout(p.rows()), {}, CandidateSearch::automatic,
-                               &projected);
+  internal::find_neighborhoods(p, SequenceLayout(p.rows()), {}, CandidateSearch::automatic, &projected);
   EXPECT_TRUE(projected);
   const PointMatrix few = motion_like(200, 30, 6, 2);
-  internal::find_neighborhoods(few, SequenceLayout(few.rows()), {}, CandidateSearch::automatic,
-                               &projected);
+  internal::find_neighborhoods(few, SequenceLayout(few.rows()), {}, CandidateSearch::automatic, &projected);
   EXPECT_FALSE(projected);
 }
 

@@ -83,10 +83,8 @@ TEST(SklearnAgreement, SpatialModeMatchesScikitLearnLive) {
   const std::string out = std::string(MV_TEST_TMP_DIR) + "/isomap_live";
   std::filesystem::create_directories(out);
   const std::string script =
-      std::filesystem::path(MV_TEST_DATA_DIR).parent_path().string() +
-      "/tools/make_isomap_fixtures.py";
-  const std::string command =
-      python.string() + " '" + script + "' --out '" + out + "' 2>/dev/null";
+      std::filesystem::path(MV_TEST_DATA_DIR).parent_path().string() + "/tools/make_isomap_fixtures.py";
+  const std::string command = python.string() + " '" + script + "' --out '" + out + "' 2>/dev/null";
   const int status = std::system(command.c_str());
   if (WIFEXITED(status) && WEXITSTATUS(status) == 77) {
     GTEST_SKIP() << "python3-sklearn is not installed";

@@ -122,9 +122,7 @@ TEST(StIsomap, IdenticalBytesForOneAndTwoThreads) {
   }
   ASSERT_EQ(one.summary.status, StIsomapStatus::ok);
   ASSERT_EQ(one.embedding.size(), two.embedding.size());
-  EXPECT_EQ(std::memcmp(one.embedding.data(), two.embedding.data(),
-                        sizeof(double) * one.embedding.size()),
-            0);
+  EXPECT_EQ(std::memcmp(one.embedding.data(), two.embedding.data(), sizeof(double) * one.embedding.size()), 0);
   EXPECT_EQ(one.eigenvalues, two.eigenvalues);
   EXPECT_EQ(one.residual_variance, two.residual_variance);
   EXPECT_EQ(one.ctn_pairs, two.ctn_pairs);
@@ -142,8 +140,7 @@ TEST(StIsomap, DisconnectedGraphIsAStatusUnlessComponentsAreJoined) {
   const StIsomapResult r = st_isomap(p, {}, o);
   EXPECT_EQ(r.summary.status, StIsomapStatus::disconnected_graph);
   EXPECT_EQ(r.summary.graph_components, 2);
-  EXPECT_NE(r.summary.message.find("2 connected components (sizes 80, 40)"), std::string::npos)
-      << r.summary.message;
+  EXPECT_NE(r.summary.message.find("2 connected components (sizes 80, 40)"), std::string::npos) << r.summary.message;
   EXPECT_EQ(r.embedding.size(), 0);
   o.join_components = true;
   const StIsomapResult joined = st_isomap(p, {}, o);
@@ -151,8 +148,8 @@ TEST(StIsomap, DisconnectedGraphIsAStatusUnlessComponentsAreJoined) {
   EXPECT_EQ(joined.summary.joining_links, 1);
   EXPECT_EQ(joined.graph_components.count(), 2);  // as found, before joining
   // The two clouds end up far apart along the first dimension.
-  const double gap = std::abs(joined.embedding.topRows(80).col(0).mean() -
-                              joined.embedding.bottomRows(40).col(0).mean());
+  const double gap =
+      std::abs(joined.embedding.topRows(80).col(0).mean() - joined.embedding.bottomRows(40).col(0).mean());
   EXPECT_GT(gap, 100.0);
 }
 

@@ -63,7 +63,8 @@ TEST(StIsomapUpdate, AppendedSequencesAgreeWithAFullRun) {
       st_isomap_update(all.points, all.starts, o, {&old_store, before.embedding, &old_graph}, with_graph_store);
 
   MemoryGeodesicStore updated_store(all.points.rows()), full_store(all.points.rows());
-  const StIsomapResult updated = st_isomap_update(all.points, all.starts, o, {&old_store, before.embedding}, updated_store);
+  const StIsomapResult updated =
+      st_isomap_update(all.points, all.starts, o, {&old_store, before.embedding}, updated_store);
   const StIsomapResult full = st_isomap_keeping(all.points, all.starts, o, full_store);
   ASSERT_EQ(updated.summary.status, StIsomapStatus::ok) << updated.summary.message;
   ASSERT_EQ(full.summary.status, StIsomapStatus::ok);
@@ -110,7 +111,8 @@ TEST(StIsomapUpdate, APriorThatDoesNotFitIsRefused) {
   EXPECT_THROW(st_isomap_update(all.points, all.starts, o, {&old_store, Eigen::MatrixXd(old.points.rows(), 3)}, out),
                std::invalid_argument);
   MemoryGeodesicStore small(all.points.rows() - 1);
-  EXPECT_THROW(st_isomap_update(all.points, all.starts, o, {&old_store, before.embedding}, small), std::invalid_argument);
+  EXPECT_THROW(st_isomap_update(all.points, all.starts, o, {&old_store, before.embedding}, small),
+               std::invalid_argument);
   EXPECT_THROW(st_isomap_update(all.points, all.starts, o, {nullptr, before.embedding}, out), std::invalid_argument);
 }
 

@@ -64,8 +64,7 @@ TEST(CommonTemporalNeighbors, DesignedTraversalsGiveTheHandComputedPairs) {
 TEST(CommonTemporalNeighbors, NeverPairAcrossASequenceBreak) {
   // nbhd(2) = {0}, nbhd(3) = {1}: (2, 0) is a CTN pair only if 3 follows 2 in time.
   const Neighborhoods nb = hand_neighborhoods({{4}, {5}, {0}, {1}, {0}, {1}});
-  EXPECT_EQ(common_temporal_neighbors(nb, SequenceLayout(6)),
-            (Pairs{{0, 4}, {2, 0}, {4, 0}}));
+  EXPECT_EQ(common_temporal_neighbors(nb, SequenceLayout(6)), (Pairs{{0, 4}, {2, 0}, {4, 0}}));
   // Break at 3: x = 2 has no successor any more.
   EXPECT_EQ(common_temporal_neighbors(nb, SequenceLayout(6, {3})), (Pairs{{0, 4}, {4, 0}}));
   // Break at 5: y = 4 has no successor, so (0, 4) goes; (4, 0) needs 5 to follow 4.
@@ -104,8 +103,7 @@ TEST(TemporalNeighborOptions, ValidateNamesTheViolatedCondition) {
   TemporalNeighborOptions t;
   EXPECT_EQ(t.Validate(), "");
   t.c_atn = 0;
-  EXPECT_EQ(t.Validate(),
-            "c_atn = 0; violated: c_atn != 0 and finite (negative keeps the spatial distance)");
+  EXPECT_EQ(t.Validate(), "c_atn = 0; violated: c_atn != 0 and finite (negative keeps the spatial distance)");
   t = {};
   t.c_ctn = 0.5;
   EXPECT_EQ(t.Validate(), "c_ctn = 0.5; violated: 1 <= c_ctn < inf");

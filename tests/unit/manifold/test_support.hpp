@@ -18,8 +18,7 @@
 
 namespace mv::test {
 
-inline PointMatrix random_points(Eigen::Index n, Eigen::Index dims, unsigned seed,
-                                 double scale = 1.0) {
+inline PointMatrix random_points(Eigen::Index n, Eigen::Index dims, unsigned seed, double scale = 1.0) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, scale);
   PointMatrix p(n, dims);
@@ -59,15 +58,12 @@ inline Eigen::MatrixXd read_csv(const std::string& path) {
 /// `a` rotated/reflected onto `b` by the orthogonal R minimising ‖a·R − b‖ (no translation
 /// or scaling: both are centred embeddings of the same distances).
 inline Eigen::MatrixXd procrustes_align(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a.transpose() * b,
-                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a.transpose() * b, Eigen::ComputeFullU | Eigen::ComputeFullV);
   return a * (svd.matrixU() * svd.matrixV().transpose());
 }
 
 /// Largest side of the bounding box.
-inline double extent(const Eigen::MatrixXd& y) {
-  return (y.colwise().maxCoeff() - y.colwise().minCoeff()).maxCoeff();
-}
+inline double extent(const Eigen::MatrixXd& y) { return (y.colwise().maxCoeff() - y.colwise().minCoeff()).maxCoeff(); }
 
 inline std::vector<double> ranks(const std::vector<double>& v) {
   std::vector<size_t> order(v.size());
@@ -112,8 +108,7 @@ inline double brute_distance(const PointMatrix& p, Eigen::Index i, Eigen::Index 
 }
 
 /// (distance, index) of every admissible neighbour of i, sorted.
-inline std::vector<std::pair<double, Eigen::Index>> brute_sorted(const PointMatrix& p,
-                                                                 const SequenceLayout& layout,
+inline std::vector<std::pair<double, Eigen::Index>> brute_sorted(const PointMatrix& p, const SequenceLayout& layout,
                                                                  Eigen::Index i, int window) {
   std::vector<std::pair<double, Eigen::Index>> all;
   for (Eigen::Index j = 0; j < p.rows(); ++j) {

@@ -63,7 +63,8 @@ TEST(MdsBlockProduct, EqualsTheSingleVectorOperatorColumnByColumn) {
         const Eigen::VectorXd column = x.col(c);
         Eigen::VectorXd expected(n);
         single.perform_op(column.data(), expected.data());
-        EXPECT_LT((y.col(c) - expected).norm() / expected.norm(), 1e-12) << "n " << n << ", b " << b << ", column " << c;
+        EXPECT_LT((y.col(c) - expected).norm() / expected.norm(), 1e-12)
+            << "n " << n << ", b " << b << ", column " << c;
       }
     }
   }
@@ -219,7 +220,9 @@ TEST(WarmMds, IdenticalBytesForOneAndTwoThreads) {
   }
   ASSERT_FALSE(one.fell_back);
   EXPECT_EQ(one.passes, two.passes);
-  EXPECT_EQ(std::memcmp(one.mds.embedding.data(), two.mds.embedding.data(), sizeof(double) * static_cast<size_t>(one.mds.embedding.size())), 0);
+  EXPECT_EQ(std::memcmp(one.mds.embedding.data(), two.mds.embedding.data(),
+                        sizeof(double) * static_cast<size_t>(one.mds.embedding.size())),
+            0);
 }
 
 }  // namespace

@@ -91,7 +91,8 @@ void expect_parse_error(Parse&& parse, long line, std::string_view fragment) {
   } catch (const ParseError& error) {
     const std::string what = error.what();
     EXPECT_EQ(error.line(), line) << what;
-    const std::string where = line > 0 ? "test:" + std::to_string(line) + ": " : "test: ";  // no line for the whole file
+    const std::string where =
+        line > 0 ? "test:" + std::to_string(line) + ": " : "test: ";  // no line for the whole file
     EXPECT_EQ(what.rfind(where, 0), 0u) << what;
     EXPECT_NE(what.find(fragment), std::string::npos) << what << "\n  expected: " << fragment;
   }
@@ -120,10 +121,10 @@ TEST(AsfSample, JointsAreDepthFirstInHierarchyOrder) {
   const Skeleton skeleton = read_asf(kSample + "/86.asf");
   // Depth-first over 86.asf's :hierarchy, children in the order listed there.
   const std::vector<std::string> names = {
-      "root",      "lhipjoint", "lfemur",    "ltibia",   "lfoot",     "ltoes",     "rhipjoint", "rfemur",
-      "rtibia",    "rfoot",     "rtoes",     "lowerback", "upperback", "thorax",   "lowerneck", "upperneck",
-      "head",      "lclavicle", "lhumerus",  "lradius",  "lwrist",    "lhand",     "lfingers",  "lthumb",
-      "rclavicle", "rhumerus",  "rradius",   "rwrist",   "rhand",     "rfingers",  "rthumb"};
+      "root",      "lhipjoint", "lfemur",   "ltibia",    "lfoot",     "ltoes",    "rhipjoint", "rfemur",
+      "rtibia",    "rfoot",     "rtoes",    "lowerback", "upperback", "thorax",   "lowerneck", "upperneck",
+      "head",      "lclavicle", "lhumerus", "lradius",   "lwrist",    "lhand",    "lfingers",  "lthumb",
+      "rclavicle", "rhumerus",  "rradius",  "rwrist",    "rhand",     "rfingers", "rthumb"};
   ASSERT_EQ(skeleton.joint_count(), static_cast<int>(names.size()));
   for (int j = 0; j < skeleton.joint_count(); ++j) EXPECT_EQ(skeleton.joints[j].name, names[j]);
   auto parent_name = [&](std::string_view name) {
@@ -157,7 +158,7 @@ TEST(AsfSample, ChannelsAreTheDofListReversed) {
 TEST(AsfSample, OffsetsAreTheParentBoneVectorsRenormalised) {
   const Skeleton skeleton = read_asf(kSample + "/86.asf");
   auto joint = [&](std::string_view name) -> const Joint& { return skeleton.joints[skeleton.find_joint(name)]; };
-  EXPECT_TRUE(joint("root").offset.isZero());  // position 0 0 0
+  EXPECT_TRUE(joint("root").offset.isZero());       // position 0 0 0
   EXPECT_TRUE(joint("lhipjoint").offset.isZero());  // children of the root start at the root
   EXPECT_TRUE(joint("lowerback").offset.isZero());
   // lfemur starts at the tip of lhipjoint: direction 0.561145 -0.797705 0.220866, length 2.46425.
@@ -186,8 +187,8 @@ TEST(AsfSample, AxisIsRzRyRxOfTheAxisLine) {
   const Eigen::Matrix3d lhumerus = rotation(2, -90) * rotation(1, -30) * rotation(0, 180);
   EXPECT_LT((axis("lhumerus") - lhumerus).norm(), 1e-12);
   EXPECT_LT((axis("lfemur") - rotation(2, 20)).norm(), 1e-12);  // axis 0 0 20 XYZ
-  EXPECT_TRUE(axis("thorax").isIdentity(1e-15));                 // axis 0 0 0 XYZ
-  EXPECT_TRUE(axis("root").isIdentity(1e-15));                   // orientation 0 0 0
+  EXPECT_TRUE(axis("thorax").isIdentity(1e-15));                // axis 0 0 0 XYZ
+  EXPECT_TRUE(axis("root").isIdentity(1e-15));                  // orientation 0 0 0
 }
 
 TEST(AmcSample, ValuesLandInTheirChannels) {
@@ -281,8 +282,8 @@ TEST(AsfAmcHandComputed, AxisOrderStringSetsTheComposition) {
   EXPECT_LT((parse_asf(xyz, "xyz").joints[1].axis * y - Eigen::Vector3d(1, 0, 0)).norm(), 1e-12);
   EXPECT_LT((parse_asf(zyx, "zyx").joints[1].axis * y - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
   // The root's orientation composes by its axis string too.
-  const std::string root = replace_once(replace_once(tiny_asf(), "orientation 0 0 0", "orientation 90 90 0"),
-                                        "axis XYZ", "axis ZYX");
+  const std::string root =
+      replace_once(replace_once(tiny_asf(), "orientation 0 0 0", "orientation 90 90 0"), "axis XYZ", "axis ZYX");
   EXPECT_LT((parse_asf(root, "root").joints[0].axis * y - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
 }
 
@@ -344,10 +345,10 @@ TEST(AsfAmcText, CrlfBareCrBomCommentsAndTabs) {
   }
   std::string amc_cr = tiny_amc();
   for (char& c : amc_cr) c = c == '\n' ? '\r' : c;
-  const std::string amc_comments = replace_once(tiny_amc(), "upper 90 90\n", "# a comment line\n\t upper\t90 +90  # trailing\n\n");
-  for (const std::string& amc :
-       {to_crlf(tiny_amc()), "\xEF\xBB\xBF" + to_crlf(tiny_amc()), amc_cr, amc_comments,
-        replace_once(tiny_amc(), "lower 90\n", "lower 90")}) {
+  const std::string amc_comments =
+      replace_once(tiny_amc(), "upper 90 90\n", "# a comment line\n\t upper\t90 +90  # trailing\n\n");
+  for (const std::string& amc : {to_crlf(tiny_amc()), "\xEF\xBB\xBF" + to_crlf(tiny_amc()), amc_cr, amc_comments,
+                                 replace_once(tiny_amc(), "lower 90\n", "lower 90")}) {
     const Motion motion = parse_amc(amc, plain, 120.0, "variant");
     EXPECT_EQ(motion.frames, plain_motion.frames);
   }
@@ -447,7 +448,8 @@ TEST(AsfBadInput, BoneErrors) {
   expect_asf_error(asf, line_of(asf, "dof rx rx"), "listed twice");
   asf = replace_once(tiny_asf(), "     length 1\n", "");
   expect_asf_error(asf, line_of(asf, ":hierarchy") - 1, "has no 'length'");
-  asf = replace_once(tiny_asf(), "    limits (-180.0 180.0)\n  end\n:hierarchy", "    limits (-180.0 180.0)\n:hierarchy");
+  asf =
+      replace_once(tiny_asf(), "    limits (-180.0 180.0)\n  end\n:hierarchy", "    limits (-180.0 180.0)\n:hierarchy");
   expect_asf_error(asf, line_of(asf, ":hierarchy"), ":hierarchy inside the bone begun at line");
   asf = replace_once(tiny_asf(), "  begin\n     id 2", "  begin\n  begin\n     id 2");
   expect_asf_error(asf, line_of(asf, "id 2") - 1, "'begin' inside the bone");
@@ -560,7 +562,8 @@ void parse_or_parse_error(Parse&& parse, const std::string& what) {
 TEST(AsfAmcRobustness, EveryPrefixOfTheTinyFiles) {
   const Skeleton skeleton = parse_asf(tiny_asf(), "tiny");
   for (std::size_t n = 0; n <= tiny_asf().size(); ++n) {
-    parse_or_parse_error([&] { parse_asf(std::string_view(tiny_asf()).substr(0, n), "p"); }, "asf prefix " + std::to_string(n));
+    parse_or_parse_error([&] { parse_asf(std::string_view(tiny_asf()).substr(0, n), "p"); },
+                         "asf prefix " + std::to_string(n));
   }
   const std::string amc = tiny_amc() + "2\nroot 10 20 30 0 0 90\nupper 90 90\nlower 90\n";
   for (std::size_t n = 0; n <= amc.size(); ++n) {
@@ -582,9 +585,15 @@ TEST(AsfAmcRobustness, RandomByteDamageToTheRealFiles) {
     for (int e = 0; e < edits && !damaged.empty(); ++e) {
       const std::size_t at = random() % damaged.size();
       switch (random() % 3) {
-        case 0: damaged[at] = alphabet[random() % alphabet.size()]; break;
-        case 1: damaged.erase(at, 1 + random() % 16); break;
-        default: damaged.insert(at, 1, alphabet[random() % alphabet.size()]); break;
+        case 0:
+          damaged[at] = alphabet[random() % alphabet.size()];
+          break;
+        case 1:
+          damaged.erase(at, 1 + random() % 16);
+          break;
+        default:
+          damaged.insert(at, 1, alphabet[random() % alphabet.size()]);
+          break;
       }
     }
     if (trial % 2 == 0) {

@@ -101,9 +101,9 @@ TEST(BvhReader, ParsesThePlainFile) {
   EXPECT_EQ(hip.name, "hip");
   EXPECT_EQ(hip.parent, -1);
   EXPECT_EQ(hip.offset, Eigen::Vector3d::Zero());
-  EXPECT_EQ(hip.channels, (std::vector<ChannelType>{ChannelType::Xposition, ChannelType::Yposition,
-                                                    ChannelType::Zposition, ChannelType::Zrotation,
-                                                    ChannelType::Xrotation, ChannelType::Yrotation}));
+  EXPECT_EQ(hip.channels,
+            (std::vector<ChannelType>{ChannelType::Xposition, ChannelType::Yposition, ChannelType::Zposition,
+                                      ChannelType::Zrotation, ChannelType::Xrotation, ChannelType::Yrotation}));
   EXPECT_FALSE(hip.end_site.has_value());
   EXPECT_EQ(knee.name, "knee");
   EXPECT_EQ(knee.parent, 0);
@@ -205,10 +205,9 @@ TEST(BvhReader, AcceptsNumberForms) {
 }
 
 TEST(BvhReader, AcceptsPositionChannelsOnANonRootJoint) {
-  const std::string text =
-      replaced(replaced(kBase, "CHANNELS 3 Zrotation Xrotation Yrotation",
-                        "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation"),
-               "-1 -2 -3 -4 -5 -6 -7 -8 -0.1", "-1 -2 -3 -4 -5 -6 -7 -8 -0.1 10 11 12");
+  const std::string text = replaced(replaced(kBase, "CHANNELS 3 Zrotation Xrotation Yrotation",
+                                             "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation"),
+                                    "-1 -2 -3 -4 -5 -6 -7 -8 -0.1", "-1 -2 -3 -4 -5 -6 -7 -8 -0.1 10 11 12");
   const Motion motion = parse_bvh(replaced(text, "7 8 9.5", "7 8 9.5 13 14 15"), "positions.bvh");
   const Joint& knee = motion.skeleton.joints[1];
   ASSERT_EQ(knee.channels.size(), 6u);
@@ -286,11 +285,13 @@ TEST(BvhReaderErrors, MissingMotion) {
 
 TEST(BvhReaderErrors, UnbalancedBraces) {
   // A missing '}': MOTION arrives while the root is still open.
-  expect_error(replaced(kBase, "    }\n  }\n", "    }\n"), 15, {"MOTION inside joint 'hip' opened at line 2", "expected '}'"});
+  expect_error(replaced(kBase, "    }\n  }\n", "    }\n"), 15,
+               {"MOTION inside joint 'hip' opened at line 2", "expected '}'"});
   // One '}' too many.
   expect_error(replaced(kBase, "}\nMOTION", "}\n}\nMOTION"), 16, {"'}' without a matching '{'", "expected MOTION"});
   // A missing '{'.
-  expect_error(replaced(kBase, "  JOINT knee\n  {\n", "  JOINT knee\n"), 7, {"after the name of joint 'knee'", "expected '{'"});
+  expect_error(replaced(kBase, "  JOINT knee\n  {\n", "  JOINT knee\n"), 7,
+               {"after the name of joint 'knee'", "expected '{'"});
   // The file ends inside the hierarchy.
   expect_error(kBase.substr(0, kBase.find("    End Site")), 10,
                {"file ends inside joint 'knee' opened at line 6", "expected '}'"});
@@ -307,7 +308,8 @@ TEST(BvhReaderErrors, MoreFramesDeclaredThanPresent) {
 }
 
 TEST(BvhReaderErrors, FewerFramesDeclaredThanPresent) {
-  expect_error(replaced(kBase, "Frames: 2", "Frames: 1"), 20, {"more frame lines than 'Frames: 1' (line 17)", "expected exactly 1"});
+  expect_error(replaced(kBase, "Frames: 2", "Frames: 1"), 20,
+               {"more frame lines than 'Frames: 1' (line 17)", "expected exactly 1"});
 }
 
 TEST(BvhReaderErrors, HugeFrameCountDoesNotAllocateFromTheHeader) {
@@ -315,7 +317,8 @@ TEST(BvhReaderErrors, HugeFrameCountDoesNotAllocateFromTheHeader) {
   // missing lines instead (a bad_alloc or an out-of-memory kill would fail this test).
   expect_error(replaced(kBase, "Frames: 2", "Frames: 99999999999"), 21,
                {"file ends after 2 frame lines", "expected 99999999999"});
-  expect_error(replaced(kBase, "Frames: 2", "Frames: 99999999999999999999999"), 17, {"is not an integer", "expected 'Frames: count'"});
+  expect_error(replaced(kBase, "Frames: 2", "Frames: 99999999999999999999999"), 17,
+               {"is not an integer", "expected 'Frames: count'"});
 }
 
 TEST(BvhReaderErrors, TooFewValuesOnALine) {
@@ -324,32 +327,38 @@ TEST(BvhReaderErrors, TooFewValuesOnALine) {
 }
 
 TEST(BvhReaderErrors, TooManyValuesOnALine) {
-  expect_error(replaced(kBase, "-8 -0.1", "-8 -0.1 3 4"), 20, {"frame 1 has 11 values", "expected 9 (one per channel)"});
+  expect_error(replaced(kBase, "-8 -0.1", "-8 -0.1 3 4"), 20,
+               {"frame 1 has 11 values", "expected 9 (one per channel)"});
 }
 
 TEST(BvhReaderErrors, NonNumericValues) {
-  expect_error(replaced(kBase, "1 2 3", "1 x 3"), 19, {"value 2 of frame 0 (hip.Yposition) 'x' is not a number", "expected a finite decimal number"});
+  expect_error(replaced(kBase, "1 2 3", "1 x 3"), 19,
+               {"value 2 of frame 0 (hip.Yposition) 'x' is not a number", "expected a finite decimal number"});
   expect_error(replaced(kBase, "1 2 3", "1 2.5x 3"), 19, {"'2.5x' is not a number"});
   expect_error(replaced(kBase, "1 2 3", "1 2,5 3"), 19, {"'2,5' is not a number"});
   expect_error(replaced(kBase, "1 2 3", "1 0x10 3"), 19, {"'0x10' is not a number"});
   expect_error(replaced(kBase, "1 2 3", "1 - 3"), 19, {"'-' is not a number"});
   expect_error(replaced(kBase, "1 2 3", std::string("1 \0 3", 5)), 19, {"is not a number"});
-  expect_error(replaced(kBase, "OFFSET 0 -10.5 0.25", "OFFSET 0 ten 0.25"), 8, {"OFFSET value 'ten' is not a number", "expected a finite number"});
+  expect_error(replaced(kBase, "OFFSET 0 -10.5 0.25", "OFFSET 0 ten 0.25"), 8,
+               {"OFFSET value 'ten' is not a number", "expected a finite number"});
 }
 
 TEST(BvhReaderErrors, NanAndInfinity) {
   for (const std::string bad : {"nan", "NaN", "inf", "-inf", "infinity", "nan(0x1)"}) {
-    expect_error(replaced(kBase, "-4 -5", "-4 " + bad), 20, {"'" + bad + "' is not finite", "expected a finite decimal number"});
+    expect_error(replaced(kBase, "-4 -5", "-4 " + bad), 20,
+                 {"'" + bad + "' is not finite", "expected a finite decimal number"});
   }
   expect_error(replaced(kBase, "-4 -5", "-4 1e39"), 20, {"'1e39' is out of range"});  // beyond float
   expect_error(replaced(kBase, "OFFSET 0 0 0", "OFFSET 0 nan 0"), 4, {"OFFSET value 'nan' is not finite"});
-  expect_error(replaced(kBase, "0.0083333", "inf"), 18, {"frame time 'inf' is not finite", "expected 'Frame Time: seconds'"});
+  expect_error(replaced(kBase, "0.0083333", "inf"), 18,
+               {"frame time 'inf' is not finite", "expected 'Frame Time: seconds'"});
 }
 
 TEST(BvhReaderErrors, FrameTimeMissingZeroOrNegative) {
   expect_error(replaced(kBase, "Frame Time: 0.0083333\n", ""), 18, {"found '1'", "expected 'Frame Time: seconds'"});
   expect_error(replaced(kBase, "0.0083333", "0"), 18, {"Frame Time: 0", "expected a positive number of seconds"});
-  expect_error(replaced(kBase, "0.0083333", "-0.01"), 18, {"Frame Time: -0.01", "expected a positive number of seconds"});
+  expect_error(replaced(kBase, "0.0083333", "-0.01"), 18,
+               {"Frame Time: -0.01", "expected a positive number of seconds"});
   expect_error(replaced(kBase, "0.0083333", ""), 18, {"frame time missing, expected 'Frame Time: seconds'"});
   expect_error(replaced(kBase, "0.0083333", "fast"), 18, {"'fast' is not a number"});
   expect_error(replaced(kBase, "Frame Time: 0.0083333\n1 2 3 4 5 6 7 8 9.5\n-1 -2 -3 -4 -5 -6 -7 -8 -0.1\n", ""), 18,
@@ -406,33 +415,37 @@ TEST(BvhReaderErrors, TruncatedRealFile) {
 TEST(BvhReaderErrors, UnknownChannelName) {
   expect_error(replaced(kBase, "CHANNELS 3 Zrotation Xrotation", "CHANNELS 3 Zrotation Wrotation"), 9,
                {"unknown channel name 'Wrotation'", "expected one of Xposition, Yposition, Zposition, Xrotation"});
-  expect_error(replaced(kBase, "CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation Xrotation Zrotation"), 9,
-               {"channel 'Zrotation' listed twice"});
+  expect_error(replaced(kBase, "CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation Xrotation Zrotation"),
+               9, {"channel 'Zrotation' listed twice"});
 }
 
 TEST(BvhReaderErrors, ChannelsCountMismatch) {
   expect_error(replaced(kBase, "CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation Xrotation"), 9,
                {"CHANNELS declares 3 channels but lists 2", "expected 3 channel names on the same line"});
   expect_error(replaced(kBase, "CHANNELS 3 Zrotation", "CHANNELS 2 Zrotation"), 9, {"declares 2 channels but lists 3"});
-  expect_error(replaced(kBase, "CHANNELS 3 Zrotation", "CHANNELS three Zrotation"), 9, {"CHANNELS count 'three' is not a non-negative integer"});
+  expect_error(replaced(kBase, "CHANNELS 3 Zrotation", "CHANNELS three Zrotation"), 9,
+               {"CHANNELS count 'three' is not a non-negative integer"});
   expect_error(replaced(kBase, "CHANNELS 3 Zrotation", "CHANNELS -3 Zrotation"), 9, {"is not a non-negative integer"});
 }
 
 TEST(BvhReaderErrors, OtherStructuralMistakes) {
   expect_error(replaced(kBase, "OFFSET 0 -10.5 0.25", "OFFSET 0 -10.5"), 8, {"OFFSET has 2 numbers", "expected 3"});
   expect_error(replaced(kBase, "OFFSET 0 -10.5 0.25", "OFFSET 0 -10.5 0.25 1"), 8, {"OFFSET has more than 3 numbers"});
-  expect_error(replaced(kBase, "    OFFSET 0 -10.5 0.25\n", ""), 13, {"joint 'knee' (opened at line 6) has no OFFSET", "expected 'OFFSET x y z'"});
+  expect_error(replaced(kBase, "    OFFSET 0 -10.5 0.25\n", ""), 13,
+               {"joint 'knee' (opened at line 6) has no OFFSET", "expected 'OFFSET x y z'"});
   expect_error(replaced(kBase, "      OFFSET 0 -5 0\n", ""), 12, {"End Site of joint 'knee'", "has no OFFSET"});
   expect_error(replaced(kBase, "End Site", "End Point"), 10, {"'End Point'", "expected 'End Site'"});
   expect_error(replaced(kBase, "JOINT knee", "JOINT"), 6, {"JOINT without a name"});
   expect_error(replaced(kBase, "}\nMOTION", "}\nROOT other\nMOTION"), 16, {"a second ROOT", "expected MOTION"});
   expect_error(replaced(kBase, "      OFFSET 0 -5 0\n", "      OFFSET 0 -5 0\n      CHANNELS 1 Xrotation\n"), 13,
                {"CHANNELS in End Site of joint 'knee'"});
-  expect_error(replaced(kBase, "  CHANNELS 6", "  FOO 6"), 5, {"unexpected 'FOO' in joint 'hip'", "expected OFFSET, CHANNELS, JOINT, End Site or '}'"});
+  expect_error(replaced(kBase, "  CHANNELS 6", "  FOO 6"), 5,
+               {"unexpected 'FOO' in joint 'hip'", "expected OFFSET, CHANNELS, JOINT, End Site or '}'"});
   // CHANNELS after a child would put the columns out of joint order.
-  expect_error(replaced(replaced(kBase, "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n", ""),
-                        "  }\n}\n", "  }\n  CHANNELS 1 Xrotation\n}\n"),
-               14, {"after its first child JOINT", "expected CHANNELS before the children"});
+  expect_error(
+      replaced(replaced(kBase, "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n", ""),
+               "  }\n}\n", "  }\n  CHANNELS 1 Xrotation\n}\n"),
+      14, {"after its first child JOINT", "expected CHANNELS before the children"});
   expect_error("HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\n}\nMOTION\nFrames: 1\nFrame Time: 1\n\n", 7,
                {"declares no channels", "expected at least one CHANNELS entry"});
 }
@@ -449,9 +462,15 @@ TEST(BvhReaderErrors, RandomCorruptionIsAlwaysAParseError) {
     for (int e = 0; e < edits; ++e) {
       const std::size_t at = random() % text.size();
       switch (random() % 3) {
-        case 0: text[at] = alphabet[random() % alphabet.size()]; break;
-        case 1: text.erase(at, 1 + random() % 8); break;
-        default: text.insert(at, 1, alphabet[random() % alphabet.size()]); break;
+        case 0:
+          text[at] = alphabet[random() % alphabet.size()];
+          break;
+        case 1:
+          text.erase(at, 1 + random() % 8);
+          break;
+        default:
+          text.insert(at, 1, alphabet[random() % alphabet.size()]);
+          break;
       }
       if (text.empty()) text.push_back('x');
     }

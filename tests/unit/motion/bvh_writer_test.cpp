@@ -157,7 +157,9 @@ TEST(EulerAngles, AnyRotationInEveryOrder) {
       // Rebuilt in double (float angles would cost ~1e-7).
       Eigen::Matrix3d back = Eigen::Matrix3d::Identity();
       for (int a = 0; a < 3; ++a) {
-        back = back * Eigen::AngleAxisd(angles[a] * std::numbers::pi / 180.0, Eigen::Vector3d::Unit(order[a])).toRotationMatrix();
+        back =
+            back *
+            Eigen::AngleAxisd(angles[a] * std::numbers::pi / 180.0, Eigen::Vector3d::Unit(order[a])).toRotationMatrix();
       }
       EXPECT_LT((back - r).cwiseAbs().maxCoeff(), 1e-12);
     }
@@ -252,9 +254,9 @@ TEST(BvhWriter, WritesTheStandardLayout) {
 
 TEST(BvhWriter, WrapsAnglesOnlyWhenAsked) {
   Motion motion = small_motion();
-  motion.frames(0, 3) = 540.0f;     // the same as 180
-  motion.frames(1, 6) = -180.0f;    // the same as 180
-  motion.frames(0, 0) = 1000.0f;    // a position: never wrapped
+  motion.frames(0, 3) = 540.0f;   // the same as 180
+  motion.frames(1, 6) = -180.0f;  // the same as 180
+  motion.frames(0, 0) = 1000.0f;  // a position: never wrapped
   BvhWriteOptions options = exact();
   options.wrap_angles = true;
   const Motion back = parse_bvh(format_bvh(motion, options), "wrapped.bvh");
@@ -403,12 +405,14 @@ TEST(BvhWriter, ReexpressesRotationsAboutAnAxisInTheChannelOrder) {
   double largest_written_step = 0.0;
   for (int f = 1; f < n_frames; ++f) {
     for (int c = 3; c < back.frames.cols(); ++c) {
-      largest_written_step = std::max(largest_written_step, double(std::abs(back.frames(f, c) - back.frames(f - 1, c))));
+      largest_written_step =
+          std::max(largest_written_step, double(std::abs(back.frames(f, c) - back.frames(f - 1, c))));
     }
   }
   EXPECT_LT(largest_written_step, 180.0);
   const Joint& last = motion.skeleton.joints.back();
-  const RotationOrder order = {channel_axis(last.channels[0]), channel_axis(last.channels[1]), channel_axis(last.channels[2])};
+  const RotationOrder order = {channel_axis(last.channels[0]), channel_axis(last.channels[1]),
+                               channel_axis(last.channels[2])};
   double largest_principal_step = 0.0;
   Eigen::Vector3d previous = Eigen::Vector3d::Zero();
   for (int f = 0; f < n_frames; ++f) {

@@ -44,10 +44,10 @@ Motion reaching_motion(int strokes, int stroke) {
     const double phase = static_cast<double>(f % (2 * stroke)) / stroke;  // 0..2
     const double s = phase <= 1 ? phase : 2 - phase;
     const double amount = 0.5 - 0.5 * std::cos(std::numbers::pi * s);
-    m.frames(f, 0) = static_cast<float>(0.8 * f);           // walking
-    m.frames(f, 3) = static_cast<float>(0.3 * f);           // turning
-    m.frames(f, 6) = static_cast<float>(80.0 * amount);     // shoulder swing
-    m.frames(f, 9) = static_cast<float>(30.0 * amount);     // elbow follows
+    m.frames(f, 0) = static_cast<float>(0.8 * f);        // walking
+    m.frames(f, 3) = static_cast<float>(0.3 * f);        // turning
+    m.frames(f, 6) = static_cast<float>(80.0 * amount);  // shoulder swing
+    m.frames(f, 9) = static_cast<float>(30.0 * amount);  // elbow follows
   }
   return m;
 }
@@ -107,9 +107,12 @@ Eigen::MatrixX3d plateau_stroke(double fps) {
   Eigen::MatrixX3d c = Eigen::MatrixX3d::Zero(n, 3);
   for (int f = 0; f < n; ++f) {
     const double t = f / fps;
-    if (t <= 0.5) c(f, 0) = 2 * t;
-    else if (t <= 1.0) c(f, 0) = 1 + 0.001 * (t - 0.5) / 0.5 * std::sin(2 * std::numbers::pi * 20 * (t - 0.5));
-    else if (t <= 1.5) c(f, 0) = 1 - 2 * (t - 1);
+    if (t <= 0.5)
+      c(f, 0) = 2 * t;
+    else if (t <= 1.0)
+      c(f, 0) = 1 + 0.001 * (t - 0.5) / 0.5 * std::sin(2 * std::numbers::pi * 20 * (t - 0.5));
+    else if (t <= 1.5)
+      c(f, 0) = 1 - 2 * (t - 1);
   }
   return c;
 }

@@ -39,9 +39,11 @@ TEST(SegmentRealData, EveryConventionSegmentsIntoPlausibleLengths) {
     for (const Segment& seg : t.segments) lengths.push_back(seg.length());
     std::sort(lengths.begin(), lengths.end());
     const double fps = 120.0;
-    std::printf("[ real data ] %-14s profile %-13s dofs %2zu first frame %d segments %3zu length s: min %.2f median %.2f max %.2f\n",
-                c.file.c_str(), profile.c_str(), s.dof_names.size(), t.first_motion_frame, t.segments.size(),
-                lengths.front() / fps, lengths[lengths.size() / 2] / fps, lengths.back() / fps);
+    std::printf(
+        "[ real data ] %-14s profile %-13s dofs %2zu first frame %d segments %3zu length s: min %.2f median %.2f max "
+        "%.2f\n",
+        c.file.c_str(), profile.c_str(), s.dof_names.size(), t.first_motion_frame, t.segments.size(),
+        lengths.front() / fps, lengths[lengths.size() / 2] / fps, lengths.back() / fps);
     EXPECT_GE(lengths.front(), static_cast<int>(0.25 * fps)) << c.file << ": no segment shorter than the minimum";
     const double median_s = lengths[lengths.size() / 2] / fps;
     EXPECT_GT(median_s, 0.3) << c.file;

@@ -78,14 +78,13 @@ struct Plausibility {
 
   /// The bounds from the method notes (100 %, ~1.57 m, ~0.07 m/s).
   bool plausible() const {
-    return thorax_above_root >= 0.999 && head_height_m > 1.5 && head_height_m < 1.7 &&
-           slower_foot_speed_mps < 0.2;
+    return thorax_above_root >= 0.999 && head_height_m > 1.5 && head_height_m < 1.7 && slower_foot_speed_mps < 0.2;
   }
 };
 
 std::ostream& operator<<(std::ostream& out, const Plausibility& p) {
-  return out << "thorax above root " << p.thorax_above_root << ", head height " << p.head_height_m
-             << " m, slower foot " << p.slower_foot_speed_mps << " m/s";
+  return out << "thorax above root " << p.thorax_above_root << ", head height " << p.head_height_m << " m, slower foot "
+             << p.slower_foot_speed_mps << " m/s";
 }
 
 class Take86 : public ::testing::Test {
@@ -108,8 +107,8 @@ class Take86 : public ::testing::Test {
 
   static Pose pose_at(const Motion& motion, int frame) {
     Pose pose;
-    forward_kinematics(motion.skeleton,
-                       std::span<const float>(motion.frames.row(frame).data(), motion.frames.cols()), pose);
+    forward_kinematics(motion.skeleton, std::span<const float>(motion.frames.row(frame).data(), motion.frames.cols()),
+                       pose);
     return pose;
   }
 
@@ -187,11 +186,11 @@ TEST_F(Take86, BoneLengthsAreTheAsfLengthsInEveryFrame) {
 TEST_F(Take86, WalkingHumanIsPlausible) {
   ASSERT_EQ(walk_, (std::pair<int, int>(0, 550)));
   const Plausibility p = measure(*motion_);
-  EXPECT_GE(p.thorax_above_root, 0.999) << p;       // method notes: 100 %
-  EXPECT_GT(p.head_height_m, 1.5) << p;             // method notes: ~1.57 m
+  EXPECT_GE(p.thorax_above_root, 0.999) << p;  // method notes: 100 %
+  EXPECT_GT(p.head_height_m, 1.5) << p;        // method notes: ~1.57 m
   EXPECT_LT(p.head_height_m, 1.7) << p;
-  EXPECT_LT(p.slower_foot_speed_mps, 0.2) << p;     // method notes: ~0.07 m/s
-  EXPECT_GT(p.slower_foot_speed_mps, 0.0) << p;     // the take is not frozen
+  EXPECT_LT(p.slower_foot_speed_mps, 0.2) << p;  // method notes: ~0.07 m/s
+  EXPECT_GT(p.slower_foot_speed_mps, 0.0) << p;  // the take is not frozen
   EXPECT_TRUE(p.plausible()) << p;
 }
 

@@ -62,8 +62,8 @@ ArmPose arm_pose(const Skeleton& skeleton, const std::vector<float>& frame) {
 }
 
 void expect_near(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected) {
-  EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), 1e-12) << "actual " << actual.transpose() << ", expected "
-                                                              << expected.transpose();
+  EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), 1e-12)
+      << "actual " << actual.transpose() << ", expected " << expected.transpose();
 }
 
 /// Columns of the arm frame: shoulder Z X Y at 3-5, elbow Z X Y at 6-8.
@@ -112,10 +112,10 @@ TEST(ForwardKinematics, RotationOrderMatters) {
   expect_near(pose.hand, {-5, 0, 0});
   expect_near(pose.tip, {-5, 0, 1});
   // XYZ: R = Rx Ry Rz; R x = Rx Ry y = Rx y = z, and R y = Rx Ry (-x) = Rx z = -y.
-  const Skeleton xyz =
-      io::parse_bvh(replaced(kArm, "Zposition Zrotation Xrotation Yrotation", "Zposition Xrotation Yrotation Zrotation"),
-                    "xyz.bvh")
-          .skeleton;
+  const Skeleton xyz = io::parse_bvh(replaced(kArm, "Zposition Zrotation Xrotation Yrotation",
+                                              "Zposition Xrotation Yrotation Zrotation"),
+                                     "xyz.bvh")
+                           .skeleton;
   pose = arm_pose(xyz, arm_frame({{3, 90.0f}, {4, 90.0f}, {5, 90.0f}}));
   expect_near(pose.elbow, {0, 0, 2});
   expect_near(pose.hand, {0, 0, 5});
@@ -137,11 +137,11 @@ TEST(ForwardKinematics, RootTranslationAndRotation) {
 }
 
 TEST(ForwardKinematics, PositionChannelsOfANonRootJointMoveItInItsParentsFrame) {
-  const Skeleton arm =
-      io::parse_bvh(replaced(replaced(kArm, "CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 4 Xposition Zrotation Xrotation Yrotation"),
-                             "0 0 0 0 0 0 0 0 0 0 0 0", "0 0 0 0 0 0 0 0 0 0 0 0 0"),
-                    "slide.bvh")
-          .skeleton;
+  const Skeleton arm = io::parse_bvh(replaced(replaced(kArm, "CHANNELS 3 Zrotation Xrotation Yrotation",
+                                                       "CHANNELS 4 Xposition Zrotation Xrotation Yrotation"),
+                                              "0 0 0 0 0 0 0 0 0 0 0 0", "0 0 0 0 0 0 0 0 0 0 0 0 0"),
+                                     "slide.bvh")
+                           .skeleton;
   Pose pose;
   std::vector<float> frame(13, 0.0f);
   frame[3] = 90.0f;  // shoulder Rz(90)
@@ -248,7 +248,8 @@ Eigen::MatrixXd test_positions(const Motion& motion, bool transpose_local) {
       const Joint& joint = skeleton.joints[j];
       Eigen::Vector3d translation = joint.offset;
       for (std::size_t c = 0; c < joint.channels.size(); ++c) {
-        if (!is_rotation(joint.channels[c])) translation[channel_axis(joint.channels[c])] += row[joint.first_channel + c];
+        if (!is_rotation(joint.channels[c]))
+          translation[channel_axis(joint.channels[c])] += row[joint.first_channel + c];
       }
       Eigen::Matrix3d local = local_rotation(joint, row);
       if (transpose_local) local.transposeInPlace();
@@ -270,7 +271,8 @@ double fraction_head_above_hip(const Motion& motion, const Eigen::MatrixXd& posi
   const int head = motion.skeleton.find_joint("head");
   const int hip = motion.skeleton.find_joint("hip");
   int above = 0;
-  for (int f = 1; f < motion.frame_count(); ++f) above += at(positions, f, head).y() > at(positions, f, hip).y() ? 1 : 0;
+  for (int f = 1; f < motion.frame_count(); ++f)
+    above += at(positions, f, head).y() > at(positions, f, hip).y() ? 1 : 0;
   return static_cast<double>(above) / (motion.frame_count() - 1);
 }
 

@@ -61,8 +61,10 @@ void expect_same_body(const Played& p) {
     }
     // The root's height and tilt (the world's up seen from the root) are the capture's.
     EXPECT_NEAR(after(f, 1), before(f, 1), 1e-3) << "frame " << f;
-    const Eigen::Vector3d up_before = local_rotation(root, row_of(p.capture.frames, f)).transpose() * Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d up_after = local_rotation(root, row_of(p.played.frames, f)).transpose() * Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d up_before =
+        local_rotation(root, row_of(p.capture.frames, f)).transpose() * Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d up_after =
+        local_rotation(root, row_of(p.played.frames, f)).transpose() * Eigen::Vector3d::UnitY();
     EXPECT_LT((up_before - up_after).norm(), 1e-4) << "frame " << f;
   }
   // The path is integrated from velocities: the same length within 1 %.
@@ -78,7 +80,7 @@ TEST(BodyCurves, SegmentAnglesAreCentredAndTiltsShareASign) {
   const BodyLayout layout = body_layout(m.skeleton);
   Eigen::MatrixXd curves = body_curves(m, layout);
   ASSERT_TRUE(layout.is_angle[0]);  // the first carried channel is a hinge's angle
-  curves.col(0).array() += 720.0;  // two whole turns, as an unwrapping may leave them
+  curves.col(0).array() += 720.0;   // two whole turns, as an unwrapping may leave them
   const Eigen::MatrixXf segments = segment_body_curves(curves, layout, {{0, 50, 0}, {50, 120, 0}}, 10);
   ASSERT_EQ(segments.cols(), 10 * layout.values());
   for (Eigen::Index s = 0; s < segments.rows(); ++s) {

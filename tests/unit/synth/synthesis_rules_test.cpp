@@ -185,8 +185,8 @@ Motion travelling(double speed, double turn_deg_s) {
     m.frames(f, 0) = static_cast<float>(x);
     m.frames(f, 1) = 10.0f;
     m.frames(f, 2) = static_cast<float>(z);
-    m.frames(f, 4) = static_cast<float>(turn_deg_s * t);                        // heading (Y)
-    m.frames(f, 5) = 3.0f;                                                       // a slight lean
+    m.frames(f, 4) = static_cast<float>(turn_deg_s * t);                               // heading (Y)
+    m.frames(f, 5) = 3.0f;                                                             // a slight lean
     m.frames(f, 6) = static_cast<float>(40.0 * std::sin(4.0 * std::numbers::pi * t));  // arm swing
     x += speed * std::sin(heading) * m.frame_time_s;
     z += speed * std::cos(heading) * m.frame_time_s;
@@ -240,7 +240,7 @@ TEST(SynthesisRules, AStraightWalkMovesAtTheSourcesSpeed) {
   for (Eigen::Index f = 1; f < p.frames.rows(); ++f) {
     path += std::hypot(p.frames(f, 0) - p.frames(f - 1, 0), p.frames(f, 2) - p.frames(f - 1, 2));
   }
-  EXPECT_NEAR(path / 10.0, 1.5, 0.15);  // units per second, within 10 %
+  EXPECT_NEAR(path / 10.0, 1.5, 0.15);         // units per second, within 10 %
   EXPECT_NEAR(p.frames(150, 1), 10.0f, 1e-4);  // height as captured
 }
 

@@ -35,8 +35,7 @@ void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstre
   const SessionSegmentation s =
       segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()), SegmentOptions{});
   const StreamSegmentation& stream = s.streams[0];
-  const std::vector<int> actions =
-      frame_labels(test::actions_86_01(step), static_cast<int>(frames));
+  const std::vector<int> actions = frame_labels(test::actions_86_01(step), static_cast<int>(frames));
   const PointMatrix points = stream.normalized.cast<double>();
   const std::vector<Eigen::Index> starts = {0};
   const std::vector<int> stream_of(stream.segments.size(), 0);
@@ -60,10 +59,12 @@ void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstre
     }
     const LabelledPairs pairs = labelled_pairs(actions, frame_labels(ranges, static_cast<int>(frames)));
     const ContingencyTable behaviors = contingency_table(pairs.reference, pairs.clusters);
-    std::printf("[ auto %s ] %d primitives (%d singletons), %d behaviors (%d singletons): behaviors vs actions NMI %.3f ARI %.3f\n",
-                name.c_str(), v.primitive_count, v.primitive_clustering.singleton_count(), v.behavior_count,
-                v.behavior_clustering.singleton_count(), normalized_mutual_information(behaviors),
-                adjusted_rand_index(behaviors));
+    std::printf(
+        "[ auto %s ] %d primitives (%d singletons), %d behaviors (%d singletons): behaviors vs actions NMI %.3f ARI "
+        "%.3f\n",
+        name.c_str(), v.primitive_count, v.primitive_clustering.singleton_count(), v.behavior_count,
+        v.behavior_clustering.singleton_count(), normalized_mutual_information(behaviors),
+        adjusted_rand_index(behaviors));
     std::printf("[ auto %s ] primitives k %d dims %d sep %.4f | behaviors k %d dims %d sep %.4f\n", name.c_str(),
                 e.primitives.chosen_k, e.primitives.chosen_dims, e.primitives.chosen_separation, e.behaviors.chosen_k,
                 e.behaviors.chosen_dims, e.behaviors.chosen_separation);
@@ -77,9 +78,11 @@ void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstre
     std::printf("\n");
     for (const auto* pass : {&e.primitives, &e.behaviors}) {
       std::printf("  rv:");
-      for (Eigen::Index i = 0; i < pass->residual_variance.size(); ++i) std::printf(" %.5f", pass->residual_variance[i]);
+      for (Eigen::Index i = 0; i < pass->residual_variance.size(); ++i)
+        std::printf(" %.5f", pass->residual_variance[i]);
       std::printf(" | k:");
-      for (size_t i = 0; i < pass->k.size(); ++i) std::printf(" %d(%d,%.3f)", pass->k[i], pass->components[i], pass->geodesic_correlation[i]);
+      for (size_t i = 0; i < pass->k.size(); ++i)
+        std::printf(" %d(%d,%.3f)", pass->k[i], pass->components[i], pass->geodesic_correlation[i]);
       std::printf("\n");
     }
   }
@@ -121,8 +124,8 @@ void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstre
         const ClusteringAgreement ctn = compare_clusterings(as_int(first.ctn_components.component_of), clusters.label);
         primitives_csv << name << ',' << pk << ',' << pd << ',' << c.relative_separation << ','
                        << clusters.cluster_count << ',' << clusters.singleton_count() << ',' << a.purity << ','
-                       << a.chance_purity << ',' << ctn.adjusted_rand_index << ','
-                       << ctn.normalized_mutual_information << ',' << sequence_modularity(clusters.label, stream_of) << '\n';
+                       << a.chance_purity << ',' << ctn.adjusted_rand_index << ',' << ctn.normalized_mutual_information
+                       << ',' << sequence_modularity(clusters.label, stream_of) << '\n';
       }
       for (const int bk : {3, 4, 5, 6, 8}) {
         for (const int bd : {2, 3}) {
@@ -153,13 +156,13 @@ void run_take(const std::string& name, int step, std::ofstream& csv, std::ofstre
               const ContingencyTable ctn =
                   contingency_table(as_int(second.ctn_components.component_of), clusters.label);
               csv << name << ',' << pk << ',' << pd << ',' << bk << ',' << bd << ',' << batn << ','
-                  << c.relative_separation << ',' << clusters.cluster_count << ',' << clusters.singleton_count()
-                  << ',' << normalized_mutual_information(table) << ',' << adjusted_rand_index(table) << ','
+                  << c.relative_separation << ',' << clusters.cluster_count << ',' << clusters.singleton_count() << ','
+                  << normalized_mutual_information(table) << ',' << adjusted_rand_index(table) << ','
                   << sequence_modularity(clusters.label, stream_of) << ',' << adjusted_rand_index(ctn) << ','
                   << second.ctn_pairs.size() << ',' << first.ctn_pairs.size() << ','
                   << (first.residual_variance.size() >= pd ? first.residual_variance[pd - 1] : -1.0) << ','
-                  << (second.residual_variance.size() >= bd ? second.residual_variance[bd - 1] : -1.0) << ',' << stability
-                  << '\n';
+                  << (second.residual_variance.size() >= bd ? second.residual_variance[bd - 1] : -1.0) << ','
+                  << stability << '\n';
             }
           }
         }

@@ -69,7 +69,8 @@ TEST(AutoSelect, ChoicesFollowDesignedDataAndAreRecorded) {
   ASSERT_LT(at, static_cast<long>(p.k.size()));
   EXPECT_EQ(p.components[static_cast<size_t>(at)], 1);
   for (long i = 0; i < at; ++i) {
-    EXPECT_TRUE(p.components[static_cast<size_t>(i)] > 1 || !(p.geodesic_correlation[static_cast<size_t>(i)] >= 0.99)) << i;
+    EXPECT_TRUE(p.components[static_cast<size_t>(i)] > 1 || !(p.geodesic_correlation[static_cast<size_t>(i)] >= 0.99))
+        << i;
   }
   // The residual variance falls with the dimension up to the elbow, and the elbow is where
   // the next dimension stops helping by elbow_drop of the first dimension's value.
@@ -110,8 +111,9 @@ TEST(AutoSelect, ChoicesFollowDesignedDataAndAreRecorded) {
 // Two behaviors, each a pair of nearby primitives performed in alternation (a b a b ...,
 // then c d c d ..., then a b again, ...): the selection takes the separation where each pair
 // merges and the pairs stay apart, not the primitives (alternation: below chance) nor one
-// behavior; the primitives, chosen after, are finer than the behaviors and fall within them. (With the four groups equally far apart the second pass cannot tell the pairs:
-// every temporal neighbour, frequent or once per block, is the same WTN edge; issue #5.)
+// behavior; the primitives, chosen after, are finer than the behaviors and fall within them. (With the four groups
+// equally far apart the second pass cannot tell the pairs: every temporal neighbour, frequent or once per block, is the
+// same WTN edge; issue #5.)
 TEST(AutoSelect, AlternatingPairsAreOneBehaviorEach) {
   std::vector<int> order;
   for (int block = 0; block < 6; ++block) {

@@ -48,7 +48,8 @@ const Take& take() {
   return t;
 }
 
-StreamSegmentation segment(const Motion& m, const SegmentOptions& options, const std::vector<Segment>* manual = nullptr) {
+StreamSegmentation segment(const Motion& m, const SegmentOptions& options,
+                           const std::vector<Segment>* manual = nullptr) {
   SegmentOptions o = options;
   std::vector<std::vector<Segment>> given;
   if (manual) {
@@ -106,7 +107,8 @@ void report_vectors(const char* what, const StreamSegmentation& a, double scale_
       if (ds > 1.0 || de > 1.0) continue;
       double nearest = INFINITY;
       for (Eigen::Index k = 0; k < a.normalized.rows(); ++k) {
-        if (k != static_cast<Eigen::Index>(i)) nearest = std::min<double>(nearest, (a.normalized.row(k) - a.normalized.row(i)).norm());
+        if (k != static_cast<Eigen::Index>(i))
+          nearest = std::min<double>(nearest, (a.normalized.row(k) - a.normalized.row(i)).norm());
       }
       const double diff = (a.normalized.row(i) - b.normalized.row(j)).norm();
       ratios.push_back(diff / nearest);
@@ -116,10 +118,10 @@ void report_vectors(const char* what, const StreamSegmentation& a, double scale_
   std::sort(ratios.begin(), ratios.end());
   std::sort(relative.begin(), relative.end());
   const std::size_t n = ratios.size();
-  std::printf("[ vectors ] %s: %zu matched | |a-b| / nearest-neighbour distance median %.3f max %.3f | "
-              "|a-b| / |a| median %.4f max %.4f\n",
-              what, n, n ? ratios[n / 2] : 0.0, n ? ratios.back() : 0.0, n ? relative[n / 2] : 0.0,
-              n ? relative.back() : 0.0);
+  std::printf(
+      "[ vectors ] %s: %zu matched | |a-b| / nearest-neighbour distance median %.3f max %.3f | "
+      "|a-b| / |a| median %.4f max %.4f\n",
+      what, n, n ? ratios[n / 2] : 0.0, n ? ratios.back() : 0.0, n ? relative[n / 2] : 0.0, n ? relative.back() : 0.0);
 }
 
 SegmentOptions options() {
@@ -139,14 +141,17 @@ TEST(FrameRateAnalysis, DISABLED_Boundaries) {
       if (std::abs(r.start - kStep * s.start) < best) best = std::abs(r.start - kStep * s.start), at = r.start;
     }
     if (best > kStep) {
-      std::printf("[ boundaries ] 30 Hz boundary %d (= 120 Hz %d, sources %d): nearest 120 Hz boundary %d (%+.2f 30 Hz frames)\n",
-                  s.start, kStep * s.start, s.sources, at, (at - kStep * s.start) / double(kStep));
+      std::printf(
+          "[ boundaries ] 30 Hz boundary %d (= 120 Hz %d, sources %d): nearest 120 Hz boundary %d (%+.2f 30 Hz "
+          "frames)\n",
+          s.start, kStep * s.start, s.sources, at, (at - kStep * s.start) / double(kStep));
     }
   }
   for (const Segment& r : a.segments) {
     int best = 1 << 30;
     for (const Segment& s : b.segments) best = std::min(best, std::abs(r.start - kStep * s.start));
-    if (best > kStep) std::printf("[ boundaries ] 120 Hz boundary %d (sources %d) unmatched at 30 Hz\n", r.start, r.sources);
+    if (best > kStep)
+      std::printf("[ boundaries ] 120 Hz boundary %d (sources %d) unmatched at 30 Hz\n", r.start, r.sources);
   }
   // Per substructure, before merging.
   const int first_a = a.first_motion_frame, first_b = b.first_motion_frame;
@@ -163,11 +168,14 @@ TEST(FrameRateAnalysis, DISABLED_Boundaries) {
       int best = 1 << 30;
       for (int y : ba) best = std::min(best, std::abs((y + first_a) - kStep * (x + first_b)));
       matched += best <= kStep;
-      if (best > kStep) std::printf("[ boundaries ]   substructure %zu: 30 Hz %d (120 Hz %d) nearest off by %d 120 Hz frames\n",
-                                    s, x + first_b, kStep * (x + first_b), best);
+      if (best > kStep)
+        std::printf("[ boundaries ]   substructure %zu: 30 Hz %d (120 Hz %d) nearest off by %d 120 Hz frames\n", s,
+                    x + first_b, kStep * (x + first_b), best);
     }
-    std::printf("[ boundaries ] substructure %zu: %zu at 120 Hz (window %d), %zu at 30 Hz (window %d), %d of the 30 Hz "
-                "within one 30 Hz frame\n", s, ba.size(), wa, bb.size(), wb, matched);
+    std::printf(
+        "[ boundaries ] substructure %zu: %zu at 120 Hz (window %d), %zu at 30 Hz (window %d), %d of the 30 Hz "
+        "within one 30 Hz frame\n",
+        s, ba.size(), wa, bb.size(), wb, matched);
   }
 }
 
@@ -206,14 +214,17 @@ TEST(FrameRateAnalysis, DISABLED_ReadingAt120Hz) {
   const Vocabulary v = derive(a, t.full.frame_time_s);
   const std::vector<LabelledRange> actions = test::actions_86_01();
   std::vector<LabelledRange> clusters;
-  for (std::size_t i = 0; i < a.segments.size(); ++i) clusters.push_back({a.segments[i].start, a.segments[i].end, v.behavior_of[i]});
-  const LabelledPairs p = labelled_pairs(frame_labels(actions, t.full.frame_count()), frame_labels(clusters, t.full.frame_count()));
+  for (std::size_t i = 0; i < a.segments.size(); ++i)
+    clusters.push_back({a.segments[i].start, a.segments[i].end, v.behavior_of[i]});
+  const LabelledPairs p =
+      labelled_pairs(frame_labels(actions, t.full.frame_count()), frame_labels(clusters, t.full.frame_count()));
   const ClusteringAgreement agreement = compare_clusterings(p.reference, p.clusters);
-  std::printf("[ 120 Hz ] %zu segments | CTN pairs %ld / %ld | %d primitives / %d behaviors | behaviors vs actions "
-              "NMI %.3f ARI %.3f\n",
-              a.segments.size(), static_cast<long>(v.primitive_summary.ctn_pairs),
-              static_cast<long>(v.behavior_summary.ctn_pairs), v.primitive_count, v.behavior_count,
-              agreement.normalized_mutual_information, agreement.adjusted_rand_index);
+  std::printf(
+      "[ 120 Hz ] %zu segments | CTN pairs %ld / %ld | %d primitives / %d behaviors | behaviors vs actions "
+      "NMI %.3f ARI %.3f\n",
+      a.segments.size(), static_cast<long>(v.primitive_summary.ctn_pairs),
+      static_cast<long>(v.behavior_summary.ctn_pairs), v.primitive_count, v.behavior_count,
+      agreement.normalized_mutual_information, agreement.adjusted_rand_index);
 }
 
 }  // namespace

@@ -109,10 +109,9 @@ Comparison compare(const SegmentOptions& options, BehaviorGrouping grouping = Be
       "[ frame rate ] tie_tolerance %.3f | 120 Hz: %zu segments, %d primitives, %d behaviors | 30 Hz: %zu "
       "segments, %d primitives, %d behaviors | 30 Hz boundaries within one 30 Hz frame of a 120 Hz one: %d of "
       "%zu | behaviors per frame ARI %.3f NMI %.3f\n",
-      options.kcs.tie_tolerance, a.stream.segments.size(), a.vocabulary.primitive_count,
-      a.vocabulary.behavior_count, b.stream.segments.size(), b.vocabulary.primitive_count,
-      b.vocabulary.behavior_count, matched, boundaries_b.size(), agreement.adjusted_rand_index,
-      agreement.normalized_mutual_information);
+      options.kcs.tie_tolerance, a.stream.segments.size(), a.vocabulary.primitive_count, a.vocabulary.behavior_count,
+      b.stream.segments.size(), b.vocabulary.primitive_count, b.vocabulary.behavior_count, matched, boundaries_b.size(),
+      agreement.adjusted_rand_index, agreement.normalized_mutual_information);
   return out;
 }
 

@@ -70,7 +70,8 @@ TEST(SampleTrajectory, IsTheShepardInterpolationAtTheSamplePoint) {
   PrimitiveSamplingOptions o;
   o.samples = 25;
   o.shepard.power = 3.0;
-  const std::vector<PrimitiveModule> m = build_primitive_modules(embedding, primitive_of, 2, vectors, std::vector<double>(6, 1.0), o);
+  const std::vector<PrimitiveModule> m =
+      build_primitive_modules(embedding, primitive_of, 2, vectors, std::vector<double>(6, 1.0), o);
   for (const PrimitiveModule& module : m) {
     const ShepardInterpolator shepard(module.exemplar_coordinates, module.exemplar_vectors, o.shepard);
     const Eigen::MatrixXf starts = sample_values(module, 0, 2);

@@ -50,8 +50,9 @@ TEST(Regimes, StandardizingLeavesOutStillAndConstantColumns) {
   for (Eigen::Index c = 0; c < 3; ++c) {
     EXPECT_NEAR(z.col(c).mean(), 0.0, 1e-12);
     EXPECT_NEAR(z.col(c).squaredNorm() / static_cast<double>(z.rows()), 1.0, 1e-12);
-    EXPECT_NEAR(z(5, c), (t.statistics(5, c) - t.statistics.col(c).mean()) /
-                             std::sqrt((t.statistics.col(c).array() - t.statistics.col(c).mean()).square().mean()),
+    EXPECT_NEAR(z(5, c),
+                (t.statistics(5, c) - t.statistics.col(c).mean()) /
+                    std::sqrt((t.statistics.col(c).array() - t.statistics.col(c).mean()).square().mean()),
                 1e-12);
   }
   // Not an angle: a small spread is kept (only angles have a floor in degrees).

@@ -30,8 +30,8 @@ const Derived& derived_86_01() {
     Derived out;
     const Motion m = test::take_86_01();
     out.frames = m.frame_count();
-    out.segmentation = segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()),
-                                       SegmentOptions{});
+    out.segmentation =
+        segment_session(std::vector<Motion>{m}, resolve_profile(m.skeleton, io::builtin_profiles()), SegmentOptions{});
     const StreamSegmentation& s = out.segmentation.streams[0];
     SegmentSet set;
     set.vectors = s.normalized;
@@ -62,11 +62,12 @@ TEST(Vocabulary86_01, ReproducesTheReferenceReading) {
   for (const Segment& s : d.segmentation.streams[0].segments) segs.push_back({s.start, s.end});
   const std::vector<int> segment_action = majority_labels(segs, actions);
   const ClusteringAgreement primitive_agreement = compare_clusterings(segment_action, v.primitive_of);
-  std::printf("[ 86_01 ] segments %zu | CTN pairs %ld / %ld | sep %.3f / %.3f | primitives %d (%d singletons) | "
-              "behaviors %d (%d singletons)\n",
-              segs.size(), static_cast<long>(v.primitive_summary.ctn_pairs), static_cast<long>(v.behavior_summary.ctn_pairs),
-              v.primitive_clustering.separation_used, v.behavior_clustering.separation_used, v.primitive_count,
-              v.primitive_clustering.singleton_count(), v.behavior_count, v.behavior_clustering.singleton_count());
+  std::printf(
+      "[ 86_01 ] segments %zu | CTN pairs %ld / %ld | sep %.3f / %.3f | primitives %d (%d singletons) | "
+      "behaviors %d (%d singletons)\n",
+      segs.size(), static_cast<long>(v.primitive_summary.ctn_pairs), static_cast<long>(v.behavior_summary.ctn_pairs),
+      v.primitive_clustering.separation_used, v.behavior_clustering.separation_used, v.primitive_count,
+      v.primitive_clustering.singleton_count(), v.behavior_count, v.behavior_clustering.singleton_count());
   std::printf("[ 86_01 ] primitive purity %.3f (chance %.3f) | behaviors vs actions frame NMI %.3f ARI %.3f\n",
               primitive_agreement.purity, primitive_agreement.chance_purity,
               behavior_agreement.normalized_mutual_information, behavior_agreement.adjusted_rand_index);
@@ -100,8 +101,10 @@ TEST(Vocabulary86_01, Invariants) {
   // Transition rows sum to 1 where the primitive has successors.
   for (int p = 0; p < v.primitive_count; ++p) {
     const double row = v.transitions.row(p).sum();
-    if (v.transition_counts.row(p).sum() > 0) EXPECT_NEAR(row, 1.0, 1e-12);
-    else EXPECT_EQ(row, 0.0);
+    if (v.transition_counts.row(p).sum() > 0)
+      EXPECT_NEAR(row, 1.0, 1e-12);
+    else
+      EXPECT_EQ(row, 0.0);
   }
   // Interpolation exact at exemplars; samples (mixed from the exemplars on demand) inside
   // the exemplars' per-DOF range.
@@ -119,11 +122,13 @@ TEST(Vocabulary86_01, Invariants) {
     }
   }
   EXPECT_EQ(exact, static_cast<int>(v.primitive_of.size()));
-  std::printf("[ 86_01 ] %zu segments in %d primitives, %d exact at their exemplar; %d samples inside their exemplars' range\n",
-              v.primitive_of.size(), v.primitive_count, exact, samples);
+  std::printf(
+      "[ 86_01 ] %zu segments in %d primitives, %d exact at their exemplar; %d samples inside their exemplars' range\n",
+      v.primitive_of.size(), v.primitive_count, exact, samples);
   // Every behavior's components are the primitives of its segments.
   for (const Behavior& b : v.behaviors) {
-    for (int s : b.segments) EXPECT_TRUE(std::binary_search(b.components.begin(), b.components.end(), v.primitive_of[s]));
+    for (int s : b.segments)
+      EXPECT_TRUE(std::binary_search(b.components.begin(), b.components.end(), v.primitive_of[s]));
   }
 }
 
@@ -133,7 +138,7 @@ struct Reading {
   Vocabulary vocabulary;
   ClusteringAgreement behaviors;
   ClusteringAgreement primitives;
-  std::vector<int> behavior_of_frame;  // at the take's rate
+  std::vector<int> behavior_of_frame;    // at the take's rate
   std::vector<std::int64_t> boundaries;  // segment starts, at the take's rate
 };
 
@@ -197,12 +202,13 @@ TEST(Vocabulary86_01, AutoReachesTheTunedReadingAtBothFrameRates) {
     readings.push_back(read_86_01(step, automatic));
     const Reading& r = readings.back();
     const Vocabulary& v = r.vocabulary;
-    std::printf("[ 86_01 auto, %d Hz ] primitives k %d dims %d sep %.4f -> %d (%d singletons), purity %.3f (chance "
-                "%.3f) | behaviors k %d dims %d sep %.4f -> %d (%d singletons) | behaviors vs actions NMI %.3f ARI %.3f\n",
-                120 / step, v.primitive_k, v.primitive_dims, v.primitive_separation, v.primitive_count,
-                v.primitive_clustering.singleton_count(), r.primitives.purity, r.primitives.chance_purity, v.behavior_k,
-                v.behavior_dims, v.behavior_separation, v.behavior_count, v.behavior_clustering.singleton_count(),
-                r.behaviors.normalized_mutual_information, r.behaviors.adjusted_rand_index);
+    std::printf(
+        "[ 86_01 auto, %d Hz ] primitives k %d dims %d sep %.4f -> %d (%d singletons), purity %.3f (chance "
+        "%.3f) | behaviors k %d dims %d sep %.4f -> %d (%d singletons) | behaviors vs actions NMI %.3f ARI %.3f\n",
+        120 / step, v.primitive_k, v.primitive_dims, v.primitive_separation, v.primitive_count,
+        v.primitive_clustering.singleton_count(), r.primitives.purity, r.primitives.chance_purity, v.behavior_k,
+        v.behavior_dims, v.behavior_separation, v.behavior_count, v.behavior_clustering.singleton_count(),
+        r.behaviors.normalized_mutual_information, r.behaviors.adjusted_rand_index);
     EXPECT_GE(r.behaviors.normalized_mutual_information, 0.744 - 0.05) << step;
     EXPECT_GE(r.behaviors.adjusted_rand_index, 0.773 - 0.05) << step;
     EXPECT_GT(r.primitives.purity, r.primitives.chance_purity + 0.2) << step;
@@ -227,14 +233,15 @@ TEST(Vocabulary86_01, AutoConfigMeetsTheFrameRateCheck) {
   const Reading at_120 = read_86_01(1, options, config.segment.options);
   const Reading at_30 = read_86_01(4, options, config.segment.options);
   const RateAgreement rates = compare_rates(at_120, at_30);
-  std::printf("[ 86_01 configs/auto.yaml ] 120 Hz: %zu segments, %d primitives, %d behaviors, NMI %.3f ARI %.3f | "
-              "30 Hz: %zu segments, %d primitives, %d behaviors, NMI %.3f ARI %.3f | boundaries matched %d of %zu | "
-              "rates ARI %.3f\n",
-              at_120.boundaries.size(), at_120.vocabulary.primitive_count, at_120.vocabulary.behavior_count,
-              at_120.behaviors.normalized_mutual_information, at_120.behaviors.adjusted_rand_index,
-              at_30.boundaries.size(), at_30.vocabulary.primitive_count, at_30.vocabulary.behavior_count,
-              at_30.behaviors.normalized_mutual_information, at_30.behaviors.adjusted_rand_index,
-              rates.matched_boundaries, at_30.boundaries.size(), rates.behaviors.adjusted_rand_index);
+  std::printf(
+      "[ 86_01 configs/auto.yaml ] 120 Hz: %zu segments, %d primitives, %d behaviors, NMI %.3f ARI %.3f | "
+      "30 Hz: %zu segments, %d primitives, %d behaviors, NMI %.3f ARI %.3f | boundaries matched %d of %zu | "
+      "rates ARI %.3f\n",
+      at_120.boundaries.size(), at_120.vocabulary.primitive_count, at_120.vocabulary.behavior_count,
+      at_120.behaviors.normalized_mutual_information, at_120.behaviors.adjusted_rand_index, at_30.boundaries.size(),
+      at_30.vocabulary.primitive_count, at_30.vocabulary.behavior_count, at_30.behaviors.normalized_mutual_information,
+      at_30.behaviors.adjusted_rand_index, rates.matched_boundaries, at_30.boundaries.size(),
+      rates.behaviors.adjusted_rand_index);
   EXPECT_EQ(static_cast<size_t>(rates.matched_boundaries), at_30.boundaries.size());
   EXPECT_EQ(at_120.boundaries.size(), at_30.boundaries.size());
   EXPECT_GE(rates.behaviors.adjusted_rand_index, 0.9);
@@ -315,12 +322,13 @@ TEST(Vocabulary86_01, DISABLED_AutoRobustness) {
   for (const Variant& v : variants) {
     const Reading a = read_86_01(1, v.options, v.segment), b = read_86_01(4, v.options, v.segment);
     const RateAgreement rates = compare_rates(a, b);
-    std::printf("[ %s ] 120 Hz: %d behaviors, NMI %.3f ARI %.3f | 30 Hz: %d behaviors, NMI %.3f ARI %.3f | rates: ARI "
-                "%.3f, %d of %zu boundaries\n",
-                v.name.c_str(), a.vocabulary.behavior_count, a.behaviors.normalized_mutual_information,
-                a.behaviors.adjusted_rand_index, b.vocabulary.behavior_count, b.behaviors.normalized_mutual_information,
-                b.behaviors.adjusted_rand_index, rates.behaviors.adjusted_rand_index, rates.matched_boundaries,
-                b.boundaries.size());
+    std::printf(
+        "[ %s ] 120 Hz: %d behaviors, NMI %.3f ARI %.3f | 30 Hz: %d behaviors, NMI %.3f ARI %.3f | rates: ARI "
+        "%.3f, %d of %zu boundaries\n",
+        v.name.c_str(), a.vocabulary.behavior_count, a.behaviors.normalized_mutual_information,
+        a.behaviors.adjusted_rand_index, b.vocabulary.behavior_count, b.behaviors.normalized_mutual_information,
+        b.behaviors.adjusted_rand_index, rates.behaviors.adjusted_rand_index, rates.matched_boundaries,
+        b.boundaries.size());
   }
 }
 
