@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/segment/kcs.hpp"
 #include "engine/skeleton/euler_angles.hpp"
 #include "engine/skeleton/forward_kinematics.hpp"
 
@@ -82,16 +83,7 @@ FootContacts foot_contacts(const Motion& motion) {
   JointPositionsOptions options;
   options.use_end_sites = true;
   out.positions = joint_positions(motion, out.feet, options);
-  Pose pose;
-  forward_kinematics(motion.skeleton, row_of(motion, 0), pose);
-  double low = std::numeric_limits<double>::infinity(), high = -low;
-  for (std::size_t j = 0; j < pose.position.size(); ++j) {
-    for (const Eigen::Vector3d& p : {pose.position[j], pose.end_site[j]}) {
-      low = std::min(low, p.y());
-      high = std::max(high, p.y());
-    }
-  }
-  out.figure_height = std::max(high - low, 1e-9);
+  out.figure_height = std::max(body_height(motion.skeleton), 1e-9);
   const Eigen::Index feet = static_cast<Eigen::Index>(out.feet.size());
   double floor = std::numeric_limits<double>::infinity();
   for (Eigen::Index k = 0; k < feet; ++k) floor = std::min(floor, out.positions.col(3 * k + 1).minCoeff());

@@ -34,7 +34,7 @@ struct FootContacts {
   /// (frames − 1) × feet: the foot is within 5 % of the figure's height of the lowest any
   /// foot gets, in both frames of the step.
   Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> on_floor;
-  /// The figure's extent in frame 0, skeleton units.
+  /// The figure's rest-pose height (body_height), skeleton units.
   double figure_height = 0.0;
 };
 
@@ -44,7 +44,7 @@ struct FootSliding {
   /// Mean horizontal speed of the feet over the frames where they are within 5 % of the
   /// figure's height of the lowest any foot gets, skeleton units per second.
   double speed = 0.0;
-  /// The same in figure heights per second (the figure's extent in frame 0).
+  /// The same in figure heights per second (body_height).
   double heights_per_s = 0.0;
   /// Foot frames counted (0: no joint named like a foot or toe).
   int contacts = 0;

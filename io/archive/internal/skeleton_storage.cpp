@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "engine/skeleton/forward_kinematics.hpp"
+#include "engine/segment/kcs.hpp"
 
 namespace mv::io::internal {
 
@@ -16,21 +16,6 @@ constexpr char kUnitFromFile[] = "the file (ASF :units length)";
 constexpr char kUnitEstimated[] = "estimated: the rest pose's height (joints and end sites, Y up) taken as 1.70 m";
 constexpr double kAssumedHeight_m = 1.70;
 
-// Height of the figure in its rest pose (all channels at zero), skeleton units.
-double rest_height(const Skeleton& skeleton) {
-  if (skeleton.joints.empty()) return 0.0;
-  const std::vector<float> zeros(static_cast<std::size_t>(skeleton.channel_count()), 0.0f);
-  Pose pose;
-  forward_kinematics(skeleton, zeros, pose);
-  double low = pose.position[0].y(), high = low;
-  for (std::size_t j = 0; j < pose.position.size(); ++j) {
-    for (const Eigen::Vector3d& p : {pose.position[j], pose.end_site[j]}) {
-      low = std::min(low, p.y());
-      high = std::max(high, p.y());
-    }
-  }
-  return high - low;
-}
 constexpr char kChannelCodes[] = "0=Xposition 1=Yposition 2=Zposition 3=Xrotation 4=Yrotation 5=Zrotation";
 constexpr char kRotationConvention[] =
     "local rotation = axis * R(channels) * axis^T; R composes a joint's rotation channels left "
@@ -95,7 +80,7 @@ void write_skeleton(Hdf5File& file, const std::string& group_path, const Skeleto
   if (skeleton.metres_per_unit) {
     file.write_attribute<double>(group_path, "metres_per_unit", *skeleton.metres_per_unit);
     file.write_attribute<std::string>(group_path, "metres_per_unit_source", kUnitFromFile);
-  } else if (const double height = rest_height(skeleton); height > 0.0) {
+  } else if (const double height = body_height(skeleton); height > 0.0) {
     file.write_attribute<double>(group_path, "metres_per_unit", kAssumedHeight_m / height);
     file.write_attribute<std::string>(group_path, "metres_per_unit_source", kUnitEstimated);
   }
