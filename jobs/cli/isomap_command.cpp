@@ -73,8 +73,7 @@ void write_embedding(const std::string& spec, const Eigen::MatrixXd& embedding, 
     io::write_matrix_dataset(file, path, rows, /*as_float32=*/false,
                              force ? io::ExistingDataset::replace : io::ExistingDataset::refuse);
   } else {
-    refuse_existing_output(spec, force);
-    io::write_matrix_csv(spec, rows);
+    io::write_matrix_csv(spec, rows);  // refuse_existing_output ran before the work
   }
 }
 

@@ -96,12 +96,11 @@ struct SynthesisSource {
   FootSliding sliding;
 };
 
-// The capture's steps over `stride` frames, in degrees per output frame, appended to `steps`.
-void capture_steps(const Motion& motion, int first, double fps, std::vector<double>& steps, double& turn_max_deg) {
+// The capture's steps over the frames that make one output frame's time, in degrees per
+// output frame, appended to `steps`.
+void capture_steps(const Motion& motion, double fps, std::vector<double>& steps, double& turn_max_deg) {
   const int stride = std::max(1, static_cast<int>(std::lround(motion.fps() / fps)));
-  Motion kept = motion;
-  kept.frames = motion.frames.bottomRows(motion.frame_count() - first);
-  const FrameSteps s = frame_steps(kept, stride);
+  const FrameSteps s = frame_steps(motion, stride);
   const double per_output_frame = (1.0 / fps) / (stride * motion.frame_time_s);
   for (Eigen::Index i = 0; i < s.turn_rms_deg.size(); ++i) steps.push_back(s.turn_rms_deg[i] * per_output_frame);
   if (s.max_turn_deg.size() > 0) turn_max_deg = std::max(turn_max_deg, s.max_turn_deg.maxCoeff());
@@ -126,8 +125,11 @@ SynthesisSource read_synthesis_source(const io::ArchiveReader& archive, const st
     const int first = io::has_stream_segmentation(archive, session, stream)
                           ? io::read_stream_segmentation(archive, session, stream).stream.first_motion_frame
                           : 0;
-    capture_steps(motions[i], first, fps, steps, source.turn_max_deg);
-    const FootSliding sliding = foot_sliding(motions[i]);
+    // The capture's own measures, without a converter's reference pose.
+    const Motion capture{motions[i].skeleton, motions[i].frames.bottomRows(motions[i].frame_count() - first),
+                         motions[i].frame_time_s};
+    capture_steps(capture, fps, steps, source.turn_max_deg);
+    const FootSliding sliding = foot_sliding(capture);
     sliding_distance += sliding.heights_per_s * sliding.contacts;
     source.sliding.contacts += sliding.contacts;
     source.sliding.speed += sliding.speed * sliding.contacts;

@@ -332,7 +332,7 @@ void check_files_tools_read_with_a_plausible_body() {
       }
       // Seams and feet are measured against the capture.
       EXPECT_GT(record["seams"]["capture_turn_rms_p99_deg"].get<double>(), 0.0);
-      EXPECT_GE(record["foot_sliding"]["capture_heights_per_s"].get<double>(), 0.0);
+      EXPECT_GT(record["foot_sliding"]["capture_heights_per_s"].get<double>(), 0.0);  // the capture's feet touch the floor
       EXPECT_GE(record["steps"]["capture_max_turn_deg"].get<double>(),
                 record["seams"]["max_turn_rms_deg"].get<double>());
     }
