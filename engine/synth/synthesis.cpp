@@ -115,6 +115,22 @@ struct Candidate {
   int entry = 0;
 };
 
+// Candidates collected with those of `preferred` primitives kept apart: take() gives only
+// those (as of `preferred_behavior`) when there are any, else all.
+struct Preferring {
+  const std::vector<int>& preferred;
+  int preferred_behavior;
+  std::vector<Candidate> any, mine;
+
+  void add(Candidate c) {
+    any.push_back(c);
+    if (!std::binary_search(preferred.begin(), preferred.end(), c.primitive)) return;
+    c.behavior = preferred_behavior;
+    mine.push_back(c);
+  }
+  std::vector<Candidate> take() { return mine.empty() ? std::move(any) : std::move(mine); }
+};
+
 struct Piece {
   Eigen::MatrixXd dofs;
   Eigen::MatrixXd body;
@@ -173,10 +189,9 @@ class Synthesizer {
   // `posture`, those of `preferred` only when it has some.
   std::vector<Candidate> entries(const Eigen::RowVectorXd& posture, const std::vector<int>& primitives,
                                  const std::vector<int>& preferred, int preferred_behavior) const {
-    std::vector<Candidate> any, mine;
+    Preferring found{preferred, preferred_behavior, {}, {}};
     for (int p : primitives) {
       const PrimitiveModule& module = v_.primitives[static_cast<std::size_t>(p)];
-      const bool is_preferred = contains(preferred, p);
       for (Eigen::Index e = 0; e < module.exemplar_vectors.rows(); ++e) {
         const double duration = module.exemplar_durations_s.size() > e ? module.exemplar_durations_s[e] : 0.0;
         const double frame_s = duration / (normalized_frames_ - 1);
@@ -185,13 +200,11 @@ class Synthesizer {
           const auto frame = module.exemplar_vectors.row(e).segment(static_cast<Eigen::Index>(k) * dofs_, dofs_);
           const double hop = posture_hop(posture, frame, options_.hop.threshold_deg);
           if (hop > options_.hop.threshold_deg) continue;
-          const Candidate c{-1, p, module.sample_count() + static_cast<int>(e), 1.0, hop, k};
-          any.push_back(c);
-          if (is_preferred) mine.push_back({preferred_behavior, c.primitive, c.sample, 1.0, hop, k});
+          found.add({-1, p, module.sample_count() + static_cast<int>(e), 1.0, hop, k});
         }
       }
     }
-    return mine.empty() ? any : mine;
+    return found.take();
   }
 
   // Candidates among `primitives` whose samples start within the hop threshold of the end
@@ -235,19 +248,15 @@ class Synthesizer {
                                                      const std::vector<int>& primitives,
                                                      const std::vector<int>& preferred, int preferred_behavior) {
     for (int t = last; t >= first; --t) {
-      std::vector<Candidate> any, mine;
+      Preferring found{preferred, preferred_behavior, {}, {}};
       for (int next : primitives) {
         const auto& start = starts(next);
-        const bool is_preferred = contains(preferred, next);
         for (Eigen::Index s = 0; s < start.rows(); ++s) {
           const double hop = posture_hop(posture_frames.row(t), start.row(s), options_.hop.threshold_deg);
-          if (hop > options_.hop.threshold_deg) continue;
-          any.push_back({-1, next, static_cast<int>(s), 1.0, hop});
-          if (is_preferred) mine.push_back({preferred_behavior, next, static_cast<int>(s), 1.0, hop});
+          if (hop <= options_.hop.threshold_deg) found.add({-1, next, static_cast<int>(s), 1.0, hop});
         }
       }
-      if (!mine.empty()) return {t, mine};
-      if (!any.empty()) return {t, any};
+      if (std::vector<Candidate> near = found.take(); !near.empty()) return {t, near};
       std::vector<Candidate> entered = entries(posture_frames.row(t), primitives, preferred, preferred_behavior);
       if (!entered.empty()) return {t, entered};
     }
